@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(articula VERSION 0.1.0 DESCRIPTION "Key-framed articulated figures rendered off-screen" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARTICULA_WERROR "Treat compiler warnings as errors" OFF)
+option(ARTICULA_BUILD_TESTS "Build the tests" ON)
+option(ARTICULA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(ARTICULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(ARTICULA_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
+    "TrueType font for text in images (Debian: fonts-dejavu-core)")
+
+# Warnings live in one INTERFACE target that every articula target links.
+add_library(articula_warnings INTERFACE)
+add_library(articula::warnings ALIAS articula_warnings)
+target_compile_options(articula_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+  -Wimplicit-fallthrough -Wmisleading-indentation -Wduplicated-cond -Wlogical-op
+  $<$<BOOL:${ARTICULA_WERROR}>:-Werror>)
+
+if(ARTICULA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_subdirectory(src)
+
+if(ARTICULA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(ARTICULA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,20 @@
+# Google Benchmark programs for the pure core; whole-render benchmarks are scripts in this folder.
+# Build with the release preset; run e.g. build/release/bench/bench_kinematics.
+function(articula_bench name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+    add_executable(bench_${name} ${name}.cpp)
+    target_link_libraries(bench_${name} PRIVATE ${ARG_LIBS} benchmark::benchmark articula::warnings)
+  endif()
+endfunction()
+
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  articula_bench(kinematics LIBS articula::kinematics ${orocos_kdl_LIBRARIES})
+  if(TARGET bench_kinematics)
+    target_include_directories(bench_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  endif()
+else()
+  message(STATUS "orocos_kdl not found: bench_kinematics is not built (scripts/setup installs liborocos-kdl-dev)")
+endif()
+articula_bench(animation LIBS articula::animation)

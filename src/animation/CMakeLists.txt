@@ -1,0 +1,1 @@
+articula_module(animation PUBLIC_DEPS Eigen3::Eigen)

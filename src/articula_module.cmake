@@ -1,0 +1,17 @@
+# articula_module(NAME [PUBLIC_DEPS targets...] [PRIVATE_DEPS targets...])
+# One static library per module folder, built from the folder's .cpp files, with the alias
+# articula::NAME. Headers are included as "module/header.hpp" relative to src/.
+function(articula_module name)
+  cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  if(sources)
+    add_library(articula_${name} STATIC ${sources})
+    target_include_directories(articula_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(articula_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS} articula::warnings)
+  else()
+    add_library(articula_${name} INTERFACE)
+    target_include_directories(articula_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(articula_${name} INTERFACE ${ARG_PUBLIC_DEPS})
+  endif()
+  add_library(articula::${name} ALIAS articula_${name})
+endfunction()

@@ -1,0 +1,5 @@
+articula_module(canvas PUBLIC_DEPS articula::image articula::common PRIVATE_DEPS Freetype::Freetype)
+get_target_property(canvas_type articula_canvas TYPE)
+if(NOT canvas_type STREQUAL "INTERFACE_LIBRARY")
+  target_compile_definitions(articula_canvas PRIVATE ARTICULA_FONT="${ARTICULA_FONT}")
+endif()

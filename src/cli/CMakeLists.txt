@@ -1,0 +1,8 @@
+articula_module(cli PUBLIC_DEPS articula::common PRIVATE_DEPS articula::scene articula::render articula::io
+                articula::canvas articula::image articula::kinematics articula::animation CLI11::CLI11 Threads::Threads)
+target_compile_definitions(articula_cli PRIVATE ARTICULA_VERSION="${PROJECT_VERSION}")
+
+# The thin executable: main() parses nothing itself, it hands argv to cli::run.
+add_executable(articula main/main.cpp)
+target_link_libraries(articula PRIVATE articula::cli articula::warnings)
+set_target_properties(articula PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

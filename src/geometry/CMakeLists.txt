@@ -1,0 +1,1 @@
+articula_module(geometry PUBLIC_DEPS Eigen3::Eigen)

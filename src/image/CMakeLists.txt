@@ -1,0 +1,1 @@
+articula_module(image)

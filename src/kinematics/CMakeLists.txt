@@ -1,0 +1,1 @@
+articula_module(kinematics PUBLIC_DEPS Eigen3::Eigen)
