@@ -14,9 +14,11 @@ function(articula_test module)
   target_link_libraries(test_${module} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main articula::warnings)
   target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_${module} PRIVATE
-    ARTICULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARTICULA_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    ARTICULA_EXE="$<TARGET_FILE:articula>")
-  add_dependencies(test_${module} articula)
+    ARTICULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARTICULA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(module STREQUAL "cli")  # end-to-end tests run the real executable
+    target_compile_definitions(test_${module} PRIVATE ARTICULA_EXE="$<TARGET_FILE:articula>")
+    add_dependencies(test_${module} articula)
+  endif()
   gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS "${module};${ARG_LABELS}")
 endfunction()

@@ -1,54 +1,127 @@
 #include "cli/run.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <ostream>
 #include <vector>
 
+#include "cli/commands.hpp"
+#include "cli/frames.hpp"
 #include "common/error.hpp"
+#include "scene/diagnostics.hpp"
 
 namespace articula::cli {
 namespace {
 
-struct Commands {
-  CLI::App* render = nullptr;
-  CLI::App* pose = nullptr;
-  CLI::App* curves = nullptr;
-  CLI::App* compare = nullptr;
-  CLI::App* preview = nullptr;
-};
+constexpr const char* kUsage = "usage: articula COMMAND [OPTIONS] ARGS (articula --help lists the commands)\n";
 
 }  // namespace
 
 int run(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
-  CLI::App app{"articula: renders key-framed articulated figures to PNG frames, off-screen", "articula"};
+  CLI::App app{"articula: renders key-framed articulated figures to PNG frames, off-screen.\n"
+               "Exit codes: 0 success, 1 images differ, 2 bad input or usage, 3 environment failure.",
+               "articula"};
   app.set_version_flag("--version", std::string("articula ") + ARTICULA_VERSION);
-  app.require_subcommand(1);
-  Commands c;
-  c.render = app.add_subcommand("render", "render a scene's animation to a PNG frame sequence");
-  c.pose = app.add_subcommand("pose", "print link poses and the end effector's state vector as JSON");
-  c.curves = app.add_subcommand("curves", "plot every animated channel against time into a PNG");
-  c.compare = app.add_subcommand("compare", "compare two PNG images with thresholds (exit 1 if they differ)");
-  c.preview = app.add_subcommand("preview", "render a contact sheet of mesh files");
+  app.require_subcommand(1, 1);
+  app.fallthrough(false);
 
-  std::vector<std::string> argvTail(args.begin() + (args.empty() ? 0 : 1), args.end());
-  std::reverse(argvTail.begin(), argvTail.end());  // CLI11 parses a reversed vector
+  RenderOptions render;
+  std::string size = "1280x720";
+  CLI::App* renderCmd = app.add_subcommand("render", "render a scene's animation to a PNG frame sequence");
+  renderCmd->add_option("scene", render.scene, "scene file (YAML or JSON)")->required();
+  renderCmd->add_option("-o,--output", render.output,
+                        "output pattern; a run of # (or %04d) is the frame number [out/<scene>/frame_####.png]");
+  renderCmd->add_option("--frames", render.frames, "frames to render: A-B, A-BxS, N, or a comma list [all]");
+  renderCmd->add_option("--size", size, "image size WxH [1280x720]");
+  renderCmd->add_option("--aa", render.aa, "anti-aliasing [msaa]")->check(CLI::IsMember({"none", "msaa", "fxaa"}));
+  renderCmd->add_option("--png-level", render.pngLevel, "zlib level 0-9 [measured default]")->check(CLI::Range(0, 9));
+  renderCmd->add_option("--background", render.background, "background [default]")
+      ->check(CLI::IsMember({"default", "transparent"}));
+  renderCmd->add_flag("--show-frames", render.showFrames, "draw each link's body frame as an RGB axis triad");
+  renderCmd->add_flag("--skip-existing", render.skipExisting, "keep frames that already exist (resume a run)");
+  renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors");
+  renderCmd->add_option("--allow-path", render.allowedPaths, "also allow mesh files under DIR (repeatable)");
+
+  PoseOptions pose;
+  CLI::App* poseCmd = app.add_subcommand("pose", "print link poses and the end effector's state vector as JSON");
+  poseCmd->add_option("scene", pose.scene, "scene file")->required();
+  poseCmd->add_option("--time", pose.time, "time in seconds [0]");
+  poseCmd->add_option("--joints", pose.joints, "every joint variable, comma-separated, in the scene's units");
+  poseCmd->add_option("--allow-path", pose.allowedPaths, "also allow mesh files under DIR");
+
+  CurvesOptions curves;
+  std::string curvesSize = "1600x900";
+  CLI::App* curvesCmd = app.add_subcommand("curves", "plot every animated channel against time into a PNG");
+  curvesCmd->add_option("scene", curves.scene, "scene file")->required();
+  curvesCmd->add_option("-o,--output", curves.output, "PNG file [curves.png]");
+  curvesCmd->add_option("--size", curvesSize, "image size WxH [1600x900]");
+  curvesCmd->add_option("--allow-path", curves.allowedPaths, "also allow mesh files under DIR");
+
+  CompareOptions compare;
+  CLI::App* compareCmd = app.add_subcommand("compare", "compare two PNG images with thresholds (exit 1 if they differ)");
+  compareCmd->add_option("reference", compare.reference, "reference PNG")->required();
+  compareCmd->add_option("actual", compare.actual, "PNG to check")->required();
+  compareCmd->add_option("--diff", compare.diff, "write a difference image here");
+  compareCmd->add_option("--threshold", compare.threshold, "per-channel difference that counts, 0-255 [3]")
+      ->check(CLI::Range(0, 255));
+  compareCmd->add_option("--max-fraction", compare.maxFraction, "largest fraction of differing pixels [0.001]")
+      ->check(CLI::Range(0.0, 1.0));
+
+  CLI::App* previewCmd = app.add_subcommand("preview", "render a contact sheet of mesh files");
+  std::vector<std::string> previewAssets;
+  previewCmd->add_option("assets", previewAssets, "mesh files");
+
+  // CLI11 reads an unknown word as a positional argument; name it as a command instead.
+  if (args.size() > 1 && !args[1].empty() && args[1][0] != '-') {
+    const auto subs = app.get_subcommands([](CLI::App*) { return true; });
+    const bool known = std::any_of(subs.begin(), subs.end(), [&](CLI::App* s) { return s->get_name() == args[1]; });
+    if (!known) {
+      err << "articula: error: unknown command '" << args[1] << "'\n" << kUsage;
+      return kBadInput;
+    }
+  }
+
+  std::vector<std::string> reversed(args.begin() + (args.empty() ? 0 : 1), args.end());
+  std::reverse(reversed.begin(), reversed.end());  // CLI11 parses a reversed vector
   try {
-    app.parse(argvTail);
+    app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     out << app.help();
+    return kOk;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
     return kOk;
   } catch (const CLI::CallForVersion&) {
     out << app.version() << '\n';
     return kOk;
   } catch (const CLI::ParseError& e) {
-    err << "articula: error: " << e.what() << '\n' << "usage: articula COMMAND [OPTIONS] (see articula --help)\n";
+    // A subcommand's --help also arrives here in CLI11 2.1.
+    if (e.get_exit_code() == 0) {
+      for (CLI::App* sub : app.get_subcommands()) out << sub->help();
+      if (app.get_subcommands().empty()) out << app.help();
+      return kOk;
+    }
+    err << "articula: error: " << e.what() << '\n' << kUsage;
     return kBadInput;
   }
+
   try {
-    err << "articula: error: command '" << app.get_subcommands().front()->get_name()
-        << "' is not implemented yet\n";
+    if (renderCmd->parsed()) {
+      parseSize(size, render.width, render.height);
+      return renderCommand(render, out, err);
+    }
+    if (poseCmd->parsed()) return poseCommand(pose, out);
+    if (curvesCmd->parsed()) {
+      parseSize(curvesSize, curves.width, curves.height);
+      return curvesCommand(curves, out, err);
+    }
+    if (compareCmd->parsed()) return compareCommand(compare, out);
+    err << "articula: error: 'preview' is not available in this build yet\n";
     return kEnvironment;
+  } catch (const scene::SceneError& e) {
+    err << e.what();
+    return kBadInput;
   } catch (const InputError& e) {
     err << "articula: error: " << e.what() << '\n';
     return kBadInput;

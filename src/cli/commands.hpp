@@ -1,0 +1,51 @@
+#pragma once
+// The commands behind `articula COMMAND`. Each returns an exit code (see run.hpp) and throws
+// InputError / EnvironmentError / scene::SceneError for run() to report.
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace articula::cli {
+
+struct PoseOptions {
+  std::filesystem::path scene;
+  double time = 0;
+  std::optional<std::string> joints;  // "v1,v2,..." in the scene's units
+  std::vector<std::filesystem::path> allowedPaths;
+};
+int poseCommand(const PoseOptions&, std::ostream& out);
+
+struct CurvesOptions {
+  std::filesystem::path scene;
+  std::filesystem::path output = "curves.png";
+  int width = 1600, height = 900;
+  std::vector<std::filesystem::path> allowedPaths;
+};
+int curvesCommand(const CurvesOptions&, std::ostream& out, std::ostream& err);
+
+struct CompareOptions {
+  std::filesystem::path reference, actual;
+  std::optional<std::filesystem::path> diff;
+  int threshold = 3;
+  double maxFraction = 0.001;
+};
+int compareCommand(const CompareOptions&, std::ostream& out);
+
+struct RenderOptions {
+  std::filesystem::path scene;
+  std::optional<std::string> output;  // pattern; default out/<scene name>/frame_####.png
+  std::optional<std::string> frames;  // "A-B", "A-BxS", lists; default the whole clip
+  int width = 1280, height = 720;
+  std::string aa = "msaa";            // none | msaa | fxaa
+  int pngLevel = -1;                  // -1: the measured default
+  std::string background = "default"; // default | transparent
+  bool showFrames = false;
+  bool skipExisting = false;
+  bool quiet = false;
+  std::vector<std::filesystem::path> allowedPaths;
+};
+int renderCommand(const RenderOptions&, std::ostream& out, std::ostream& err);
+
+}  // namespace articula::cli

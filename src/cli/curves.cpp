@@ -1,0 +1,91 @@
+// `articula curves`: every animated channel plotted against time, in the scene's units, keys
+// marked; the lecture's key-framing figures for a real scene.
+#include <cmath>
+#include <numbers>
+#include <ostream>
+
+#include "canvas/chart.hpp"
+#include "cli/commands.hpp"
+#include "io/png.hpp"
+#include "kinematics/state_vector.hpp"
+#include "scene/scene.hpp"
+
+namespace articula::cli {
+namespace {
+
+struct Unit {
+  std::string name;
+  double perInternal;  // file units per metre or radian
+};
+
+// Curves read in the units the scene file was written in.
+Unit angleUnit(const scene::Scene& s) { return {s.angleUnit, 1.0 / s.angleScale}; }
+Unit lengthUnit(const scene::Scene& s) { return {s.lengthUnit, 1.0 / s.lengthScale}; }
+
+}  // namespace
+
+int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream& err) {
+  (void)err;
+  const scene::Scene s = scene::loadScene(options.scene, {options.allowedPaths});
+  const Unit angle = angleUnit(s);
+  const Unit length = lengthUnit(s);
+  const double t0 = 0.0;
+  const double t1 = std::max(s.timing.duration, 1.0 / s.timing.fps);
+  // Four samples a frame show every wiggle a render could show.
+  const int samples = std::clamp(static_cast<int>(std::ceil((t1 - t0) * s.timing.fps * 4)) + 1, 200, 20000);
+
+  std::vector<canvas::Series> series;
+  for (const scene::AnimatedChannel& c : s.channels) {
+    canvas::Series line;
+    line.name = c.name;
+    bool isAngle = c.target.kind == scene::ChannelTarget::Kind::RootAngle;
+    if (c.target.kind == scene::ChannelTarget::Kind::Joint)
+      isAngle = s.figure.joint(s.figure.linkOfJoint(c.target.index)).type == kinematics::JointType::Revolute;
+    const Unit& unit = isAngle ? angle : length;
+    line.unit = unit.name;
+    for (int i = 0; i < samples; ++i) {
+      const double t = t0 + (t1 - t0) * i / (samples - 1);
+      line.t.push_back(t);
+      line.v.push_back(c.channel.sample(t) * unit.perInternal);
+    }
+    for (const animation::Key& k : c.channel.spec().keys) {
+      line.keyT.push_back(k.t);
+      line.keyV.push_back(std::clamp(k.v, c.channel.spec().clamp ? c.channel.spec().clamp->first : k.v,
+                                     c.channel.spec().clamp ? c.channel.spec().clamp->second : k.v) * unit.perInternal);
+    }
+    series.push_back(std::move(line));
+  }
+  if (s.rootRotation) {
+    const char* names[] = {"root.rotation.psi_x", "root.rotation.theta_y", "root.rotation.phi_z"};
+    for (int a = 0; a < 3; ++a) {
+      canvas::Series line;
+      line.name = names[a];
+      line.unit = angle.name;
+      for (int i = 0; i < samples; ++i) {
+        const double t = t0 + (t1 - t0) * i / (samples - 1);
+        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+        X.linear() = s.rootRotation->sample(t).toRotationMatrix();
+        const kinematics::StateVector sv = kinematics::stateVector(X);
+        const double v[] = {sv.psi_x, sv.theta_y, sv.phi_z};
+        line.t.push_back(t);
+        line.v.push_back(v[a] * angle.perInternal);
+      }
+      series.push_back(std::move(line));
+    }
+  }
+  canvas::ChartOptions chart;
+  chart.width = options.width;
+  chart.height = options.height;
+  chart.title = s.file.filename().string() + " — " + std::to_string(s.channels.size()) + " channels, " +
+                std::to_string(s.frameCount()) + " frames at " + std::to_string(static_cast<int>(std::lround(s.timing.fps))) + " fps";
+  chart.t0 = t0;
+  chart.t1 = t1;
+  chart.fps = s.timing.fps;
+  const image::Image image = canvas::drawChart(series, chart);
+  io::PngOptions png;
+  io::writePng(image, options.output, png);
+  out << "articula: wrote " << options.output.string() << " (" << series.size() << " curves)\n";
+  return 0;
+}
+
+}  // namespace articula::cli

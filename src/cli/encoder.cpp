@@ -1,0 +1,68 @@
+#include "cli/encoder.hpp"
+
+namespace articula::cli {
+
+Encoder::Encoder(int threads, std::size_t capacity, io::PngOptions options, std::function<void(int)> onWritten)
+    : options_(std::move(options)), onWritten_(std::move(onWritten)), capacity_(capacity) {
+  for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+}
+
+Encoder::~Encoder() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void Encoder::rethrow() {
+  if (error_) std::rethrow_exception(error_);
+}
+
+void Encoder::push(int frame, image::Image image, std::filesystem::path path) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < capacity_ || error_; });
+  rethrow();
+  queue_.push_back({frame, std::move(image), std::move(path)});
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void Encoder::finish() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return (queue_.empty() && busy_ == 0) || error_; });
+  rethrow();
+}
+
+void Encoder::work() {
+  for (;;) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return !queue_.empty() || closing_; });
+    if (queue_.empty()) return;
+    if (error_) {  // after a failure, drop the rest: nothing more is written
+      queue_.clear();
+      changed_.notify_all();
+      continue;
+    }
+    Job job = std::move(queue_.front());
+    queue_.pop_front();
+    ++busy_;
+    lock.unlock();
+    changed_.notify_all();
+    std::exception_ptr failure;
+    try {
+      io::writePng(job.image, job.path, options_);
+      if (onWritten_) onWritten_(job.frame);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    lock.lock();
+    --busy_;
+    if (failure && !error_) error_ = failure;
+    lock.unlock();
+    changed_.notify_all();
+  }
+}
+
+}  // namespace articula::cli

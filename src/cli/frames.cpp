@@ -1,0 +1,108 @@
+#include "cli/frames.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+#include "common/error.hpp"
+
+namespace articula::cli {
+namespace {
+
+bool parseInt(std::string_view s, long long& out) {
+  if (s.empty()) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+}  // namespace
+
+std::vector<int> parseFrameList(std::string_view spec, int frameCount) {
+  std::vector<int> frames;
+  auto bad = [&](std::string_view part, const std::string& why) {
+    return InputError("--frames '" + std::string(spec) + "': '" + std::string(part) + "' " + why +
+                      " (use A-B, A-BxS, N or a comma list; the clip has frames 0-" + std::to_string(frameCount - 1) + ")");
+  };
+  if (spec.empty()) throw bad(spec, "is empty");
+  std::size_t start = 0;
+  while (start <= spec.size()) {
+    std::size_t comma = spec.find(',', start);
+    if (comma == std::string_view::npos) comma = spec.size();
+    const std::string_view part = spec.substr(start, comma - start);
+    long long a = 0, b = 0, step = 1;
+    const std::size_t dash = part.find('-');
+    if (dash == std::string_view::npos) {
+      if (!parseInt(part, a)) throw bad(part, "is not a frame number");
+      b = a;
+    } else {
+      std::string_view rest = part.substr(dash + 1);
+      const std::size_t x = rest.find('x');
+      if (x != std::string_view::npos) {
+        if (!parseInt(rest.substr(x + 1), step) || step < 1) throw bad(part, "has a bad step (a whole number >= 1)");
+        rest = rest.substr(0, x);
+      }
+      if (!parseInt(part.substr(0, dash), a) || !parseInt(rest, b)) throw bad(part, "is not a range A-B");
+      if (b < a) throw bad(part, "ends before it starts");
+    }
+    if (a < 0 || b >= frameCount) throw bad(part, "is outside the clip");
+    for (long long f = a; f <= b; f += step) frames.push_back(static_cast<int>(f));
+    start = comma + 1;
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  return frames;
+}
+
+OutputPattern::OutputPattern(std::string pattern) : pattern_(std::move(pattern)) {
+  auto bad = [&](const std::string& why) {
+    return InputError("output pattern '" + pattern_ + "' " + why +
+                      " (use a run of '#' or %04d for the frame number, e.g. out/frame_####.png)");
+  };
+  const std::size_t hash = pattern_.find('#');
+  const std::size_t percent = pattern_.find('%');
+  if (hash != std::string::npos && percent != std::string::npos) throw bad("has both '#' and '%'");
+  if (hash != std::string::npos) {
+    std::size_t end = hash;
+    while (end < pattern_.size() && pattern_[end] == '#') ++end;
+    if (pattern_.find('#', end) != std::string::npos) throw bad("has more than one run of '#'");
+    prefix_ = pattern_.substr(0, hash);
+    suffix_ = pattern_.substr(end);
+    width_ = static_cast<int>(end - hash);
+  } else if (percent != std::string::npos) {
+    std::size_t i = percent + 1;
+    std::size_t digitsStart = i;
+    while (i < pattern_.size() && pattern_[i] >= '0' && pattern_[i] <= '9') ++i;
+    if (i >= pattern_.size() || pattern_[i] != 'd') throw bad("has a '%' that is not %d or %0Nd");
+    long long w = 0;
+    if (i > digitsStart && (!parseInt(std::string_view(pattern_).substr(digitsStart, i - digitsStart), w) || w > 12))
+      throw bad("has a field width over 12");
+    if (pattern_.find('%', i) != std::string::npos) throw bad("has more than one '%' field");
+    prefix_ = pattern_.substr(0, percent);
+    suffix_ = pattern_.substr(i + 1);
+    width_ = static_cast<int>(w);
+  } else {
+    throw bad("has no frame-number field");
+  }
+  if (width_ > 12) throw bad("has a field wider than 12 digits");
+  if (suffix_.find('/') != std::string::npos) throw bad("has the frame number in a folder name");
+  if (prefix_.empty() && suffix_.empty()) throw bad("is only a frame number");
+}
+
+std::string OutputPattern::path(int frame) const {
+  std::string number = std::to_string(frame);
+  if (static_cast<int>(number.size()) < width_) number.insert(0, static_cast<std::size_t>(width_) - number.size(), '0');
+  return prefix_ + number + suffix_;
+}
+
+void parseSize(std::string_view spec, int& width, int& height) {
+  const std::size_t x = spec.find('x');
+  long long w = 0, h = 0;
+  if (x == std::string_view::npos || !parseInt(spec.substr(0, x), w) || !parseInt(spec.substr(x + 1), h))
+    throw InputError("--size '" + std::string(spec) + "' is not WIDTHxHEIGHT (e.g. 1280x720)");
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    throw InputError("--size '" + std::string(spec) + "' is outside 1x1 to " + std::to_string(kMaxImageSide) + "x" +
+                     std::to_string(kMaxImageSide) + " pixels (the limit of one off-screen frame)");
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+}
+
+}  // namespace articula::cli

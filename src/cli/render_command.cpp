@@ -1,0 +1,199 @@
+// `articula render`: the main job. Frames are rendered on this thread (one OSMesa context per
+// process) and encoded to PNG on worker threads; every frame is a pure function of (scene, f).
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <mutex>
+#include <ostream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/encoder.hpp"
+#include "cli/frames.hpp"
+#include "cli/run.hpp"
+#include "cli/stage.hpp"
+#include "common/error.hpp"
+#include "io/png.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene.hpp"
+
+namespace articula::cli {
+namespace {
+
+volatile std::sig_atomic_t gStopSignal = 0;
+
+extern "C" void onStopSignal(int signal) { gStopSignal = signal; }
+
+// Catches SIGINT and SIGTERM for the life of a render so the loop can stop between frames.
+class StopSignals {
+ public:
+  StopSignals() {
+    gStopSignal = 0;
+    struct sigaction action {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &oldInt_);
+    sigaction(SIGTERM, &action, &oldTerm_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  static int received() { return gStopSignal; }
+
+ private:
+  struct sigaction oldInt_ {};
+  struct sigaction oldTerm_ {};
+};
+
+class Progress {
+ public:
+  Progress(std::ostream& err, bool quiet, bool terminal, std::size_t total)
+      : err_(err), quiet_(quiet), terminal_(terminal), total_(total), start_(std::chrono::steady_clock::now()) {}
+
+  void line(const std::string& text) {
+    if (quiet_) return;
+    std::lock_guard lock(mutex_);
+    if (terminal_ && drawn_) err_ << "\r\033[K";
+    err_ << text << '\n';
+    drawn_ = false;
+  }
+
+  void written(int frame, const std::string& path) {
+    if (quiet_) return;
+    std::lock_guard lock(mutex_);
+    ++done_;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double fps = seconds > 0 ? static_cast<double>(done_) / seconds : 0.0;
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1);
+    if (terminal_) {
+      const int width = 30;
+      const int filled = static_cast<int>(static_cast<double>(width * done_) / static_cast<double>(std::max<std::size_t>(total_, 1)));
+      const double left = fps > 0 ? static_cast<double>(total_ - done_) / fps : 0.0;
+      s << "\r\033[K[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), '.')
+        << "] " << done_ << '/' << total_ << "  " << fps << " frames/s  " << left << " s left";
+      err_ << s.str() << std::flush;
+      drawn_ = true;
+    } else {
+      s << "frame " << frame << " -> " << path << " (" << done_ << '/' << total_ << ", " << fps << " frames/s)";
+      err_ << s.str() << '\n';
+    }
+  }
+
+  void finish() {
+    if (quiet_ || !terminal_ || !drawn_) return;
+    std::lock_guard lock(mutex_);
+    err_ << '\n';
+    drawn_ = false;
+  }
+
+ private:
+  std::ostream& err_;
+  bool quiet_, terminal_;
+  std::size_t total_;
+  std::size_t done_ = 0;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+};
+
+render::AntiAliasing parseAa(const std::string& name) {
+  if (name == "none") return render::AntiAliasing::None;
+  if (name == "fxaa") return render::AntiAliasing::Fxaa;
+  return render::AntiAliasing::Msaa;
+}
+
+void removeTemporaries(const std::filesystem::path& folder) {
+  // The PNG writer names its temporaries ".<name>.tmp-<pid>"; a stopped run removes its own.
+  std::error_code ec;
+  const std::string suffix = ".tmp-" + std::to_string(::getpid());
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      std::filesystem::remove(entry.path(), ec);
+  }
+}
+
+}  // namespace
+
+int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
+  (void)out;
+  const scene::Scene scene = scene::loadScene(options.scene, {options.allowedPaths});
+  const OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
+  const int frameCount = scene.frameCount();
+  const std::vector<int> frames =
+      options.frames ? parseFrameList(*options.frames, frameCount) : parseFrameList("0-" + std::to_string(frameCount - 1), frameCount);
+
+  const std::filesystem::path folder = std::filesystem::absolute(pattern.path(0)).parent_path();
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
+
+  const Stage stage = buildStage(scene);
+  render::Settings settings;
+  settings.width = options.width;
+  settings.height = options.height;
+  settings.aa = parseAa(options.aa);
+  settings.transparentBackground = options.background == "transparent";
+  settings.showFrames = options.showFrames;
+  render::Renderer renderer(settings);
+  for (const geometry::Mesh& m : stage.meshes) renderer.addMesh(m);
+  renderer.setInstances(stage.instances);
+  renderer.setStageBounds(stage.bounds);
+  const render::Camera camera = cameraFor(scene, stage, options.width, options.height);
+
+  std::vector<int> todo;
+  for (const int f : frames)
+    if (!(options.skipExisting && std::filesystem::exists(pattern.path(f)))) todo.push_back(f);
+
+  Progress progress(err, options.quiet, ::isatty(STDERR_FILENO) != 0, todo.size());
+  progress.line("articula: " + scene.file.string() + ": " + std::to_string(todo.size()) + " of " +
+                std::to_string(frameCount) + " frames at " + std::to_string(options.width) + "x" +
+                std::to_string(options.height) + " on " + renderer.glRenderer());
+  if (todo.size() < frames.size())
+    progress.line("articula: skipping " + std::to_string(frames.size() - todo.size()) + " frames that exist");
+
+  io::PngOptions png;
+  if (options.pngLevel >= 0) png.level = options.pngLevel;
+  png.alpha = settings.transparentBackground;
+
+  StopSignals signals;
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  int stopped = 0;
+  {
+    Encoder encoder(2, 3, png, [&](int f) { progress.written(f, pattern.path(f)); });
+    try {
+      for (const int f : todo) {
+        if ((stopped = StopSignals::received()) != 0) break;
+        poseAt(scene, scene.frameTime(f), q, X_WL);
+        encoder.push(f, renderer.draw(X_WL, camera), pattern.path(f));
+      }
+      encoder.finish();
+    } catch (...) {
+      progress.finish();
+      removeTemporaries(folder);
+      throw;
+    }
+    if (!stopped) stopped = StopSignals::received();
+  }
+  progress.finish();
+  if (stopped) {
+    removeTemporaries(folder);
+    err << "articula: stopped by signal " << stopped << "; frames written so far are complete, rerun with --skip-existing to finish\n";
+    return 128 + stopped;
+  }
+  return kOk;
+}
+
+}  // namespace articula::cli

@@ -1,0 +1,102 @@
+#include "cli/stage.hpp"
+
+#include "common/error.hpp"
+#include "io/mesh_loader.hpp"
+#include "kinematics/figure.hpp"
+
+namespace articula::cli {
+
+void poseAt(const scene::Scene& scene, double t, std::vector<double>& q, std::vector<Eigen::Isometry3d>& X_WL) {
+  q.resize(static_cast<std::size_t>(scene.figure.dof()));
+  X_WL.resize(static_cast<std::size_t>(scene.figure.linkCount()), Eigen::Isometry3d::Identity());
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  scene.sample(t, q, X_WR);
+  kinematics::forwardKinematics(scene.figure, X_WR, q, X_WL);
+}
+
+Stage buildStage(const scene::Scene& scene) {
+  Stage stage;
+  io::MeshCache cache;
+  std::map<std::filesystem::path, int> fileMesh;
+  for (const scene::MeshSpec& spec : scene.meshes) {
+    int index = -1;
+    switch (spec.kind) {
+      case scene::MeshSpec::Kind::File: {
+        const auto it = fileMesh.find(spec.file);
+        if (it != fileMesh.end()) {
+          index = it->second;
+          break;
+        }
+        try {
+          stage.meshes.push_back(cache.load(spec.file));
+        } catch (const InputError& e) {
+          std::vector<scene::Diagnostic> d{{spec.where, std::string("cannot load mesh: ") + e.what(), {}}};
+          throw scene::SceneError(scene::formatDiagnostics(scene.file.string(), scene.text, d), d);
+        }
+        index = static_cast<int>(stage.meshes.size()) - 1;
+        fileMesh.emplace(spec.file, index);
+        break;
+      }
+      case scene::MeshSpec::Kind::Box: stage.meshes.push_back(geometry::makeBox(spec.size)); break;
+      case scene::MeshSpec::Kind::Cylinder: stage.meshes.push_back(geometry::makeCylinder(spec.radius, spec.length)); break;
+      case scene::MeshSpec::Kind::Sphere: stage.meshes.push_back(geometry::makeSphere(spec.radius)); break;
+      case scene::MeshSpec::Kind::Capsule: stage.meshes.push_back(geometry::makeCapsule(spec.radius, spec.length)); break;
+    }
+    if (index < 0) index = static_cast<int>(stage.meshes.size()) - 1;
+    render::Instance instance;
+    instance.mesh = index;
+    instance.link = spec.link;
+    instance.X_LM = spec.X_LM;
+    instance.color = spec.color;
+    stage.instances.push_back(instance);
+  }
+
+  // Bounds over every frame of the clip: the corners of each mesh's box, posed.
+  std::vector<geometry::Bounds> local;
+  for (const geometry::Mesh& m : stage.meshes) local.push_back(geometry::bounds(m));
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  const int frames = scene.frameCount();
+  for (int f = 0; f < frames; ++f) {
+    poseAt(scene, scene.frameTime(f), q, X_WL);
+    for (const render::Instance& inst : stage.instances) {
+      const geometry::Bounds& b = local[static_cast<std::size_t>(inst.mesh)];
+      if (b.empty()) continue;
+      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(inst.link)] * inst.X_LM;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1) ? b.max.x() : b.min.x(), (c & 2) ? b.max.y() : b.min.y(),
+                                     (c & 4) ? b.max.z() : b.min.z());
+        stage.bounds.extend(X_WM * corner);
+      }
+    }
+    if (stage.instances.empty())  // a figure without meshes: frame its link origins
+      for (const Eigen::Isometry3d& X : X_WL) stage.bounds.extend(X.translation());
+  }
+  if (stage.bounds.empty()) stage.bounds.extend(Eigen::Vector3d::Zero());
+  return stage;
+}
+
+render::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height) {
+  const double aspect = static_cast<double>(width) / static_cast<double>(height);
+  const scene::CameraSpec& c = scene.camera;
+  render::Camera camera;
+  if (c.automatic) {
+    camera = render::frameBounds(stage.bounds, aspect, c.fovYDegrees);
+  } else {
+    camera.position = c.position;
+    camera.target = c.target;
+    camera.up = c.up;
+    camera.fovYDegrees = c.fovYDegrees;
+  }
+  if (c.orthographic) {
+    camera.projection = render::Camera::Projection::Orthographic;
+    camera.orthoHeight = c.orthoHeight;
+    if (c.automatic) {
+      const Eigen::Vector3d size = stage.bounds.size();
+      camera.orthoHeight = 1.15 * std::max(size.norm(), 1e-3);
+    }
+  }
+  return camera;
+}
+
+}  // namespace articula::cli

@@ -1,0 +1,107 @@
+#pragma once
+// A loaded, validated scene: the figure, its animation, the meshes on its links and the camera.
+// Pure data once loaded: sampling a frame is a pure function of the scene and the time.
+// Units inside: metres and radians (the loader converts the file's units).
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "animation/channel.hpp"
+#include "animation/rotation_track.hpp"
+#include "animation/timing.hpp"
+#include "kinematics/figure.hpp"
+#include "scene/diagnostics.hpp"
+
+namespace articula::scene {
+
+// One mesh attached to a link's body frame: a file loaded later by the io module, or a built-in
+// shape that needs no file.
+struct MeshSpec {
+  enum class Kind { File, Box, Cylinder, Sphere, Capsule };
+  Kind kind = Kind::File;
+  std::filesystem::path file;  // Kind::File: absolute, resolved against the scene's folder
+  SourceLocation where;        // the mesh entry, for errors found when loading the file
+  int link = 0;
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();  // box edge lengths, m
+  double radius = 0.05;                            // cylinder, sphere, capsule, m
+  double length = 0.1;                             // cylinder, capsule (straight part), m
+  // Mesh placement in the link's body frame, with scale: X_LM * (file coordinates) is in the
+  // link frame, in metres.
+  Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();
+  std::optional<Eigen::Vector3f> color;  // linear RGB (the file gives sRGB; converted at load)
+};
+
+struct CameraSpec {
+  bool automatic = true;  // frame the figure over the whole clip
+  bool orthographic = false;
+  Eigen::Vector3d position{3, -3, 2};
+  Eigen::Vector3d target{0, 0, 0.5};
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  double fovYDegrees = 40;
+  double orthoHeight = 2;  // m
+};
+
+// What a channel drives.
+struct ChannelTarget {
+  enum class Kind { Joint, RootPosition, RootAngle };
+  Kind kind = Kind::Joint;
+  int index = 0;  // joint variable index; or 0..2 for x, y, z / psi_x, theta_y, phi_z
+};
+
+struct AnimatedChannel {
+  ChannelTarget target;
+  std::string name;  // as the scene names it: the joint's link name, or "root.position.x"
+  animation::Channel channel;
+};
+
+struct Scene {
+  std::filesystem::path file;  // as given
+  std::string text;            // the file's text, for diagnostics found after loading (mesh files)
+  std::string name;            // the file's stem, for default output folders
+
+  kinematics::Figure figure;
+  Eigen::Vector3d rootPosition = Eigen::Vector3d::Zero();  // root placement in the world
+  Eigen::Vector3d rootRpy = Eigen::Vector3d::Zero();       // psi_x, theta_y, phi_z
+  int endEffectorLink = 0;
+  Eigen::Isometry3d X_LT = Eigen::Isometry3d::Identity();  // the tool frame on that link
+
+  // The file's units: a value in the file times the scale is in metres or radians.
+  std::string lengthUnit = "m", angleUnit = "deg";
+  double lengthScale = 1.0, angleScale = 0.017453292519943295;
+
+  // The scene's joint units per joint variable: multiply a value in the file's units by this to
+  // get metres or radians (for --joints, which takes the scene's units).
+  std::vector<double> jointUnitScale;
+
+  animation::Timing timing;
+  std::vector<AnimatedChannel> channels;
+  std::optional<animation::RotationTrack> rootRotation;  // all three angles keyed together
+
+  std::vector<MeshSpec> meshes;
+  CameraSpec camera;
+
+  int frameCount() const { return animation::frameCount(timing); }
+  double frameTime(int frame) const { return animation::frameTime(timing, frame); }
+
+  // The pose at time t: joint variables (radians, metres; unkeyed joints are 0) and the root's
+  // placement in the world. q must hold figure.dof() values.
+  void sample(double t, std::span<double> q, Eigen::Isometry3d& X_WR) const;
+};
+
+struct LoadOptions {
+  // Folders besides the scene's own from which mesh files may be read.
+  std::vector<std::filesystem::path> allowedPaths;
+};
+
+// Loads and validates a scene file. Throws SceneError (all located errors of the file, formatted)
+// for bad scene text, including a mesh path that does not exist or leaves the allowed folders.
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = {});
+
+// The same from text in memory; fileName is used in messages and to resolve relative mesh paths.
+Scene parseScene(std::string_view text, const std::filesystem::path& fileName,
+                 const LoadOptions& options = {});
+
+}  // namespace articula::scene

@@ -1,0 +1,138 @@
+// The command line, end to end: the real executable run as a user runs it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "cli/frames.hpp"
+#include "common/error.hpp"
+
+namespace articula::cli {
+namespace {
+
+struct Result {
+  int exitCode = -1;
+  std::string out;  // stdout and stderr, merged when asked
+};
+
+// Runs the articula executable through the shell; `args` is appended verbatim.
+Result runArticula(const std::string& args, bool mergeStderr = false) {
+  const std::string command = std::string(ARTICULA_EXE) + " " + args + (mergeStderr ? " 2>&1" : " 2>/dev/null");
+  Result r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Cli, HelpListsEveryCommand) {
+  const Result r = runArticula("--help");
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* command : {"render", "pose", "curves", "compare", "preview"})
+    EXPECT_NE(r.out.find(std::string("  ") + command), std::string::npos) << command << " missing from\n" << r.out;
+}
+
+TEST(Cli, VersionPrintsTheVersion) {
+  const Result r = runArticula("--version");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.out.rfind("articula ", 0), 0u) << r.out;
+}
+
+TEST(Cli, AnUnknownCommandExitsTwoWithUsage) {
+  const Result r = runArticula("rendr scene.yaml", true);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.out.find("unknown command 'rendr'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("usage: articula"), std::string::npos) << r.out;
+}
+
+TEST(Cli, AnUnknownOptionExitsTwoWithUsage) {
+  const Result r = runArticula("pose --bogus x.yaml", true);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.out.find("usage: articula"), std::string::npos) << r.out;
+}
+
+TEST(Cli, NoCommandExitsTwo) { EXPECT_EQ(runArticula("").exitCode, 2); }
+
+TEST(Cli, PosePrintsJsonThatReadsBackExactly) {
+  const Result r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
+                               "/assets --joints 0,0,0,0,0,0");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("{\"time\": 0,", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\"end_effector\": {\"link\": \"wrist_3\""), std::string::npos) << r.out;
+  // The UR5 flange at q = 0, as published: (-0.81725, -0.19145, -0.005491), rotated by
+  // [[1,0,0],[0,0,-1],[0,1,0]], which is psi_x = 90 degrees.
+  const std::size_t at = r.out.find("\"state\": [");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const char* p = r.out.c_str() + at + 10;
+  const double expected[6] = {-0.81725, -0.19145, -0.005491, 1.5707963267948966, 0, 0};
+  for (const double e : expected) {
+    char* end = nullptr;
+    EXPECT_NEAR(std::strtod(p, &end), e, 1e-12) << r.out;
+    ASSERT_NE(end, p);
+    p = end + 1;
+  }
+}
+
+TEST(Cli, PoseSaysHowManyJointValuesItExpects) {
+  const Result r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
+                               "/assets --joints 1,2", true);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.out.find("--joints: expected 6 values, one per joint in declaration order (shoulder_pan, "
+                       "shoulder_lift, elbow, wrist_1, wrist_2, wrist_3), got 2"),
+            std::string::npos) << r.out;
+}
+
+TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
+  const std::filesystem::path dir = std::filesystem::path(ARTICULA_BINARY_DIR) / "cli_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "articula: 1\nfigure:\n  links: [{name: base, colour: red}]\n";
+  const Result r = runArticula("pose " + (dir / "bad.yaml").string(), true);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.out.find("bad.yaml:3:24: error: unknown key 'colour' in link 1"), std::string::npos) << r.out;
+}
+
+TEST(FrameList, ParsesRangesStepsAndLists) {
+  EXPECT_EQ(parseFrameList("0-3", 10), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(parseFrameList("0-9x4", 10), (std::vector<int>{0, 4, 8}));
+  EXPECT_EQ(parseFrameList("5,1-2,5", 10), (std::vector<int>{1, 2, 5}));
+  EXPECT_EQ(parseFrameList("7", 10), (std::vector<int>{7}));
+}
+
+TEST(FrameList, RejectsBadRanges) {
+  for (const char* bad : {"", "3-1", "0-10", "-1", "a-b", "0-4x0", "1,,2", "0-"})
+    EXPECT_THROW(parseFrameList(bad, 10), InputError) << bad;
+}
+
+TEST(OutputPatternTest, FillsTheFrameNumber) {
+  EXPECT_EQ(OutputPattern("out/f_####.png").path(42), "out/f_0042.png");
+  EXPECT_EQ(OutputPattern("out/f_%04d.png").path(42), "out/f_0042.png");
+  EXPECT_EQ(OutputPattern("f%d.png").path(12345), "f12345.png");
+  EXPECT_EQ(OutputPattern("f_##.png").path(123), "f_123.png");
+}
+
+TEST(OutputPatternTest, RejectsPatternsWithoutOneField) {
+  for (const char* bad : {"out/frame.png", "a_##_##.png", "a_%s.png", "a_#%d.png", "dir_##/f.png"})
+    EXPECT_THROW(OutputPattern{bad}, InputError) << bad;
+}
+
+TEST(ImageSize, IsRefusedBeforeAllocating) {
+  int w = 0, h = 0;
+  parseSize("320x240", w, h);
+  EXPECT_EQ(w, 320);
+  EXPECT_EQ(h, 240);
+  EXPECT_THROW(parseSize("100000x100000", w, h), InputError);
+  EXPECT_THROW(parseSize("0x10", w, h), InputError);
+  EXPECT_THROW(parseSize("10by10", w, h), InputError);
+}
+
+}  // namespace
+}  // namespace articula::cli
