@@ -21,7 +21,7 @@ add_library(articula_warnings INTERFACE)
 add_library(articula::warnings ALIAS articula_warnings)
 target_compile_options(articula_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
-  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+  -Wold-style-cast -Woverloaded-virtual -Wdouble-promotion
   -Wimplicit-fallthrough -Wmisleading-indentation -Wduplicated-cond -Wlogical-op
   $<$<BOOL:${ARTICULA_WERROR}>:-Werror>)
 

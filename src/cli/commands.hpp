@@ -45,6 +45,9 @@ struct RenderOptions {
   bool skipExisting = false;
   bool quiet = false;
   std::vector<std::filesystem::path> allowedPaths;
+  std::optional<std::string> shard;   // "K/N"
+  bool shardFromEnv = false;
+  int shardCount = 0;                 // with --shard-from-env; needed for JOB_COMPLETION_INDEX
 };
 int renderCommand(const RenderOptions&, std::ostream& out, std::ostream& err);
 

@@ -93,6 +93,54 @@ std::string OutputPattern::path(int frame) const {
   return prefix_ + number + suffix_;
 }
 
+Shard parseShard(std::string_view spec) {
+  const std::size_t slash = spec.find('/');
+  long long k = 0, n = 0;
+  if (slash == std::string_view::npos || !parseInt(spec.substr(0, slash), k) || !parseInt(spec.substr(slash + 1), n) ||
+      n < 1 || k < 0 || k >= n || n > 1000000)
+    throw InputError("--shard '" + std::string(spec) + "' is not K/N with 0 <= K < N (e.g. 0/4 is the first of four)");
+  return {static_cast<int>(k), static_cast<int>(n)};
+}
+
+Shard shardFromEnvironment(const char* (*getenv)(const char*), int count) {
+  auto number = [&](const char* name, long long& out) {
+    const char* v = getenv(name);
+    if (!v) return false;
+    if (!parseInt(v, out)) throw InputError(std::string("--shard-from-env: ") + name + "='" + v + "' is not a whole number");
+    return true;
+  };
+  long long id = 0, n = 0, lo = 0, hi = 0;
+  if (number("SLURM_ARRAY_TASK_ID", id)) {
+    if (number("SLURM_ARRAY_TASK_MIN", lo) && number("SLURM_ARRAY_TASK_MAX", hi)) {
+      n = hi - lo + 1;
+      id -= lo;
+    } else if (!number("SLURM_ARRAY_TASK_COUNT", n)) {
+      throw InputError("--shard-from-env: SLURM_ARRAY_TASK_ID is set but neither SLURM_ARRAY_TASK_COUNT nor "
+                       "SLURM_ARRAY_TASK_MIN/MAX (is this a job array, sbatch --array=0-N?)");
+    }
+  } else if (number("JOB_COMPLETION_INDEX", id)) {
+    if (count < 1)
+      throw InputError("--shard-from-env: JOB_COMPLETION_INDEX is set; give the number of shards with --shard-count "
+                       "(the Job's completions)");
+    n = count;
+  } else {
+    throw InputError("--shard-from-env: neither SLURM_ARRAY_TASK_ID nor JOB_COMPLETION_INDEX is set");
+  }
+  if (count > 0 && n != count)
+    throw InputError("--shard-from-env: the environment says " + std::to_string(n) + " shards, --shard-count " +
+                     std::to_string(count));
+  if (n < 1 || id < 0 || id >= n)
+    throw InputError("--shard-from-env: shard " + std::to_string(id) + " of " + std::to_string(n) + " is out of range");
+  return {static_cast<int>(id), static_cast<int>(n)};
+}
+
+std::vector<int> shardFrames(const std::vector<int>& frames, const Shard& shard) {
+  const auto size = static_cast<long long>(frames.size());
+  const auto begin = static_cast<std::size_t>(size * shard.index / shard.count);
+  const auto end = static_cast<std::size_t>(size * (shard.index + 1) / shard.count);
+  return {frames.begin() + static_cast<std::ptrdiff_t>(begin), frames.begin() + static_cast<std::ptrdiff_t>(end)};
+}
+
 void parseSize(std::string_view spec, int& width, int& height) {
   const std::size_t x = spec.find('x');
   long long w = 0, h = 0;

@@ -25,6 +25,20 @@ class OutputPattern {
   int width_ = 0;
 };
 
+// One process's share of a frame list: shard K of N takes the K-th of N contiguous chunks, as
+// even as they can be (sizes differ by at most one frame). Contiguous, not interleaved, so that
+// each process writes one unbroken piece of the clip, which can be checked or encoded on its own.
+struct Shard {
+  int index = 0;  // K, 0-based
+  int count = 1;  // N
+};
+// "K/N" with 0 <= K < N.
+Shard parseShard(std::string_view spec);
+// From SLURM_ARRAY_TASK_ID with SLURM_ARRAY_TASK_COUNT (or SLURM_ARRAY_TASK_MIN/MAX), else
+// Kubernetes' JOB_COMPLETION_INDEX with count (required then). getenv is passed in for tests.
+Shard shardFromEnvironment(const char* (*getenv)(const char*), int count);
+std::vector<int> shardFrames(const std::vector<int>& frames, const Shard& shard);
+
 // "WxH" with 1 <= W, H <= kMaxImageSide (checked before anything is allocated).
 constexpr int kMaxImageSide = 8192;
 void parseSize(std::string_view spec, int& width, int& height);

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -129,8 +130,13 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   const scene::Scene scene = scene::loadScene(options.scene, {options.allowedPaths});
   const OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
   const int frameCount = scene.frameCount();
-  const std::vector<int> frames =
+  std::vector<int> frames =
       options.frames ? parseFrameList(*options.frames, frameCount) : parseFrameList("0-" + std::to_string(frameCount - 1), frameCount);
+  std::optional<Shard> shard;
+  if (options.shard) shard = parseShard(*options.shard);
+  if (options.shardFromEnv) shard = shardFromEnvironment([](const char* n) -> const char* { return std::getenv(n); }, options.shardCount);
+  if (shard) frames = shardFrames(frames, *shard);
+  const auto started = std::chrono::steady_clock::now();
 
   const std::filesystem::path folder = std::filesystem::absolute(pattern.path(0)).parent_path();
   std::error_code ec;
@@ -192,6 +198,15 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     removeTemporaries(folder);
     err << "articula: stopped by signal " << stopped << "; frames written so far are complete, rerun with --skip-existing to finish\n";
     return 128 + stopped;
+  }
+  if (!options.quiet) {
+    std::ostringstream summary;
+    summary << "articula: " << (shard ? "shard " + std::to_string(shard->index) + "/" + std::to_string(shard->count) + ": " : "")
+            << (frames.empty() ? "no frames" : "frames " + std::to_string(frames.front()) + "-" + std::to_string(frames.back()))
+            << ": " << todo.size() << " written, " << frames.size() - todo.size() << " skipped in " << std::fixed
+            << std::setprecision(1) << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()
+            << " s -> " << folder.string();
+    progress.line(summary.str());
   }
   return kOk;
 }

@@ -42,6 +42,12 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   renderCmd->add_flag("--skip-existing", render.skipExisting, "keep frames that already exist (resume a run)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors");
   renderCmd->add_option("--allow-path", render.allowedPaths, "also allow mesh files under DIR (repeatable)");
+  auto* shardOpt = renderCmd->add_option("--shard", render.shard, "render only shard K of N (K/N, contiguous chunks)");
+  renderCmd->add_flag("--shard-from-env", render.shardFromEnv,
+                      "take K and N from SLURM_ARRAY_TASK_ID/COUNT or JOB_COMPLETION_INDEX")
+      ->excludes(shardOpt);
+  renderCmd->add_option("--shard-count", render.shardCount, "number of shards, with --shard-from-env (Kubernetes)")
+      ->check(CLI::Range(1, 1000000));
 
   PoseOptions pose;
   CLI::App* poseCmd = app.add_subcommand("pose", "print link poses and the end effector's state vector as JSON");

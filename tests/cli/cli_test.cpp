@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -132,6 +133,48 @@ TEST(ImageSize, IsRefusedBeforeAllocating) {
   EXPECT_THROW(parseSize("100000x100000", w, h), InputError);
   EXPECT_THROW(parseSize("0x10", w, h), InputError);
   EXPECT_THROW(parseSize("10by10", w, h), InputError);
+}
+
+}  // namespace
+}  // namespace articula::cli
+
+namespace articula::cli {
+namespace {
+
+const char* fakeEnv(const char* name) {
+  static const std::map<std::string, std::string> env{{"SLURM_ARRAY_TASK_ID", "7"}, {"SLURM_ARRAY_TASK_MIN", "5"},
+                                                      {"SLURM_ARRAY_TASK_MAX", "8"}};
+  const auto it = env.find(name);
+  return it == env.end() ? nullptr : it->second.c_str();
+}
+
+const char* k8sEnv(const char* name) { return std::string(name) == "JOB_COMPLETION_INDEX" ? "2" : nullptr; }
+const char* noEnv(const char*) { return nullptr; }
+
+TEST(Shards, CoverEveryFrameOnceInContiguousChunks) {
+  std::vector<int> frames;
+  for (int f = 0; f < 23; f += 2) frames.push_back(f);
+  std::vector<int> all;
+  for (int k = 0; k < 5; ++k) {
+    const std::vector<int> part = shardFrames(frames, {k, 5});
+    EXPECT_GE(part.size(), 2u);
+    EXPECT_LE(part.size(), 3u);
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  EXPECT_EQ(all, frames);
+  EXPECT_TRUE(shardFrames({1, 2}, {3, 4}).size() <= 1);
+}
+
+TEST(Shards, ParseAndComeFromTheEnvironment) {
+  EXPECT_EQ(parseShard("2/4").index, 2);
+  EXPECT_EQ(parseShard("2/4").count, 4);
+  for (const char* bad : {"4/4", "-1/4", "1", "a/b", "1/0"}) EXPECT_THROW(parseShard(bad), InputError) << bad;
+  const Shard slurm = shardFromEnvironment(fakeEnv, 0);
+  EXPECT_EQ(slurm.index, 2);
+  EXPECT_EQ(slurm.count, 4);
+  EXPECT_EQ(shardFromEnvironment(k8sEnv, 3).index, 2);
+  EXPECT_THROW(shardFromEnvironment(k8sEnv, 0), InputError);
+  EXPECT_THROW(shardFromEnvironment(noEnv, 4), InputError);
 }
 
 }  // namespace

@@ -1,0 +1,155 @@
+// `articula render` end to end: the real executable, the real OSMesa context and assimp loader,
+// on the example scenes of the repository.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int runShell(const std::string& command, std::string* output = nullptr) {
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  std::array<char, 4096> buffer{};
+  std::string text;
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) text.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  if (output) *output = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string articula() { return std::string(ARTICULA_EXE) + " "; }
+std::string allow() { return " --allow-path " ARTICULA_SOURCE_DIR "/assets "; }
+std::string scene(const char* name) { return std::string(ARTICULA_SOURCE_DIR) + "/scenes/" + name; }
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(ARTICULA_BINARY_DIR) / "render_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class ExampleScene : public testing::TestWithParam<const char*> {};
+
+TEST_P(ExampleScene, RendersAtASmallSize) {
+  const fs::path dir = freshDir(std::string("example_") + GetParam());
+  std::string out;
+  const int code = runShell(articula() + "render " + scene(GetParam()) + allow() + "--size 160x120 --frames 0-2 -q -o " +
+                            (dir / "f_####.png").string(), &out);
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"f_0000.png", "f_0001.png", "f_0002.png"}));
+  EXPECT_GT(fs::file_size(dir / "f_0000.png"), 1000u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ExampleScene,
+                         testing::Values("ur5.yaml", "puma560.yaml", "stanford_arm.yaml", "walker.yaml",
+                                         "interpolation.yaml"),
+                         [](const testing::TestParamInfo<const char*>& p) {
+                           std::string name = p.param;
+                           name = name.substr(0, name.find('.'));
+                           std::replace(name.begin(), name.end(), '_', 'X');
+                           return name;
+                         });
+
+TEST(Render, AFrameIsTheSameFileAloneInARangeAndInAnotherRun) {
+  const fs::path a = freshDir("alone"), b = freshDir("range");
+  std::string out;
+  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + allow() + "--size 200x150 --frames 7 -q -o " +
+                     (a / "f_####.png").string(), &out), 0) << out;
+  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + allow() + "--size 200x150 --frames 5-9 -q -o " +
+                     (b / "f_####.png").string(), &out), 0) << out;
+  EXPECT_EQ(bytes(a / "f_0007.png"), bytes(b / "f_0007.png"));
+  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + allow() + "--size 200x150 --frames 7 -q -o " +
+                     (a / "g_####.png").string(), &out), 0) << out;
+  EXPECT_EQ(bytes(a / "f_0007.png"), bytes(a / "g_0007.png"));
+  // And a different frame is a different picture: the comparison above can fail.
+  EXPECT_NE(bytes(b / "f_0006.png"), bytes(b / "f_0007.png"));
+}
+
+TEST(Render, SkipExistingKeepsFramesThatAreThere) {
+  const fs::path dir = freshDir("skip");
+  std::string out;
+  ASSERT_EQ(runShell(articula() + "render " + scene("ur5.yaml") + allow() + "--size 160x120 --frames 0-1 -q -o " +
+                     (dir / "f_####.png").string(), &out), 0) << out;
+  std::ofstream(dir / "f_0001.png", std::ios::trunc) << "placeholder";
+  ASSERT_EQ(runShell(articula() + "render " + scene("ur5.yaml") + allow() + "--size 160x120 --frames 0-2 --skip-existing -o " +
+                     (dir / "f_####.png").string(), &out), 0) << out;
+  EXPECT_EQ(bytes(dir / "f_0001.png"), "placeholder");
+  EXPECT_TRUE(fs::exists(dir / "f_0002.png"));
+  EXPECT_NE(out.find("skipping 2 frames that exist"), std::string::npos) << out;
+}
+
+TEST(Render, AnUnwritableOutputFolderIsAnEnvironmentError) {
+  const fs::path dir = freshDir("unwritable");
+  std::ofstream(dir / "file") << "x";  // a file where the output folder should be
+  std::string out;
+  const int code = runShell(articula() + "render " + scene("ur5.yaml") + allow() + "--size 160x120 --frames 0 -o " +
+                            (dir / "file" / "f_####.png").string(), &out);
+  EXPECT_EQ(code, 3) << out;
+  EXPECT_NE(out.find("output: cannot create the folder '" + (dir / "file").string() + "'"), std::string::npos) << out;
+}
+
+TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
+  std::string out;
+  EXPECT_EQ(runShell(articula() + "render " + scene("ur5.yaml") + allow() + "--size 100000x100000", &out), 2) << out;
+  EXPECT_NE(out.find("--size '100000x100000' is outside 1x1 to 8192x8192 pixels"), std::string::npos) << out;
+}
+
+TEST(Render, ASignalStopsCleanlyAndARerunCompletesTheSameSequence) {
+  const fs::path full = freshDir("signal_full"), cut = freshDir("signal_cut");
+  std::string out;
+  const std::string common = "render " + scene("walker.yaml") + allow() + "--size 320x240 --frames 0-39 -q -o ";
+  ASSERT_EQ(runShell(articula() + common + (full / "f_####.png").string(), &out), 0) << out;
+
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string pattern = (cut / "f_####.png").string();
+    ::execl(ARTICULA_EXE, ARTICULA_EXE, "render", scene("walker.yaml").c_str(), "--allow-path",
+            ARTICULA_SOURCE_DIR "/assets", "--size", "320x240", "--frames", "0-39", "-q", "-o", pattern.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until a few frames are written, then interrupt.
+  for (int i = 0; i < 200 && std::distance(fs::directory_iterator(cut), fs::directory_iterator()) < 3; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  for (const std::string& name : listing(cut)) EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
+  const std::size_t written = listing(cut).size();
+  EXPECT_LT(written, 40u) << "the signal came too late to interrupt anything";
+
+  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + allow() +
+                     "--size 320x240 --frames 0-39 -q --skip-existing -o " + (cut / "f_####.png").string(), &out), 0) << out;
+  ASSERT_EQ(listing(cut), listing(full));
+  for (const std::string& name : listing(full)) EXPECT_EQ(bytes(full / name), bytes(cut / name)) << name;
+}
+
+}  // namespace
