@@ -2,6 +2,12 @@
 // Denavit-Hartenberg rows and paired joint coordinates, converted into the canonical joint form of
 // figure.hpp. Lengths in metres, angles in radians. The row's theta (revolute) or d (prismatic) is
 // the constant part of the joint coordinate: the joint variable q is added to it, and so is offset.
+//
+// Frames: in both DH conventions the link's body frame is the DH frame i of the convention, and
+// the parent's body frame is frame i-1, so a chain of rows composes as the textbook product
+// 0T_N = 0T_1 1T_2 ... (N-1)T_N. The two conventions attach frame i to different joints (modified:
+// on joint i's axis; standard: on joint i+1's axis), so the same robot's link frames differ
+// between them; only frames that are physically the same (such as a flange) can be compared.
 #include "kinematics/figure.hpp"
 
 namespace articula::kinematics {
@@ -15,17 +21,27 @@ struct DhRow {
 
 // Craig's modified (proximal) convention, as in the lecture:
 //   X_PL(q) = Rx(alpha_{i-1}) Tx(a_{i-1}) Tz(d_i) Rz(theta_i)
-// with row = (a_{i-1}, alpha_{i-1}, d_i, theta_i). type must be Revolute or Prismatic.
+// with row = (a_{i-1}, alpha_{i-1}, d_i, theta_i), and theta_i += q + offset (revolute) or
+// d_i += q + offset (prismatic). The result moves about / along z of J: revolute
+// X_PJ = Rx Tx Tz(d), X_JL = I, offset' = theta + offset; prismatic X_PJ = Rx Tx Rz(theta),
+// X_JL = I, offset' = d + offset (Tz and Rz commute).
+// Throws std::invalid_argument unless type is Revolute or Prismatic.
 JointPlacement modifiedDh(const DhRow& row, JointType type, double offset = 0.0);
 
 // The standard (distal) convention of Universal Robots and Spong:
 //   X_PL(q) = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)
+// with row = (a_i, alpha_i, d_i, theta_i), and q + offset added as above. Revolute: X_PJ = I,
+// X_JL = Tz(d) Tx Rx, offset' = theta + offset; prismatic: X_PJ = Rz(theta), X_JL = Tx Rx,
+// offset' = d + offset.
+// Throws std::invalid_argument unless type is Revolute or Prismatic.
 JointPlacement standardDh(const DhRow& row, JointType type, double offset = 0.0);
 
 // The lecture's paired joint coordinates:
 //   X_PL(q) = [BF_p T OF_p] [OF_p T IF_c](q) inverse([BF_c T IF_c])
 // X_PO: the parent's outer frame in the parent's body frame; X_CI: the child's inner frame in the
-// child's body frame; axis: the unit joint axis u, in the outer frame.
+// child's body frame; axis: the joint axis u, in the outer frame (unit: Figure checks it). The
+// joint motion is R(q + offset, u) (revolute) or T((q + offset) u) (prismatic); a Fixed type gives
+// X_PO * inverse(X_CI). So X_PJ = X_PO, J is the outer frame, and X_JL = inverse(X_CI).
 JointPlacement pairedJoint(const Eigen::Isometry3d& X_PO, const Eigen::Isometry3d& X_CI,
                            const Eigen::Vector3d& axis, JointType type, double offset = 0.0);
 

@@ -9,9 +9,11 @@
 // or the identity for a fixed joint), and X_JL the fixed pose of the link's body frame in J.
 // Units: metres and radians inside, always.
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace articula::kinematics {
@@ -40,13 +42,48 @@ struct LinkSpec {
   std::optional<JointLimits> limits;
 };
 
+// How far from 1 the norm of a Revolute or Prismatic joint's axis may be before Figure rejects it
+// (an axis typed with 7 digits passes; Figure renormalises what it accepts). The scene loader
+// should reject with a located diagnostic first, with this same tolerance.
+inline constexpr double kAxisUnitTolerance = 1e-6;
+
+namespace detail {
+// forwardKinematics' compiled form of one link, built once by the Figure constructor; not an
+// interface. Every joint is rewritten to move about or along a coordinate axis of its joint frame:
+// an axis +-x, +-y or +-z is kept (a minus sign flips the motion), any other axis u becomes z of
+// the frame X_PJ * R_u, with R_u z = u and X_JL replaced by R_u^T * X_JL. Fixed joints are folded
+// into X_PJ, and each fixed placement records whether it is the identity or a pure translation so
+// that the loop can skip work. Placements are 3x4 [R | p].
+struct FkStep {
+  enum class Motion : std::uint8_t { None, Rotate, Translate };
+  enum class Shape : std::uint8_t { Identity, Translation, General };
+  Eigen::Matrix<double, 3, 4> X_PJ = Eigen::Matrix<double, 3, 4>::Identity();
+  Eigen::Matrix<double, 3, 4> X_JL = Eigen::Matrix<double, 3, 4>::Identity();
+  double sign = 1.0;  // the motion is by sign * (q + offset)
+  double offset = 0.0;
+  int parent = -1;
+  int q = -1;  // index into the joint variables, -1 for Motion::None
+  Motion motion = Motion::None;
+  std::uint8_t axis = 2;  // 0, 1, 2: about / along x, y, z of J
+  Shape shapePJ = Shape::Identity;
+  Shape shapeJL = Shape::Identity;
+};
+}  // namespace detail
+
 // Immutable figure: flat arrays in parent-before-child order (the order of the specs, which the
 // constructor checks). Joint variables are numbered in declaration order over the non-fixed links.
+//
+// The root link (specs[0]) has no joint variable: its joint must be Fixed, and its fixed placement
+// X_PJ * X_JL mounts it on the figure's base, so the root's world pose is X_WR * X_PJ * X_JL
+// (X_WR itself for the default identity placements). A moving root is animated through X_WR.
 class Figure {
  public:
   Figure() = default;
-  // Precondition (checked, throws std::invalid_argument: the scene loader validates first):
-  // specs non-empty, specs[0].parent == -1, every other parent in [0, i), unique names, unit axes.
+  // Precondition (checked, throws std::invalid_argument naming the link: the scene loader
+  // validates first): specs non-empty, specs[0].parent == -1 and specs[0].joint Fixed, every other
+  // parent in [0, i), unique names, unit axes on Revolute and Prismatic joints (within
+  // kAxisUnitTolerance; the stored axis is renormalised), finite placements, axes and offsets,
+  // limits with lower <= upper.
   explicit Figure(std::vector<LinkSpec> specs);
 
   int linkCount() const { return static_cast<int>(names_.size()); }
@@ -63,21 +100,31 @@ class Figure {
   int findLink(std::string_view name) const;
 
  private:
+  friend void forwardKinematics(const Figure& figure, const Eigen::Isometry3d& X_WR,
+                                std::span<const double> q, std::span<Eigen::Isometry3d> X_WL);
+
   std::vector<std::string> names_;
   std::vector<int> parents_;
   std::vector<int> jointIndex_;
   std::vector<int> jointLink_;
   std::vector<JointPlacement> joints_;
   std::vector<std::optional<JointLimits>> limits_;
+  std::vector<detail::FkStep> steps_;  // what forwardKinematics runs
   int dof_ = 0;
 };
 
 // The joint's motion M(q) for one joint variable value (q + offset is applied inside).
 Eigen::Isometry3d jointMotion(const JointPlacement& joint, double q);
 
-// Forward kinematics: the world pose of every link's body frame.
-// X_WR is the root link's placement in the world; q holds figure.dof() joint variables;
-// X_WL must hold figure.linkCount() entries and is overwritten. Allocates nothing.
+// The link's pose in its parent's body frame, X_PL(q) = X_PJ * M(q) * X_JL (q + offset inside).
+// A plain reference for tests and tools; forwardKinematics does not call it.
+Eigen::Isometry3d linkPlacement(const JointPlacement& joint, double q);
+
+// Forward kinematics: the world pose of every link's body frame, X_WL[i] = X_WP * X_PL(q).
+// X_WR is the base's placement in the world (the root link's pose for an identity mount, see
+// Figure); q holds figure.dof() joint variables; X_WL must hold figure.linkCount() entries and is
+// overwritten (X_WR may alias X_WL[0]). Allocates nothing.
+// Throws std::invalid_argument when q or X_WL has the wrong size.
 void forwardKinematics(const Figure& figure, const Eigen::Isometry3d& X_WR,
                        std::span<const double> q, std::span<Eigen::Isometry3d> X_WL);
 
