@@ -44,5 +44,6 @@ Mesh makeBox(const Eigen::Vector3d& size);
 Mesh makeCylinder(double radius, double length, int segments = 32);
 Mesh makeSphere(double radius, int segments = 32, int rings = 16);
 Mesh makeCapsule(double radius, double length, int segments = 32, int rings = 8);  // length of the straight part
+Mesh makeCone(double radius, double length, int segments = 32);  // base at -length/2, apex at +length/2
 
 }  // namespace articula::geometry

@@ -1,0 +1,124 @@
+#include "render/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace articula::render {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180;
+
+struct Basis {
+  Eigen::Vector3d forward, right, up;  // unit, right-handed: right x up = -forward
+};
+
+Basis cameraBasis(const Camera& camera) {
+  Basis b;
+  b.forward = camera.target - camera.position;
+  if (b.forward.norm() < 1e-12) b.forward = Eigen::Vector3d(0, 1, 0);  // degenerate: look along +y
+  b.forward.normalize();
+  Eigen::Vector3d up = camera.up.norm() > 1e-12 ? camera.up.normalized() : Eigen::Vector3d::UnitZ();
+  if (b.forward.cross(up).norm() < 1e-9)
+    up = std::abs(b.forward.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+  b.right = b.forward.cross(up).normalized();
+  b.up = b.right.cross(b.forward);
+  return b;
+}
+
+// A light placed relative to the camera: `azimuth` radians around z from the direction back
+// towards the camera (positive: to the camera's right), `elevation` above the horizon.
+Eigen::Vector3d cameraRelativeLight(const Camera& camera, double azimuth, double elevation) {
+  const Basis b = cameraBasis(camera);
+  Eigen::Vector3d back(-b.forward.x(), -b.forward.y(), 0);
+  if (back.norm() < 1e-6)
+    back = Eigen::Vector3d(-b.up.x(), -b.up.y(), 0);  // looking straight down or up
+  back.normalize();
+  const Eigen::Vector3d right =
+      Eigen::Vector3d::UnitZ().cross(back);  // the camera's right, horizontal
+  const Eigen::Vector3d horizontal = std::cos(azimuth) * back + std::sin(azimuth) * right;
+  return (std::cos(elevation) * horizontal + std::sin(elevation) * Eigen::Vector3d::UnitZ())
+      .normalized();
+}
+
+}  // namespace
+
+Camera frameBounds(const geometry::Bounds& world, double aspect, double fovYDegrees) {
+  Camera camera;
+  camera.fovYDegrees = fovYDegrees;
+  if (world.empty()) return camera;
+  const double azimuth = -50 * kDegree, elevation = 25 * kDegree, margin = 1.08;
+  const Eigen::Vector3d back(std::cos(elevation) * std::cos(azimuth),
+                             std::cos(elevation) * std::sin(azimuth),
+                             std::sin(elevation));  // from the target towards the camera
+  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
+  const Eigen::Vector3d up = back.cross(right);
+  // The nearest distance at which all eight corners of the box are inside the view, with margin:
+  // a corner at (x, y) across the view and z towards the camera needs d - z >= |x| / tan(half fov).
+  const double tanY = std::tan(0.5 * fovYDegrees * kDegree) / margin, tanX = aspect * tanY;
+  const double radius = std::max(0.5 * world.size().norm(), 1e-3);
+  double distance = 0, halfHeight = 0;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner((i & 1) ? world.max.x() : world.min.x(),
+                                 (i & 2) ? world.max.y() : world.min.y(),
+                                 (i & 4) ? world.max.z() : world.min.z());
+    const Eigen::Vector3d c = corner - world.center();
+    const double x = std::abs(c.dot(right)), y = std::abs(c.dot(up)), z = c.dot(back);
+    distance = std::max({distance, z + x / tanX, z + y / tanY, z + 0.2 * radius});
+    halfHeight = std::max({halfHeight, y, x / aspect});
+  }
+  camera.target = world.center();
+  camera.position = camera.target + distance * back;
+  camera.up = Eigen::Vector3d::UnitZ();
+  camera.orthoHeight = 2 * margin * std::max(halfHeight, 1e-3);
+  return camera;
+}
+
+Eigen::Matrix4d viewMatrix(const Camera& camera) {
+  const Basis b = cameraBasis(camera);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = b.right.transpose();
+  m.block<1, 3>(1, 0) = b.up.transpose();
+  m.block<1, 3>(2, 0) = -b.forward.transpose();
+  m.block<3, 1>(0, 3) = -m.block<3, 3>(0, 0) * camera.position;
+  return m;
+}
+
+Eigen::Matrix4d projectionMatrix(const Camera& camera, double aspect, double near, double far) {
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  if (camera.projection == Camera::Projection::Perspective) {
+    const double f = 1 / std::tan(0.5 * camera.fovYDegrees * kDegree);
+    p(0, 0) = f / aspect;
+    p(1, 1) = f;
+    p(2, 2) = (far + near) / (near - far);
+    p(2, 3) = 2 * far * near / (near - far);
+    p(3, 2) = -1;
+  } else {
+    const double h = camera.orthoHeight, w = h * aspect;
+    p(0, 0) = 2 / w;
+    p(1, 1) = 2 / h;
+    p(2, 2) = -2 / (far - near);
+    p(2, 3) = -(far + near) / (far - near);
+    p(3, 3) = 1;
+  }
+  return p;
+}
+
+Eigen::Vector2d projectToImage(const Camera& camera, int width, int height,
+                               const Eigen::Vector3d& p_W) {
+  const double aspect = static_cast<double>(width) / height;
+  const Eigen::Vector4d clip =
+      projectionMatrix(camera, aspect, 0.01, 100) * viewMatrix(camera) * p_W.homogeneous();
+  const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
+  return {0.5 * (ndc.x() + 1) * width, 0.5 * (1 - ndc.y()) * height};
+}
+
+Eigen::Vector3d keyLightDirection(const Camera& camera) {
+  return cameraRelativeLight(camera, -45 * kDegree, 50 * kDegree);
+}
+
+Eigen::Vector3d fillLightDirection(const Camera& camera) {
+  return cameraRelativeLight(camera, 60 * kDegree, 15 * kDegree);
+}
+
+}  // namespace articula::render

@@ -1,0 +1,45 @@
+#pragma once
+// The camera: where it is, what it looks at, how it projects. World is Z-up, metres.
+#include <Eigen/Geometry>
+
+#include "geometry/mesh.hpp"
+
+namespace articula::render {
+
+struct Camera {
+  enum class Projection { Perspective, Orthographic } projection = Projection::Perspective;
+  Eigen::Vector3d position{3, -3, 2};
+  Eigen::Vector3d target{0, 0, 0.5};
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // need not be orthogonal to the view direction
+  double fovYDegrees = 40;                        // perspective: full vertical field of view
+  double orthoHeight = 2;                         // orthographic: world height of the view, metres
+};
+
+// The automatic camera. Frames the world bounds `world` (pass the union over the whole clip, so
+// that the camera never jitters) from a three-quarter view: azimuth -50 degrees (from +x towards
+// -y: the camera stands at +x, -y), elevation 25 degrees, looking at the centre of the bounds, at
+// the nearest distance at which all eight corners of the bounds are in view with an 8% margin
+// (orthoHeight is set to match, should the caller switch to orthographic). aspect = width /
+// height. Empty bounds give the default Camera.
+Camera frameBounds(const geometry::Bounds& world, double aspect, double fovYDegrees = 40);
+
+// World-to-eye transform (OpenGL eye space: x right, y up, looking down -z). If `up` is parallel to
+// the view direction, +y (or +x when looking along y) stands in for it.
+Eigen::Matrix4d viewMatrix(const Camera& camera);
+
+// Eye-to-clip projection (OpenGL conventions, depth -1..1) for the given aspect = width / height
+// and the distances of the near and far planes, metres (orthographic: near may be negative).
+Eigen::Matrix4d projectionMatrix(const Camera& camera, double aspect, double near, double far);
+
+// Where the world point p_W lands in a width x height image: pixel coordinates with x to the
+// right and y downwards (image rows top-down), pixel (i, j) covering [i, i+1) x [j, j+1).
+Eigen::Vector2d projectToImage(const Camera& camera, int width, int height,
+                               const Eigen::Vector3d& p_W);
+
+// The lights follow the camera, so every view is lit the same way: the key light comes from over
+// the viewer's left shoulder (45 degrees left of the camera's direction, 50 degrees up), the fill
+// from the right and low. Unit vectors in world, pointing from the scene towards the light.
+Eigen::Vector3d keyLightDirection(const Camera& camera);
+Eigen::Vector3d fillLightDirection(const Camera& camera);
+
+}  // namespace articula::render

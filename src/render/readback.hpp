@@ -1,0 +1,16 @@
+#pragma once
+// Reading pixels back from OpenGL: the one place where GL's bottom-up rows become the Image's
+// top-down rows.
+#include "image/image.hpp"
+
+namespace articula::render {
+
+// Reads a width x height RGBA8 rectangle from the origin of the framebuffer bound to
+// GL_READ_FRAMEBUFFER (colour attachment 0) and returns it with rows top-down: GL's last row
+// (the top of the picture) becomes the Image's row 0. Needs a current context.
+image::Image readPixelsTopDown(int width, int height);
+
+// The same into an existing image of out.width x out.height (its storage is reused).
+void readPixelsTopDown(image::Image& out);
+
+}  // namespace articula::render

@@ -1,0 +1,115 @@
+#pragma once
+// Draws a posed articulated figure into an Image, off-screen, with OpenGL (OSMesa, llvmpipe).
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.hpp"
+#include "image/image.hpp"
+#include "render/camera.hpp"
+
+namespace articula::render {
+
+enum class AntiAliasing {
+  None,
+  Msaa,  // 4x multisampling (the only count llvmpipe offers), resolved with glBlitFramebuffer
+  Fxaa,  // single-sample render, then a fast approximate anti-aliasing pass
+};
+
+struct Settings {
+  int width = 1280, height = 720;  // pixels
+  AntiAliasing aa = AntiAliasing::Msaa;
+  // Alpha 0 where nothing is drawn (no background gradient); the ground fades to alpha 0.
+  bool transparentBackground = false;
+  bool showFrames = false;  // RGB (= xyz) axis triads at each link's body frame, plus joint axes
+  bool shadows = true;      // the figure's shadow from the key light (on the ground and itself)
+  bool ground = true;       // a ground plane with a grid (see Renderer::setStageBounds)
+  // Meshes wind counter-clockwise seen from outside (geometry/mesh.hpp), so back faces are not
+  // drawn (a third less time with MSAA). Turn off for open or inconsistently wound meshes.
+  bool backFaceCulling = true;
+};
+
+// One mesh drawn on one link.
+struct Instance {
+  int mesh = 0;  // from Renderer::addMesh
+  int link = 0;  // index into the link poses given to Renderer::draw
+  // The mesh's placement in the link's body frame; may scale (also mirror).
+  Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();
+  // Linear RGB in [0, 1]; if empty, the mesh part's own colour, else paletteColor(link).
+  std::optional<Eigen::Vector3f> color;
+};
+
+// A joint's axis, drawn with showFrames as a thin yellow arrow through the joint.
+struct JointAxis {
+  int link = 0;                                       // the link that the joint moves
+  Eigen::Vector3d p_LJ = Eigen::Vector3d::Zero();     // a point on the axis, link frame, metres
+  Eigen::Vector3d axis_L = Eigen::Vector3d::UnitZ();  // direction in the link frame, any length > 0
+};
+
+// The renderer: one OSMesa context, meshes uploaded once, then one draw() per frame in which only
+// transforms change. Single-threaded: use it from one thread (the one that created it).
+//
+// The look: linear-space lighting (a warm key light with the shadow, a cool fill, a sky/ground
+// hemisphere term, Blinn-Phong specular with Fresnel), sRGB output, a light-grey vertical gradient
+// background, a ground plane with a grid that fades out with distance.
+class Renderer {
+ public:
+  // Creates the OSMesa context and every GL resource for the settings' size and anti-aliasing.
+  // Throws EnvironmentError ("OSMesa: ..." or "GL: ...") if that fails.
+  explicit Renderer(const Settings& settings);
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+
+  const Settings& settings() const;
+  const std::string& glRenderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  const std::string& glVersion() const;   // GL_VERSION
+
+  // Uploads a mesh once; returns its index for Instance::mesh. A mesh with no triangles is allowed
+  // (it draws nothing); an index past its part's vertices throws std::invalid_argument.
+  int addMesh(const geometry::Mesh& mesh);
+
+  // What to draw: replaces the previous instances. Throws std::invalid_argument for a mesh index
+  // that addMesh did not return or a negative link.
+  void setInstances(std::vector<Instance> instances);
+
+  // The world bounds of the figure over the whole clip (metres). They place the ground at
+  // z = min(0, world.min.z) (world z = 0 is the floor unless the figure reaches below it), size it
+  // (it fades out at about four times the bounds' radius) and fit the key light's shadow frustum,
+  // so they should not change within a clip. Without it, each frame uses its own posed bounds.
+  void setStageBounds(const geometry::Bounds& world);
+
+  // The joint axes to draw with showFrames (none by default).
+  void setJointAxes(std::vector<JointAxis> axes);
+
+  // World bounds of every instance in the given pose (each mesh's box, transformed: conservative).
+  geometry::Bounds posedBounds(std::span<const Eigen::Isometry3d> X_WL) const;
+
+  // Renders one frame: X_WL[i] is link i's pose in the world. Returns settings().width x height
+  // RGBA8, rows top-down, straight (not premultiplied) alpha, sRGB-encoded colour. The same input
+  // always gives the same bytes. Throws std::invalid_argument if an instance's link has no pose.
+  image::Image draw(std::span<const Eigen::Isometry3d> X_WL, const Camera& camera);
+
+  // The same into `out`, reusing its storage when it already has the settings' size: a frame
+  // loop that recycles its images allocates nothing per frame (fresh pages of a new 1280x720
+  // image cost more than the read-back itself).
+  void draw(std::span<const Eigen::Isometry3d> X_WL, const Camera& camera, image::Image& out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// A pleasant palette of distinguishable, muted colours (linear RGB); cycles through 8 colours.
+Eigen::Vector3f paletteColor(int index);
+
+// sRGB transfer functions on one channel in [0, 1] (values outside are clamped on encoding).
+float srgbToLinear(float encoded);
+float linearToSrgb(float linear);
+// The renderer's tone curve on linear values: identity up to 0.8, then a soft shoulder towards 1.
+float toneMap(float linear);
+
+}  // namespace articula::render

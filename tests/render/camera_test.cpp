@@ -1,0 +1,98 @@
+// The camera maths (no GL): view and projection conventions, the automatic framing, the lights.
+#include "render/camera.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace articula::render {
+namespace {
+
+TEST(Camera, ViewMatrixLooksDownMinusZWithUpAsPlusY) {
+  Camera c;
+  c.position = {3, -3, 2};
+  c.target = {0, 0, 0.5};
+  const Eigen::Matrix4d v = viewMatrix(c);
+  const Eigen::Vector4d target = v * c.target.homogeneous();
+  EXPECT_NEAR(target.x(), 0, 1e-12);
+  EXPECT_NEAR(target.y(), 0, 1e-12);
+  EXPECT_NEAR(target.z(), -(c.target - c.position).norm(), 1e-12);
+  const Eigen::Vector4d above = v * (c.target + Eigen::Vector3d::UnitZ()).homogeneous();
+  EXPECT_GT(above.y(), 0.5);
+  const Eigen::Matrix3d R = v.topLeftCorner<3, 3>();
+  EXPECT_TRUE(R.isUnitary(1e-12));
+  EXPECT_NEAR(R.determinant(), 1, 1e-12);
+}
+
+TEST(Camera, LookingStraightDownStillHasAnUpVector) {
+  Camera c;
+  c.position = {0, 0, 5};
+  c.target = {0, 0, 0};
+  const Eigen::Matrix4d v = viewMatrix(c);
+  const Eigen::Matrix3d R = v.topLeftCorner<3, 3>();
+  EXPECT_TRUE(v.allFinite());
+  EXPECT_TRUE(R.isUnitary(1e-12));
+  EXPECT_TRUE(keyLightDirection(c).allFinite());
+}
+
+TEST(Camera, ProjectToImageHasTheTargetInTheMiddleAndRowsTopDown) {
+  const Camera c;
+  const Eigen::Vector2d middle = projectToImage(c, 320, 240, c.target);
+  EXPECT_NEAR(middle.x(), 160, 1e-9);
+  EXPECT_NEAR(middle.y(), 120, 1e-9);
+  EXPECT_LT(projectToImage(c, 320, 240, c.target + Eigen::Vector3d(0, 0, 0.3)).y(), 120);
+  Camera ortho = c;
+  ortho.projection = Camera::Projection::Orthographic;
+  ortho.orthoHeight = 2;
+  // One metre above the target is half the view's height above the middle: a quarter of the image
+  // up, foreshortened by the view's tilt.
+  const Eigen::Vector2d up = projectToImage(ortho, 320, 240, c.target + Eigen::Vector3d(0, 0, 1));
+  const double tilt = std::asin((c.position - c.target).normalized().z());
+  EXPECT_NEAR(up.y(), 120 - 120 * std::cos(tilt), 1e-9);
+}
+
+TEST(Camera, FrameBoundsUsesAThreeQuarterViewAndFitsEveryCorner) {
+  geometry::Bounds b;
+  b.extend(Eigen::Vector3d(-0.5, -1, 0));
+  b.extend(Eigen::Vector3d(1.5, 1, 1.2));
+  for (const double aspect : {16.0 / 9.0, 1.0, 0.5}) {
+    const Camera c = frameBounds(b, aspect, 40);
+    EXPECT_TRUE(c.target.isApprox(b.center()));
+    const Eigen::Vector3d d = (c.position - c.target).normalized();
+    EXPECT_NEAR(std::asin(d.z()) * 180 / std::numbers::pi, 25, 1e-9);
+    EXPECT_NEAR(std::atan2(d.y(), d.x()) * 180 / std::numbers::pi, -50, 1e-9);
+    const int w = 400, h = static_cast<int>(std::lround(400 / aspect));
+    double touch = 0;  // how close the nearest corner comes to the image border, as a fraction
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d p((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
+                              (i & 4) ? b.max.z() : b.min.z());
+      const Eigen::Vector2d q = projectToImage(c, w, h, p);
+      EXPECT_GT(q.x(), 0);
+      EXPECT_LT(q.x(), w);
+      EXPECT_GT(q.y(), 0);
+      EXPECT_LT(q.y(), h);
+      touch = std::max(
+          {touch, std::abs(q.x() - w / 2.0) / (w / 2.0), std::abs(q.y() - h / 2.0) / (h / 2.0)});
+    }
+    EXPECT_GT(touch, 0.85) << "the bounds fill the view (with a small margin), aspect " << aspect;
+  }
+  EXPECT_TRUE(frameBounds(geometry::Bounds{}, 1.5).position.isApprox(Camera{}.position));
+}
+
+TEST(Camera, KeyLightIsHighOverTheViewersLeftShoulderAndFillFromTheRight) {
+  const Camera c;
+  const Eigen::Vector3d key = keyLightDirection(c), fill = fillLightDirection(c);
+  EXPECT_NEAR(key.norm(), 1, 1e-12);
+  EXPECT_NEAR(std::asin(key.z()) * 180 / std::numbers::pi, 50, 1e-9);
+  const Eigen::Matrix4d v = viewMatrix(c);
+  const Eigen::Matrix3d R = v.topLeftCorner<3, 3>();
+  const Eigen::Vector3d keyEye = R * key, fillEye = R * fill;
+  EXPECT_LT(keyEye.x(), 0);  // left
+  EXPECT_GT(keyEye.z(), 0);  // from the camera's side
+  EXPECT_GT(fillEye.x(), 0);
+  EXPECT_LT(fill.z(), key.z());
+}
+
+}  // namespace
+}  // namespace articula::render
