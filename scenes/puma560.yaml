@@ -9,8 +9,8 @@ figure:
   links:
     - name: base
       meshes:
-        - {shape: cylinder, radius: 0.16, from: [0, 0, -0.672], to: [0, 0, -0.62], color: "#4c566a"}
-        - {shape: cylinder, radius: 0.09, from: [0, 0, -0.62], to: [0, 0, -0.16], color: "#e5e9f0"}
+        - {file: ../assets/arm_base.stl, scale: 0.001, origin: [0, 0, -0.672]}
+        - {shape: cylinder, radius: 0.075, from: [0, 0, -0.58], to: [0, 0, -0.16], color: "#e5e9f0"}
     - name: link1
       joint: {type: revolute, dh: {alpha: 0, a: 0, d: 0, theta: 0}, limits: [-160, 160]}
       meshes:
@@ -19,13 +19,13 @@ figure:
     - name: link2
       joint: {type: revolute, dh: {alpha: -90, a: 0, d: 0, theta: 0}, limits: [-45, 225]}
       meshes:
-        - {shape: box, size: [0.56, 0.12, 0.08], origin: [0.2159, 0, 0.2], color: "#e5e9f0"}
+        - {file: ../assets/arm_upper.obj, origin: [0, 0, 0.2], scale: [1.2337, 1, 1]}
         - {shape: cylinder, radius: 0.085, from: [0, 0, 0.15], to: [0, 0, 0.25], color: "#e5e9f0"}
         - {shape: cylinder, radius: 0.07, from: [0.4318, 0, 0.13], to: [0.4318, 0, 0.26], color: "#d08770"}
     - name: link3
       joint: {type: revolute, dh: {alpha: 0, a: 0.4318, d: 0.14909, theta: 0}, limits: [-225, 45]}
       meshes:
-        - {shape: capsule, radius: 0.045, from: [0.02032, 0.02, 0], to: [0.02032, 0.36, 0], color: "#e5e9f0"}
+        - {file: ../assets/arm_forearm.gltf, origin: [0.02032, 0, 0], rpy: [0, 0, 90], scale: [1.4436, 1, 1]}
     - name: link4
       joint: {type: revolute, dh: {alpha: -90, a: 0.02032, d: 0.43307, theta: 0}, limits: [-110, 170]}
       meshes:
@@ -37,7 +37,9 @@ figure:
     - name: link6
       joint: {type: revolute, dh: {alpha: -90, a: 0, d: 0, theta: 0}, limits: [-266, 266]}
       meshes:
-        - {shape: cylinder, radius: 0.03, from: [0, 0, 0.0], to: [0, 0, 0.06], color: "#5e81ac"}
+        - {file: ../assets/arm_wrist.glb, origin: [0, 0, 0]}
+        - {file: ../assets/arm_finger.stl, scale: 0.001, origin: [0.022, 0, 0.066]}
+        - {file: ../assets/arm_finger.stl, scale: 0.001, origin: [-0.022, 0, 0.066], rpy: [0, 0, 180]}
   end_effector: {link: link6}
 animation:
   fps: 30

@@ -7,7 +7,8 @@ figure:
   links:
     - name: base
       meshes:
-        - {shape: cylinder, radius: 0.075, from: [0, 0, -0.02], to: [0, 0, 0.06], color: "#3b4252"}
+        - {file: ../assets/arm_base.stl, scale: 0.001, origin: [0, 0, -0.1]}   # a plinth from assets/
+        - {shape: cylinder, radius: 0.075, from: [0, 0, 0.0], to: [0, 0, 0.06], color: "#3b4252"}
         - {shape: cylinder, radius: 0.06, from: [0, 0, 0.0], to: [0, 0, 0.12], color: "#9aa5b1"}
     - name: shoulder_pan
       joint: {type: revolute, dh: {theta: 0, d: 0.089159, a: 0, alpha: 90}, limits: [-360, 360]}

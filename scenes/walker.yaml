@@ -13,8 +13,7 @@ figure:
     - name: torso
       parent: pelvis
       joint: {type: revolute, axis: [0, 0, 1], outer_frame: {origin: [0, 0, 0.06]}, inner_frame: {origin: [0, 0, -0.26]}, limits: [-45, 45]}
-      meshes: [{shape: capsule, radius: 0.1, from: [0, -0.07, -0.14], to: [0, 0.07, -0.14], color: "#5e81ac"},
-               {shape: box, size: [0.2, 0.38, 0.3], origin: [0, 0, 0.08], color: "#88c0d0"}]
+      meshes: [{file: ../assets/figure_torso.dae, origin: [0, 0, -0.26], rpy: [0, 0, 90]}]
     - name: head
       parent: torso
       joint: {type: revolute, axis: [0, 0, 1], outer_frame: {origin: [0, 0, 0.26]}, inner_frame: {origin: [0, 0, -0.14]}}
@@ -24,7 +23,7 @@ figure:
     - name: left_upper_arm
       parent: torso
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0.245, 0.19]}, inner_frame: {origin: [0, 0, 0.14]}, limits: [-90, 90]}
-      meshes: [{shape: capsule, radius: 0.05, from: [0, 0, 0.14], to: [0, 0, -0.14], color: "#a3be8c"}]
+      meshes: [{file: ../assets/figure_limb.ply, origin: [0, 0, 0.14], scale: [1.1, 1.1, 0.933], color: "#a3be8c"}]
     - name: left_forearm
       parent: left_upper_arm
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0, -0.14]}, inner_frame: {origin: [0, 0, 0.13]}, limits: [-140, 0]}
@@ -33,19 +32,19 @@ figure:
     - name: left_thigh
       parent: pelvis
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0.100, -0.06]}, inner_frame: {origin: [0, 0, 0.21]}, limits: [-100, 60]}
-      meshes: [{shape: capsule, radius: 0.065, from: [0, 0, 0.21], to: [0, 0, -0.21], color: "#a3be8c"}]
+      meshes: [{file: ../assets/figure_limb.ply, origin: [0, 0, 0.21], scale: [1.5, 1.5, 1.4], color: "#a3be8c"}]
     - name: left_shin
       parent: left_thigh
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0, -0.21]}, inner_frame: {origin: [0, 0, 0.21]}, limits: [0, 140]}
-      meshes: [{shape: capsule, radius: 0.055, from: [0, 0, 0.21], to: [0, 0, -0.21], color: "#a3be8c"}]
+      meshes: [{file: ../assets/figure_limb.ply, origin: [0, 0, 0.21], scale: [1.3, 1.3, 1.4], color: "#a3be8c"}]
     - name: left_foot
       parent: left_shin
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0, -0.21]}, inner_frame: {origin: [-0.05, 0, 0.06]}, limits: [-45, 45]}
-      meshes: [{shape: box, size: [0.25, 0.1, 0.06], color: "#4c566a"}]
+      meshes: [{file: ../assets/figure_foot.fbx, origin: [-0.05, 0, 0.06]}]
     - name: right_upper_arm
       parent: torso
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, -0.245, 0.19]}, inner_frame: {origin: [0, 0, 0.14]}, limits: [-90, 90]}
-      meshes: [{shape: capsule, radius: 0.05, from: [0, 0, 0.14], to: [0, 0, -0.14], color: "#d08770"}]
+      meshes: [{file: ../assets/figure_limb.ply, origin: [0, 0, 0.14], scale: [1.1, 1.1, 0.933], color: "#d08770"}]
     - name: right_forearm
       parent: right_upper_arm
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0, -0.14]}, inner_frame: {origin: [0, 0, 0.13]}, limits: [-140, 0]}
@@ -54,15 +53,15 @@ figure:
     - name: right_thigh
       parent: pelvis
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, -0.100, -0.06]}, inner_frame: {origin: [0, 0, 0.21]}, limits: [-100, 60]}
-      meshes: [{shape: capsule, radius: 0.065, from: [0, 0, 0.21], to: [0, 0, -0.21], color: "#d08770"}]
+      meshes: [{file: ../assets/figure_limb.ply, origin: [0, 0, 0.21], scale: [1.5, 1.5, 1.4], color: "#d08770"}]
     - name: right_shin
       parent: right_thigh
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0, -0.21]}, inner_frame: {origin: [0, 0, 0.21]}, limits: [0, 140]}
-      meshes: [{shape: capsule, radius: 0.055, from: [0, 0, 0.21], to: [0, 0, -0.21], color: "#d08770"}]
+      meshes: [{file: ../assets/figure_limb.ply, origin: [0, 0, 0.21], scale: [1.3, 1.3, 1.4], color: "#d08770"}]
     - name: right_foot
       parent: right_shin
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0, -0.21]}, inner_frame: {origin: [-0.05, 0, 0.06]}, limits: [-45, 45]}
-      meshes: [{shape: box, size: [0.25, 0.1, 0.06], color: "#4c566a"}]
+      meshes: [{file: ../assets/figure_foot.fbx, origin: [-0.05, 0, 0.06]}]
 animation:
   fps: 30
   duration: 2.4

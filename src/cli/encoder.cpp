@@ -35,6 +35,14 @@ void Encoder::finish() {
   rethrow();
 }
 
+image::Image Encoder::takeSpare() {
+  std::lock_guard lock(mutex_);
+  if (spares_.empty()) return {};
+  image::Image spare = std::move(spares_.back());
+  spares_.pop_back();
+  return spare;
+}
+
 void Encoder::work() {
   for (;;) {
     std::unique_lock lock(mutex_);
@@ -58,6 +66,7 @@ void Encoder::work() {
       failure = std::current_exception();
     }
     lock.lock();
+    if (spares_.size() < capacity_ + workers_.size()) spares_.push_back(std::move(job.image));
     --busy_;
     if (failure && !error_) error_ = failure;
     lock.unlock();

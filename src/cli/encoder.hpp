@@ -28,6 +28,9 @@ class Encoder {
   void push(int frame, image::Image image, std::filesystem::path path);
   // Waits for every queued frame; rethrows the first error.
   void finish();
+  // An image whose storage a written frame has given back (or an empty one): reusing it spares
+  // the page faults of a fresh frame-sized allocation on every frame.
+  image::Image takeSpare();
 
  private:
   struct Job {
@@ -44,6 +47,7 @@ class Encoder {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> queue_;
+  std::vector<image::Image> spares_;
   int busy_ = 0;
   bool closing_ = false;
   std::exception_ptr error_;

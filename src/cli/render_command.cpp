@@ -138,13 +138,6 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   if (shard) frames = shardFrames(frames, *shard);
   const auto started = std::chrono::steady_clock::now();
 
-  const std::filesystem::path folder = std::filesystem::absolute(pattern.path(0)).parent_path();
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
-
   const Stage stage = buildStage(scene);
   render::Settings settings;
   settings.width = options.width;
@@ -156,7 +149,27 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   for (const geometry::Mesh& m : stage.meshes) renderer.addMesh(m);
   renderer.setInstances(stage.instances);
   renderer.setStageBounds(stage.bounds);
+  if (options.showFrames) {
+    std::vector<render::JointAxis> axes;
+    for (int l = 0; l < scene.figure.linkCount(); ++l) {
+      if (scene.figure.jointIndex(l) < 0) continue;
+      const kinematics::JointPlacement& j = scene.figure.joint(l);
+      const Eigen::Isometry3d X_LJ = j.X_JL.inverse();  // the joint frame, seen from the link
+      axes.push_back({l, X_LJ.translation(), X_LJ.linear() * j.axis});
+    }
+    renderer.setJointAxes(std::move(axes));
+  }
   const render::Camera camera = cameraFor(scene, stage, options.width, options.height);
+
+  // The output folder is created only once everything that can fail on bad input (the scene,
+  // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
+  // run leaves no trace behind.
+  const std::filesystem::path folder = std::filesystem::absolute(pattern.path(0)).parent_path();
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
+  if (::access(folder.c_str(), W_OK) != 0)
+    throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
 
   std::vector<int> todo;
   for (const int f : frames)
@@ -183,7 +196,9 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
       for (const int f : todo) {
         if ((stopped = StopSignals::received()) != 0) break;
         poseAt(scene, scene.frameTime(f), q, X_WL);
-        encoder.push(f, renderer.draw(X_WL, camera), pattern.path(f));
+        image::Image frame = encoder.takeSpare();
+        renderer.draw(X_WL, camera, frame);
+        encoder.push(f, std::move(frame), pattern.path(f));
       }
       encoder.finish();
     } catch (...) {
