@@ -1,0 +1,27 @@
+#pragma once
+// Part of loadMesh (mesh_loader.hpp), apart so that it can be read on its own.
+//
+// assimp 5.2.5 (Debian 12) never returns, or overflows its stack, on some damaged or hostile files.
+// Found by fuzzing the test meshes and assets with truncations and byte mutations (the test
+// tests/io/mesh_fuzz_test.cpp keeps a deterministic sample of that fuzzing) and by hand:
+//   - PLY whose header lacks its "end_header" line or holds a line that is no header keyword
+//     (hangs), and ASCII PLY with a huge list length, "9999999999 13 14 30" as a face (hangs);
+//   - Collada whose index list <p> or <h> holds anything but digits and white space, "0 1.5 2"
+//     (hangs), and nodes that <instance_node> themselves or an ancestor (stack overflow);
+//   - binary glTF whose header or chunk length exceeds the file (reads and allocates what it
+//     claims: minutes for 4 GB);
+//   - FBX, ascii or binary, whose object-object connections form a cycle (stack overflow).
+// These are refused here, before assimp sees them. A PLY file is checked in full (header, then
+// the body walked element by element, ASCII or binary); the other formats only in the parts named.
+// The checks go by content, not by extension, because assimp guesses a format from the content
+// when the extension's reader declines. Other bugs surely remain: a process sandbox around the
+// import would be the complete answer.
+#include <filesystem>
+
+namespace articula::io {
+
+// Throws InputError("<file>: <reason> (checked before assimp, ...)") if file is one of the inputs
+// above. Anything else passes, including files it cannot read (loadMesh reports those).
+void refuseInputsThatBreakAssimp(const std::filesystem::path& file);
+
+}  // namespace articula::io

@@ -1,0 +1,505 @@
+#include "io/mesh_loader.hpp"
+
+#include <assimp/commonMetaData.h>
+#include <assimp/config.h>
+#include <assimp/material.h>
+#include <assimp/metadata.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <fcntl.h>
+#include <unistd.h>
+#include <assimp/Importer.hpp>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "common/error.hpp"
+#include "io/assimp_guard.hpp"
+
+namespace articula::io {
+namespace {
+
+using geometry::Mesh;
+using geometry::MeshPart;
+
+[[noreturn]] void fail(const std::filesystem::path& file, const std::string& reason) {
+  throw InputError(file.string() + ": " + reason);
+}
+
+std::string lowerExtension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+constexpr const char* kFormats[] = {".obj", ".stl", ".ply", ".gltf", ".glb", ".dae", ".fbx"};
+constexpr const char* kFormatList = ".obj, .stl, .ply, .gltf, .glb, .dae, .fbx";
+
+// Which conventions apply: the importer's own name in the scene metadata, else the extension.
+enum class Format { Gltf, Collada, Fbx, Stl, Other };
+
+Format formatOf(const aiScene& scene, const std::filesystem::path& file) {
+  aiString source;
+  if (scene.mMetaData != nullptr && scene.mMetaData->Get(AI_METADATA_SOURCE_FORMAT, source)) {
+    const std::string name = source.C_Str();
+    if (name.find("glTF") != std::string::npos) return Format::Gltf;
+    if (name.find("Collada") != std::string::npos) return Format::Collada;
+    if (name.find("FBX") != std::string::npos) return Format::Fbx;
+    if (name.find("STL") != std::string::npos) return Format::Stl;
+    return Format::Other;
+  }
+  const std::string ext = lowerExtension(file);
+  if (ext == ".gltf" || ext == ".glb") return Format::Gltf;
+  if (ext == ".dae") return Format::Collada;
+  if (ext == ".fbx") return Format::Fbx;
+  if (ext == ".stl") return Format::Stl;
+  return Format::Other;
+}
+
+// X_WF: articula's world (Z-up, metres) from the coordinates assimp hands over. For Y-up files,
+// +90 deg about x, written out so that it is exact: (x, y, z) -> (x, -z, y).
+Eigen::Matrix4d yUpToZUp() {
+  Eigen::Matrix4d X;
+  X << 1, 0, 0, 0,  //
+      0, 0, -1, 0,  //
+      0, 1, 0, 0,   //
+      0, 0, 0, 1;
+  return X;
+}
+
+template <typename T>
+std::optional<T> metadata(const aiScene& scene, const char* key) {
+  T value{};
+  if (scene.mMetaData != nullptr && scene.mMetaData->Get(key, value)) return value;
+  return std::nullopt;
+}
+
+Eigen::Matrix4d fbxWorldFromFile(const aiScene& scene, const std::filesystem::path& file) {
+  // FBX writes UnitScaleFactor as a double, older exporters as a float.
+  double cmPerUnit = 1.0;
+  if (const auto d = metadata<double>(scene, "UnitScaleFactor")) {
+    cmPerUnit = *d;
+  } else if (const auto f = metadata<float>(scene, "UnitScaleFactor")) {
+    cmPerUnit = static_cast<double>(*f);
+  }
+  if (!std::isfinite(cmPerUnit) || cmPerUnit <= 0.0)
+    fail(file, "FBX UnitScaleFactor must be a positive number, not " + std::to_string(cmPerUnit));
+
+  const int up = metadata<int>(scene, "UpAxis").value_or(1);
+  const int upSign = metadata<int>(scene, "UpAxisSign").value_or(1);
+  const int front = metadata<int>(scene, "FrontAxis").value_or(2);
+  const int frontSign = metadata<int>(scene, "FrontAxisSign").value_or(1);
+  const int coord = metadata<int>(scene, "CoordAxis").value_or(0);
+  const int coordSign = metadata<int>(scene, "CoordAxisSign").value_or(1);
+  const auto axisOk = [](int a) { return a >= 0 && a <= 2; };
+  const auto signOk = [](int s) { return s == 1 || s == -1; };
+  if (!axisOk(up) || !axisOk(front) || !axisOk(coord) || up == front || up == coord ||
+      front == coord || !signOk(upSign) || !signOk(frontSign) || !signOk(coordSign))
+    fail(file, "FBX axis system is inconsistent (UpAxis " + std::to_string(up) + ", FrontAxis " +
+                   std::to_string(front) + ", CoordAxis " + std::to_string(coord) + ")");
+
+  // Column a of R is where the file's axis a goes: coord -> +X, front -> -Y, up -> +Z.
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+  R.col(coord) = coordSign * Eigen::Vector3d::UnitX();
+  R.col(front) = -frontSign * Eigen::Vector3d::UnitY();
+  R.col(up) = upSign * Eigen::Vector3d::UnitZ();
+  Eigen::Matrix4d X = Eigen::Matrix4d::Identity();
+  X.block<3, 3>(0, 0) = (cmPerUnit / 100.0) * R;
+  return X;
+}
+
+Eigen::Matrix4d worldFromFile(const aiScene& scene, Format format,
+                              const std::filesystem::path& file) {
+  switch (format) {
+    case Format::Gltf:
+    case Format::Collada:
+      return yUpToZUp();
+    case Format::Fbx:
+      return fbxWorldFromFile(scene, file);
+    case Format::Stl:
+    case Format::Other:
+      break;
+  }
+  return Eigen::Matrix4d::Identity();
+}
+
+Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d X;
+  for (unsigned r = 0; r < 4; ++r)
+    for (unsigned c = 0; c < 4; ++c) X(r, c) = static_cast<double>(m[r][c]);
+  return X;
+}
+
+// ---- Colour -------------------------------------------------------------------------------------
+
+float srgbToLinear(float c) {
+  c = std::clamp(c, 0.0f, 1.0f);
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+Eigen::Vector3f clamp01(const Eigen::Vector3f& c) {
+  return c.cwiseMax(0.0f).cwiseMin(1.0f);
+}
+
+// A file's colour as linear RGB in [0, 1]; none if it is not finite.
+std::optional<Eigen::Vector3f> decode(const Eigen::Vector3f& c, bool linear) {
+  if (!c.allFinite()) return std::nullopt;
+  if (linear) return clamp01(c);
+  return Eigen::Vector3f(srgbToLinear(c.x()), srgbToLinear(c.y()), srgbToLinear(c.z()));
+}
+
+bool isPlaceholder(const aiMaterial& material) {
+  aiString name;
+  material.Get(AI_MATKEY_NAME, name);
+  if (std::strcmp(name.C_Str(), AI_DEFAULT_MATERIAL_NAME) == 0) return true;
+  if (name.length != 0) return false;
+  aiColor4D diffuse(1, 1, 1, 1);
+  material.Get(AI_MATKEY_COLOR_DIFFUSE, diffuse);
+  return diffuse.r == 1.0f && diffuse.g == 1.0f && diffuse.b == 1.0f;
+}
+
+std::optional<Eigen::Vector3f> uniformVertexColor(const aiMesh& mesh) {
+  if (mesh.mColors[0] == nullptr || mesh.mNumVertices == 0) return std::nullopt;
+  const aiColor4D first = mesh.mColors[0][0];
+  for (unsigned v = 1; v < mesh.mNumVertices; ++v) {
+    const aiColor4D& c = mesh.mColors[0][v];
+    if (c.r != first.r || c.g != first.g || c.b != first.b) return std::nullopt;
+  }
+  return Eigen::Vector3f(first.r, first.g, first.b);
+}
+
+std::optional<Eigen::Vector3f> colorOf(const aiScene& scene, const aiMesh& mesh, Format format) {
+  const bool linear = format == Format::Gltf;
+  if (mesh.mMaterialIndex < scene.mNumMaterials) {
+    const aiMaterial& material = *scene.mMaterials[mesh.mMaterialIndex];
+    if (!isPlaceholder(material)) {
+      aiColor4D c;
+      if (format == Format::Gltf && material.Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS)
+        return decode({c.r, c.g, c.b}, true);
+      if (material.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+        return decode({c.r, c.g, c.b}, linear);
+      return std::nullopt;
+    }
+  }
+  if (const auto c = uniformVertexColor(mesh)) return decode(*c, linear);
+  return std::nullopt;
+}
+
+// ---- Normals ------------------------------------------------------------------------------------
+
+struct PositionKey {
+  std::array<float, 3> p;
+  bool operator==(const PositionKey&) const = default;
+};
+
+struct VertexKey {
+  std::array<float, 6> v;
+  bool operator==(const VertexKey&) const = default;
+};
+
+template <std::size_t N>
+std::size_t hashFloats(const std::array<float, N>& values) {
+  std::size_t h = 1469598103934665603ULL;
+  for (float f : values) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    h = (h ^ bits) * 1099511628211ULL;
+  }
+  return h;
+}
+
+struct PositionHash {
+  std::size_t operator()(const PositionKey& k) const { return hashFloats(k.p); }
+};
+struct VertexHash {
+  std::size_t operator()(const VertexKey& k) const { return hashFloats(k.v); }
+};
+
+// + 0.0f turns -0 into +0, so that equal positions have equal bits.
+PositionKey keyOf(const Eigen::Vector3f& p) {
+  return {{p.x() + 0.0f, p.y() + 0.0f, p.z() + 0.0f}};
+}
+
+// Triangles of one mesh instance, already in the world frame.
+struct Triangles {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3f> normals;  // empty, or one per position
+  std::vector<std::array<std::uint32_t, 3>> faces;
+};
+
+double angleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+// Appends t to part with normals generated as described in the header. Each face counts with its
+// angle at the corner (not its area), so a quad split into two triangles weighs as one face and a
+// cylinder's side normals come out exactly radial.
+void appendWithGeneratedNormals(const Triangles& t, MeshPart& part) {
+  const std::size_t faceCount = t.faces.size();
+  std::vector<Eigen::Vector3d> unit(faceCount);
+  std::vector<std::array<double, 3>> cornerAngle(faceCount);
+  std::vector<bool> degenerate(faceCount, false);
+  for (std::size_t f = 0; f < faceCount; ++f) {
+    const Eigen::Vector3d a = t.positions[t.faces[f][0]].cast<double>();
+    const Eigen::Vector3d b = t.positions[t.faces[f][1]].cast<double>();
+    const Eigen::Vector3d c = t.positions[t.faces[f][2]].cast<double>();
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double length = n.norm();
+    degenerate[f] = !(length > 0.0) || !std::isfinite(length);
+    unit[f] = degenerate[f] ? Eigen::Vector3d::Zero() : Eigen::Vector3d(n / length);
+    cornerAngle[f] = {angleBetween(b - a, c - a), angleBetween(c - b, a - b),
+                      angleBetween(a - c, b - c)};
+  }
+
+  // Weld corners by position, then list the faces around each welded position (CSR layout).
+  std::unordered_map<PositionKey, std::uint32_t, PositionHash> weldOf;
+  std::vector<std::uint32_t> weld(t.positions.size());
+  for (std::size_t v = 0; v < t.positions.size(); ++v) {
+    const auto [it, inserted] =
+        weldOf.try_emplace(keyOf(t.positions[v]), static_cast<std::uint32_t>(weldOf.size()));
+    weld[v] = it->second;
+  }
+  std::vector<std::uint32_t> start(weldOf.size() + 1, 0);
+  for (std::size_t f = 0; f < faceCount; ++f)
+    if (!degenerate[f])
+      for (std::uint32_t v : t.faces[f]) ++start[weld[v] + 1];
+  for (std::size_t w = 0; w < weldOf.size(); ++w) start[w + 1] += start[w];
+  std::vector<std::uint32_t> faceAt(start.back());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t f = 0; f < faceCount; ++f)
+    if (!degenerate[f])
+      for (std::uint32_t v : t.faces[f]) faceAt[fill[weld[v]]++] = static_cast<std::uint32_t>(f);
+
+  const double cosCrease = std::cos(kCreaseAngleDegrees * std::numbers::pi / 180.0);
+  std::unordered_map<VertexKey, std::uint32_t, VertexHash> vertexOf;
+  for (std::size_t f = 0; f < faceCount; ++f) {
+    if (degenerate[f]) continue;
+    for (std::uint32_t v : t.faces[f]) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      std::uint32_t previous = std::numeric_limits<std::uint32_t>::max();
+      for (std::uint32_t i = start[weld[v]]; i < start[weld[v] + 1]; ++i) {
+        const std::uint32_t g = faceAt[i];
+        if (g == previous) continue;  // a face touching one position twice counts once
+        previous = g;
+        if (g != f && unit[g].dot(unit[f]) < cosCrease) continue;
+        for (std::size_t k = 0; k < 3; ++k)
+          if (weld[t.faces[g][k]] == weld[v]) sum += cornerAngle[g][k] * unit[g];
+      }
+      const double length = sum.norm();
+      const Eigen::Vector3f n =
+          (length > 0.0 ? Eigen::Vector3d(sum / length) : unit[f]).cast<float>();
+      const PositionKey p = keyOf(t.positions[v]);
+      const VertexKey key{{p.p[0], p.p[1], p.p[2], n.x() + 0.0f, n.y() + 0.0f, n.z() + 0.0f}};
+      const auto [it, inserted] =
+          vertexOf.try_emplace(key, static_cast<std::uint32_t>(part.positions.size()));
+      if (inserted) {
+        part.positions.push_back(t.positions[v]);
+        part.normals.push_back(n);
+      }
+      part.indices.push_back(it->second);
+    }
+  }
+}
+
+void appendWithFileNormals(const Triangles& t, MeshPart& part) {
+  const auto base = static_cast<std::uint32_t>(part.positions.size());
+  part.positions.insert(part.positions.end(), t.positions.begin(), t.positions.end());
+  part.normals.insert(part.normals.end(), t.normals.begin(), t.normals.end());
+  for (const auto& face : t.faces)
+    for (std::uint32_t v : face) part.indices.push_back(base + v);
+}
+
+// ---- The scene walk -----------------------------------------------------------------------------
+
+struct Converter {
+  const aiScene& scene;
+  Format format;
+  const std::filesystem::path& file;
+  Mesh mesh;
+  std::vector<std::size_t> partOfMaterial;  // index into mesh.parts, or npos
+
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+
+  void addInstance(const aiMesh& source, const Eigen::Matrix4d& X_WM) {
+    if (source.mNumVertices == 0 || source.mVertices == nullptr) return;
+    const Eigen::Matrix3d linear = X_WM.block<3, 3>(0, 0);
+    const double det = linear.determinant();
+    if (!(std::abs(det) > 1e-300)) return;  // a zero-scale instance shows nothing
+    const Eigen::Matrix3d normalMatrix = linear.inverse().transpose();
+    const bool mirrored = det < 0.0;
+
+    Triangles t;
+    t.positions.resize(source.mNumVertices);
+    for (unsigned v = 0; v < source.mNumVertices; ++v) {
+      const aiVector3D& p = source.mVertices[v];
+      const Eigen::Vector4d p_W =
+          X_WM * Eigen::Vector4d(static_cast<double>(p.x), static_cast<double>(p.y),
+                                 static_cast<double>(p.z), 1.0);
+      t.positions[v] = p_W.head<3>().cast<float>();
+      if (!t.positions[v].allFinite())
+        fail(file, "vertex coordinate overflows after the node transforms in mesh '" +
+                       std::string(source.mName.C_Str()) + "'");
+    }
+    bool fileNormals = source.mNormals != nullptr && format != Format::Stl;
+    if (fileNormals) {
+      t.normals.resize(source.mNumVertices);
+      for (unsigned v = 0; v < source.mNumVertices && fileNormals; ++v) {
+        const aiVector3D& n = source.mNormals[v];
+        const Eigen::Vector3d n_W =
+            normalMatrix * Eigen::Vector3d(static_cast<double>(n.x), static_cast<double>(n.y),
+                                           static_cast<double>(n.z));
+        const double length = n_W.norm();
+        if (!std::isfinite(length) || length < 1e-12)
+          fileNormals = false;
+        else
+          t.normals[v] = (n_W / length).cast<float>();
+      }
+      if (!fileNormals) t.normals.clear();
+    }
+    t.faces.reserve(source.mNumFaces);
+    for (unsigned f = 0; f < source.mNumFaces; ++f) {
+      const aiFace& face = source.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // SortByPType removed points and lines; be safe anyway
+      std::array<std::uint32_t, 3> tri{face.mIndices[0], face.mIndices[1], face.mIndices[2]};
+      if (mirrored) std::swap(tri[1], tri[2]);
+      // FindDegenerates only catches repeated vertices; a zero-area triangle shows nothing either.
+      const Eigen::Vector3f& a = t.positions[tri[0]];
+      if ((t.positions[tri[1]] - a).cross(t.positions[tri[2]] - a).squaredNorm() == 0.0f) continue;
+      t.faces.push_back(tri);
+    }
+    if (t.faces.empty()) return;
+
+    std::size_t& slot =
+        partOfMaterial[std::min<std::size_t>(source.mMaterialIndex, partOfMaterial.size() - 1)];
+    if (slot == npos) {
+      slot = mesh.parts.size();
+      mesh.parts.emplace_back();
+      mesh.parts.back().color = colorOf(scene, source, format);
+    }
+    MeshPart& part = mesh.parts[slot];
+    if (part.positions.size() + t.positions.size() > std::numeric_limits<std::uint32_t>::max())
+      fail(file, "too many vertices for 32-bit indices");
+    if (fileNormals)
+      appendWithFileNormals(t, part);
+    else
+      appendWithGeneratedNormals(t, part);
+  }
+
+  void walk(const Eigen::Matrix4d& X_WF) {
+    // Materials index parts; one extra slot catches an out-of-range index (validation forbids it).
+    partOfMaterial.assign(scene.mNumMaterials + 1, npos);
+    std::vector<std::pair<const aiNode*, Eigen::Matrix4d>> stack{{scene.mRootNode, X_WF}};
+    // Depth-first, children in file order, so parts come out in a stable order.
+    while (!stack.empty()) {
+      auto [node, X_WP] = stack.back();
+      stack.pop_back();
+      const Eigen::Matrix4d X_PN = toEigen(node->mTransformation);
+      if (!X_PN.allFinite())
+        fail(file, "node '" + std::string(node->mName.C_Str()) + "' has a non-finite transform");
+      const Eigen::Matrix4d X_WN = X_WP * X_PN;
+      for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+        if (node->mMeshes[i] < scene.mNumMeshes)
+          addInstance(*scene.mMeshes[node->mMeshes[i]], X_WN);
+      }
+      for (unsigned c = node->mNumChildren; c-- > 0;) stack.emplace_back(node->mChildren[c], X_WN);
+    }
+  }
+};
+
+void checkFinite(const aiScene& scene, const std::filesystem::path& file) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        fail(file, "vertex " + std::to_string(v) + " of mesh '" + mesh.mName.C_Str() +
+                       "' has a non-finite coordinate (NaN or infinity)");
+    }
+  }
+}
+
+void checkReadable(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) fail(file, "cannot read mesh: is a directory");
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(file, "cannot read mesh: " + std::system_category().message(errno));
+  ::close(fd);
+}
+
+}  // namespace
+
+Mesh loadMesh(const std::filesystem::path& file) {
+  checkReadable(file);
+  // The formats whose conventions io knows and tests; assimp's other readers (about forty, some
+  // barely maintained) stay out of reach of scene files.
+  const std::string ext = lowerExtension(file);
+  if (std::find(std::begin(kFormats), std::end(kFormats), ext) == std::end(kFormats))
+    fail(file, "unsupported mesh format '" + file.extension().string() +
+                   "' (supported: " + kFormatList + ")");
+  refuseInputsThatBreakAssimp(file);
+
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ANIMATIONS, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_CAMERAS, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_LIGHTS, false);
+
+  // Two stages: the raw (validated) scene is checked for NaN/Inf first, because FindInvalidData
+  // would otherwise drop such a mesh silently, then the post-processing runs.
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
+  if (scene == nullptr)
+    fail(file, std::string("assimp cannot import it: ") + importer.GetErrorString());
+  checkFinite(*scene, file);
+  // No aiProcess_GenSmoothNormals: assimp computes it per vertex index, which is wrong for indexed
+  // files (glTF, PLY: a shared box corner gets one face's normal); normals are generated below.
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
+                                       aiProcess_FindDegenerates | aiProcess_FindInvalidData |
+                                       aiProcess_JoinIdenticalVertices |
+                                       aiProcess_ValidateDataStructure);
+  if (scene == nullptr)
+    fail(file, std::string("assimp cannot import it: ") + importer.GetErrorString());
+  if (scene->mRootNode == nullptr) fail(file, "no triangles (empty mesh)");
+
+  const Format format = formatOf(*scene, file);
+  Converter converter{*scene, format, file, {}, {}};
+  converter.walk(worldFromFile(*scene, format, file));
+  std::vector<MeshPart>& parts = converter.mesh.parts;
+  parts.erase(std::remove_if(parts.begin(), parts.end(),
+                             [](const MeshPart& p) { return p.indices.empty(); }),
+              parts.end());
+  if (parts.empty()) fail(file, "no triangles (empty mesh)");
+  return std::move(converter.mesh);
+}
+
+const Mesh& MeshCache::load(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::filesystem::path key = std::filesystem::canonical(file, ec);
+  if (ec) {
+    loadMesh(file);  // throws the usual message for a missing or unreadable file
+    fail(file, "cannot resolve the path: " + ec.message());
+  }
+  const auto it = meshes_.find(key);
+  if (it != meshes_.end()) return it->second;
+  return meshes_.emplace(key, loadMesh(file)).first->second;
+}
+
+}  // namespace articula::io

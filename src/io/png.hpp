@@ -1,0 +1,65 @@
+#pragma once
+// PNG files with libpng: encoding a frame (to memory or to a file, atomically) and decoding any PNG
+// into the RGBA8 Image. No libpng type or longjmp leaves png.cpp.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "image/image.hpp"
+
+namespace articula::io {
+
+// The PNG row filter the encoder applies before zlib. Adaptive lets libpng try all five per row
+// (its default); the others use one filter for every row.
+enum class PngFilter { None, Sub, Up, Average, Paeth, Adaptive };
+
+struct PngOptions {
+  // zlib level, 0 (store) to 9 (smallest). Default: level 1 with the Sub filter, chosen by
+  // measuring 1920x1080 rendered-looking frames (gradient sky, shaded spheres and boxes, a floor
+  // grid; with and without +-0.75 noise): 5-8x less CPU than libpng's default (level 6, adaptive;
+  // 20 vs 107 ms clean, 59 vs 487 ms noisy), no larger than level 1 with adaptive filters (434 vs
+  // 433 KiB clean, 1799 vs 1879 KiB noisy), at 1.2-1.6x the default's size.
+  int level = 1;
+  PngFilter filter = PngFilter::Sub;
+  // true: 8-bit RGBA; false: 8-bit RGB, the alpha channel dropped (rendered frames are opaque).
+  bool alpha = false;
+  // fsync the temporary file before renaming it onto the final name, so that the frame survives
+  // a power loss. Off by default: a frame sequence can be re-rendered, and fsync costs a few ms
+  // per frame on a busy disk. The rename alone already guarantees that a reader never sees a
+  // partial file.
+  bool sync = false;
+  // Test hook: the file write fails with ENOSPC ("No space left on device") once this many bytes
+  // have reached the temporary file, as on a full disk. Never set outside tests.
+  std::optional<std::size_t> failAfterBytesForTesting;
+};
+
+// Encodes image (width, height >= 1) into PNG bytes (8-bit RGB or RGBA, no interlacing, no
+// ancillary chunks, so equal images and options give equal bytes).
+// Throws EnvironmentError("png: ...") if libpng fails or memory runs out, and std::invalid_argument
+// on an empty image, a level outside 0-9 or an rgba buffer whose size does not match.
+std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions& options = {});
+
+// Writes image to path as a PNG, atomically: the bytes go to a temporary file in the same folder
+// (".<name>.tmp-<pid>-<n>"), which is then renamed onto path. A reader sees either the old file
+// or the complete new one; on failure the temporary is removed and an existing file at path is
+// left untouched.
+// Throws EnvironmentError("png: cannot write '<path>': <reason>") when the folder is missing or
+// not writable, the disk is full, or the rename fails; std::invalid_argument as encodePng.
+void writePng(const image::Image& image, const std::filesystem::path& path,
+              const PngOptions& options = {});
+
+// Decodes any PNG (grey, palette, RGB, with or without alpha, 8 or 16 bits, interlaced) into
+// 8-bit sRGB RGBA, rows top-down, alpha not premultiplied; a file without alpha gives 255.
+// name is used in error messages only.
+// Throws InputError("<name>: not a valid PNG: <libpng's reason>") on corrupt or truncated data and
+// on images larger than 32768x32768 or 2^28 pixels.
+image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesystem::path& name);
+
+// Reads and decodes the PNG file at path as decodePng does.
+// Throws InputError("<path>: ...") if the file is missing or unreadable, or as decodePng.
+image::Image readPng(const std::filesystem::path& path);
+
+}  // namespace articula::io

@@ -1,0 +1,539 @@
+#include "io/mesh_loader.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+
+namespace articula::io {
+namespace {
+
+using geometry::Mesh;
+using geometry::MeshPart;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+const std::filesystem::path kMeshes =
+    std::filesystem::path(ARTICULA_SOURCE_DIR) / "tests" / "data" / "meshes";
+const std::filesystem::path kAssets = std::filesystem::path(ARTICULA_SOURCE_DIR) / "assets";
+
+// ---- Helpers that need no geometry .cpp (io tests link articula::io only)
+// ----------------------------
+
+std::size_t triangles(const Mesh& mesh) {
+  std::size_t n = 0;
+  for (const MeshPart& part : mesh.parts) n += part.indices.size() / 3;
+  return n;
+}
+
+std::size_t vertices(const Mesh& mesh) {
+  std::size_t n = 0;
+  for (const MeshPart& part : mesh.parts) n += part.positions.size();
+  return n;
+}
+
+struct Box {
+  Eigen::Vector3d min = Eigen::Vector3d::Constant(INFINITY);
+  Eigen::Vector3d max = Eigen::Vector3d::Constant(-INFINITY);
+};
+
+Box boundsOf(const Mesh& mesh) {
+  Box b;
+  for (const MeshPart& part : mesh.parts)
+    for (const Eigen::Vector3f& p : part.positions) {
+      b.min = b.min.cwiseMin(p.cast<double>());
+      b.max = b.max.cwiseMax(p.cast<double>());
+    }
+  return b;
+}
+
+std::string str(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+::testing::AssertionResult boundsAre(const Mesh& mesh, const Eigen::Vector3d& min,
+                                     const Eigen::Vector3d& max, double tolerance) {
+  const Box b = boundsOf(mesh);
+  const double error =
+      std::max((b.min - min).cwiseAbs().maxCoeff(), (b.max - max).cwiseAbs().maxCoeff());
+  if (error <= tolerance) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "bounds are " << str(b.min) << " - " << str(b.max) << ", expected " << str(min) << " - "
+         << str(max) << " (worst error " << error << ", tolerance " << tolerance << ")";
+}
+
+::testing::AssertionResult normalsAreUnit(const Mesh& mesh) {
+  for (const MeshPart& part : mesh.parts) {
+    if (part.normals.size() != part.positions.size())
+      return ::testing::AssertionFailure()
+             << part.normals.size() << " normals for " << part.positions.size() << " positions";
+    for (std::size_t v = 0; v < part.normals.size(); ++v) {
+      const float length = part.normals[v].norm();
+      if (!(std::abs(length - 1.0f) < 1e-5f))
+        return ::testing::AssertionFailure() << "normal " << v << " has length " << length;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+Eigen::Vector3d faceNormal(const MeshPart& part, std::size_t t) {
+  const Eigen::Vector3d a = part.positions[part.indices[3 * t]].cast<double>();
+  const Eigen::Vector3d b = part.positions[part.indices[3 * t + 1]].cast<double>();
+  const Eigen::Vector3d c = part.positions[part.indices[3 * t + 2]].cast<double>();
+  return (b - a).cross(c - a).normalized();
+}
+
+// Every corner's normal equals its triangle's normal from the winding: flat shading, and the
+// normals agree with the counter-clockwise order.
+::testing::AssertionResult flatShaded(const Mesh& mesh) {
+  for (const MeshPart& part : mesh.parts)
+    for (std::size_t t = 0; t < part.indices.size() / 3; ++t) {
+      const Eigen::Vector3d n = faceNormal(part, t);
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d vn =
+            part.normals[part.indices[3 * t + static_cast<std::size_t>(k)]].cast<double>();
+        if (!(n.dot(vn) > 0.9999))
+          return ::testing::AssertionFailure() << "triangle " << t << ": corner normal " << str(vn)
+                                               << " differs from the face normal " << str(n);
+      }
+    }
+  return ::testing::AssertionSuccess();
+}
+
+// Every edge (by position) is used once in each direction, and the enclosed volume is positive:
+// closed shells, counter-clockwise seen from outside.
+::testing::AssertionResult closedAndOutward(const Mesh& mesh) {
+  for (std::size_t p = 0; p < mesh.parts.size(); ++p) {
+    const MeshPart& part = mesh.parts[p];
+    using Key = std::array<float, 3>;
+    const auto key = [&](std::uint32_t i) {
+      return Key{part.positions[i].x(), part.positions[i].y(), part.positions[i].z()};
+    };
+    std::map<std::pair<Key, Key>, int> edges;
+    double volume = 0.0;
+    for (std::size_t t = 0; t < part.indices.size() / 3; ++t) {
+      for (std::size_t k = 0; k < 3; ++k)
+        ++edges[{key(part.indices[3 * t + k]), key(part.indices[3 * t + (k + 1) % 3])}];
+      const Eigen::Vector3d a = part.positions[part.indices[3 * t]].cast<double>();
+      const Eigen::Vector3d b = part.positions[part.indices[3 * t + 1]].cast<double>();
+      const Eigen::Vector3d c = part.positions[part.indices[3 * t + 2]].cast<double>();
+      volume += a.dot(b.cross(c)) / 6.0;
+    }
+    for (const auto& [edge, count] : edges) {
+      const auto reverse = edges.find({edge.second, edge.first});
+      if (count != 1 || reverse == edges.end() || reverse->second != 1)
+        return ::testing::AssertionFailure()
+               << "part " << p << " is not closed: an edge is used " << count
+               << " times one way and " << (reverse == edges.end() ? 0 : reverse->second)
+               << " the other";
+    }
+    if (!(volume > 0.0))
+      return ::testing::AssertionFailure()
+             << "part " << p << " has volume " << volume << " (inside out)";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+float srgbToLinear(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+void expectColor(const MeshPart& part, const Eigen::Vector3f& expected) {
+  ASSERT_TRUE(part.color.has_value());
+  EXPECT_NEAR(part.color->x(), expected.x(), 1e-5f);
+  EXPECT_NEAR(part.color->y(), expected.y(), 1e-5f);
+  EXPECT_NEAR(part.color->z(), expected.z(), 1e-5f);
+}
+
+// The file +Y -> world +Z rotation of a box [0,1] x [0,2] x [0,3] given in a Y-up file.
+const Eigen::Vector3d kYUpBoxMin(0, -3, 0);
+const Eigen::Vector3d kYUpBoxMax(1, 0, 2);
+
+// A file name as a test name: "arm_base.stl" -> "arm_base_stl".
+std::string testName(std::string file) {
+  for (char& c : file)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return file;
+}
+
+// ---- Formats, units, axes
+// -------------------------------------------------------------------------
+
+TEST(LoadMesh, GltfIsYUpAndTurnedZUpWithLinearBaseColor) {
+  const Mesh mesh = loadMesh(kMeshes / "box_y_up.gltf");
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_TRUE(boundsAre(mesh, kYUpBoxMin, kYUpBoxMax, 1e-6));
+  expectColor(mesh.parts[0], {0.25f, 0.5f, 0.75f});  // baseColorFactor is linear: taken as is
+  EXPECT_TRUE(normalsAreUnit(mesh));
+  EXPECT_TRUE(flatShaded(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, GlbLoadsLikeGltf) {
+  const Mesh mesh = loadMesh(kMeshes / "box_y_up.glb");
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_TRUE(boundsAre(mesh, kYUpBoxMin, kYUpBoxMax, 1e-6));
+  expectColor(mesh.parts[0], {0.25f, 0.5f, 0.75f});
+  EXPECT_TRUE(flatShaded(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, ColladaUnitAndYUpGiveMetresZUp) {
+  // 100 x 200 x 300 mm, Y_UP: assimp scales to metres, io turns +Y into +Z.
+  const Mesh mesh = loadMesh(kMeshes / "box_mm_y_up.dae");
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_TRUE(boundsAre(mesh, {0, -0.3, 0}, {0.1, 0, 0.2}, 1e-7));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  expectColor(mesh.parts[0],
+              {srgbToLinear(0.5f), srgbToLinear(0.25f), 1.0f});  // <diffuse> is display-referred
+  EXPECT_TRUE(flatShaded(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, ColladaZUpComesOutAsWritten) {
+  const Mesh mesh = loadMesh(kMeshes / "box_z_up.dae");
+  EXPECT_TRUE(boundsAre(mesh, {0, 0, 0}, {1, 2, 3}, 1e-6));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, FbxCentimetresYUpGiveMetresZUp) {
+  // 10 x 20 x 30 cm (UnitScaleFactor 1), Y-up; the file has no normals.
+  const Mesh mesh = loadMesh(kMeshes / "box_cm_y_up.fbx");
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_TRUE(boundsAre(mesh, {0, -0.3, 0}, {0.1, 0, 0.2}, 1e-7));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  expectColor(mesh.parts[0], {srgbToLinear(0.5f), srgbToLinear(0.25f), 1.0f});
+  EXPECT_TRUE(normalsAreUnit(mesh));
+  EXPECT_TRUE(flatShaded(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, BinaryFbxLoadsLikeAscii) {
+  const Mesh mesh = loadMesh(kMeshes / "box_cm_y_up_binary.fbx");
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_TRUE(boundsAre(mesh, {0, -0.3, 0}, {0.1, 0, 0.2}, 1e-7));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  expectColor(mesh.parts[0], {srgbToLinear(0.5f), srgbToLinear(0.25f), 1.0f});
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, FbxInchesZUpFrontMinusY) {
+  // 3ds Max style axes (up Z, front -Y) need no rotation; UnitScaleFactor 2.54 cm per unit.
+  const Mesh mesh = loadMesh(kMeshes / "box_inch_z_up.fbx");
+  EXPECT_TRUE(boundsAre(mesh, {0, 0, 0}, {0.0254, 0.0508, 0.0762}, 1e-7));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, BinaryStlAsWrittenWithGeneratedFlatNormals) {
+  // Facet normals all zero, as many exporters write them: io generates normals.
+  const Mesh mesh = loadMesh(kMeshes / "box_no_normals.stl");
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_EQ(vertices(mesh), 24u);  // 4 per face: the box keeps flat faces
+  EXPECT_TRUE(boundsAre(mesh, {0, 0, 0}, {1, 2, 3}, 0.0));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_FALSE(mesh.parts[0].color.has_value());  // assimp's DefaultMaterial is no colour
+  EXPECT_TRUE(normalsAreUnit(mesh));
+  EXPECT_TRUE(flatShaded(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, AsciiStl) {
+  const Mesh mesh = loadMesh(kMeshes / "box_ascii.stl");
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_TRUE(boundsAre(mesh, {0, 0, 0}, {1, 2, 3}, 0.0));
+  EXPECT_TRUE(flatShaded(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, IndexedFileWithoutNormalsGetsFlatBoxNormals) {
+  // 8 shared corners: assimp's own GenSmoothNormals would give each corner one face's normal.
+  const Mesh mesh = loadMesh(kMeshes / "box_indexed_no_normals.ply");
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_EQ(vertices(mesh), 24u);
+  EXPECT_TRUE(normalsAreUnit(mesh));
+  EXPECT_TRUE(flatShaded(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, GltfWithoutNormalsGetsFlatBoxNormals) {
+  const Mesh mesh = loadMesh(kMeshes / "box_no_normals.gltf");
+  EXPECT_EQ(vertices(mesh), 24u);
+  EXPECT_TRUE(flatShaded(mesh));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_FALSE(mesh.parts[0].color.has_value());  // no material: assimp's white placeholder
+}
+
+TEST(LoadMesh, GeneratedNormalsSmoothACylinderAndKeepItsCapsSharp) {
+  // 16 sides (22.5 deg apart, under the crease angle), caps at 90 deg (over it).
+  const Mesh mesh = loadMesh(kMeshes / "cylinder_indexed_no_normals.ply");
+  EXPECT_EQ(triangles(mesh), 16u * 2 + 14u * 2);
+  EXPECT_EQ(vertices(mesh), 16u * 4);  // each rim position: one side normal, one cap normal
+  ASSERT_TRUE(normalsAreUnit(mesh));
+  const MeshPart& part = mesh.parts.at(0);
+  for (std::size_t v = 0; v < part.positions.size(); ++v) {
+    const Eigen::Vector3f& p = part.positions[v];
+    const Eigen::Vector3f& n = part.normals[v];
+    if (std::abs(n.z()) > 0.5f) {
+      EXPECT_NEAR(n.z(), p.z() > 1.0f ? 1.0f : -1.0f, 1e-6f) << "cap vertex " << v;
+    } else {
+      const Eigen::Vector3f radial(p.x(), p.y(), 0.0f);
+      EXPECT_GT(n.dot(radial.normalized()), 0.99999f) << "side vertex " << v << " is not smooth";
+    }
+  }
+}
+
+TEST(LoadMesh, UniformVertexColourBecomesThePartColour) {
+  const Mesh mesh = loadMesh(kMeshes / "vertex_colour.ply");
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  expectColor(mesh.parts[0], {1.0f, srgbToLinear(128.0f / 255.0f), 0.0f});
+}
+
+TEST(LoadMesh, ObjMaterialsGiveOnePartEachWithLinearisedKd) {
+  const Mesh mesh = loadMesh(kMeshes / "two_materials.obj");
+  ASSERT_EQ(mesh.parts.size(), 2u);
+  EXPECT_EQ(triangles(mesh), 24u);
+  EXPECT_TRUE(boundsAre(mesh, {0, 0, 0}, {3, 2, 3}, 0.0));
+  expectColor(mesh.parts[0], {srgbToLinear(0.5f), srgbToLinear(0.25f), 1.0f});
+  expectColor(mesh.parts[1], {1.0f, 0.0f, 0.0f});
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+// ---- Node transforms
+// ------------------------------------------------------------------------------
+
+TEST(LoadMesh, NodeTransformsAreBakedAndNormalsUseTheInverseTranspose) {
+  // A unit wedge under root (translate 0,0,5) and child (translate 10,0,0, scale 1,3,1), Y-up file:
+  // file bounds [10,11] x [0,3] x [5,6] -> world [10,11] x [-6,-5] x [0,3].
+  const Mesh mesh = loadMesh(kMeshes / "nodes_translated_scaled.gltf");
+  EXPECT_EQ(triangles(mesh), 8u);
+  EXPECT_TRUE(boundsAre(mesh, {10, -6, 0}, {11, -5, 3}, 1e-6));
+  EXPECT_TRUE(normalsAreUnit(mesh));
+  EXPECT_TRUE(flatShaded(mesh));  // the slanted face's normal stays perpendicular under the scale
+  EXPECT_TRUE(closedAndOutward(mesh));
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_FALSE(mesh.parts[0].color.has_value());
+}
+
+TEST(LoadMesh, MirroringNodeKeepsTrianglesCounterClockwiseFromOutside) {
+  const Mesh mesh = loadMesh(kMeshes / "mirrored_node.gltf");
+  EXPECT_TRUE(boundsAre(mesh, {-1, -3, 0}, {0, 0, 2}, 1e-6));
+  EXPECT_TRUE(flatShaded(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
+TEST(LoadMesh, MeshUsedByTwoNodesIsBakedTwiceIntoOnePart) {
+  const Mesh mesh = loadMesh(kMeshes / "instanced_mesh.gltf");
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_EQ(triangles(mesh), 24u);
+  EXPECT_TRUE(boundsAre(mesh, {0, -3, 0}, {6, 0, 2}, 1e-6));
+}
+
+// ---- Bad files
+// --------------------------------------------------------------------------------------
+
+struct BadFile {
+  const char* file;
+  const char* reason;  // a part of the message after the path: assimp's own text where it has one
+};
+
+void PrintTo(const BadFile& b, std::ostream* os) {
+  *os << b.file;
+}
+
+class LoadBadMesh : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(LoadBadMesh, IsInputErrorNamingTheFileAndTheReason) {
+  const std::filesystem::path file = kMeshes / GetParam().file;
+  try {
+    loadMesh(file);
+    FAIL() << "no InputError for " << file;
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith(file.string() + ": "));
+    EXPECT_THAT(e.what(), HasSubstr(GetParam().reason));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, LoadBadMesh,
+    ::testing::Values(
+        BadFile{"missing.stl", "cannot read mesh: No such file or directory"},
+        BadFile{"truncated.stl",
+                "assimp cannot import it: Failed to determine STL storage representation"},
+        BadFile{"garbage.stl",
+                "assimp cannot import it: Failed to determine STL storage representation"},
+        BadFile{"garbage.glb", "assimp cannot import it: No suitable reader found"},
+        BadFile{"garbage.obj", "assimp cannot import it: OBJ: Invalid face index."},
+        BadFile{"empty.stl", "assimp cannot import it: File is empty"},
+        BadFile{"zero_triangles.stl",
+                "assimp cannot import it: STL: file is empty. There are no facets defined"},
+        BadFile{"lines_only.obj", "assimp cannot import it: No meshes remaining"},
+        BadFile{"zero_area_only.obj", "no triangles (empty mesh)"},
+        BadFile{"nan_vertex.obj",
+                "vertex 1 of mesh 'defaultobject' has a non-finite coordinate (NaN or infinity)"},
+        BadFile{"inf_vertex.stl", "has a non-finite coordinate (NaN or infinity)"},
+        BadFile{"bad_fbx_axes.fbx",
+                "FBX axis system is inconsistent (UpAxis 1, FrontAxis 1, CoordAxis 0)"},
+        BadFile{"unsupported_format.3ds",
+                "unsupported mesh format '.3ds' (supported: .obj, .stl, .ply, .gltf, .glb, .dae, "
+                ".fbx)"},
+        // assimp 5.2.5 would never return on these, or crash: io refuses them first.
+        BadFile{"ply_without_end_header.ply", "PLY header has no 'end_header' line"},
+        BadFile{"ply_huge_list_length.ply",
+                "PLY list length '9999999999' in element 'face' 0 (line 19) is not a valid count"},
+        BadFile{"collada_non_integer_index.dae",
+                "line 13: Collada index list <p> holds something other than digits"},
+        BadFile{"collada_instance_node_cycle.dae",
+                "Collada nodes instance themselves (a cycle of <instance_node>)"},
+        BadFile{"fbx_connection_cycle.fbx", "FBX object connections form a cycle"},
+        BadFile{"fbx_binary_connection_cycle.fbx", "FBX object connections form a cycle"},
+        BadFile{"glb_chunk_length_too_large.glb",
+                "binary glTF chunk of 4294967040 bytes exceeds the file"}),
+    [](const ::testing::TestParamInfo<BadFile>& p) { return testName(p.param.file); });
+
+TEST(LoadMesh, DirectoryIsInputError) {
+  try {
+    loadMesh(kMeshes);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith(kMeshes.string() + ": cannot read mesh: is a directory"));
+  }
+}
+
+TEST(LoadMesh, UnreadableFileIsInputError) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads files without read permission";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("articula_io_unreadable_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "box.stl";
+  std::filesystem::copy_file(kMeshes / "box_ascii.stl", file,
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::permissions(file, std::filesystem::perms::none);
+  EXPECT_THROW(
+      {
+        try {
+          loadMesh(file);
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(),
+                      StartsWith(file.string() + ": cannot read mesh: Permission denied"));
+          throw;
+        }
+      },
+      InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// ---- Cache
+// ------------------------------------------------------------------------------------------
+
+TEST(MeshCache, LoadsEachFileOnceWhateverThePathSpelling) {
+  MeshCache cache;
+  const Mesh& a = cache.load(kMeshes / "box_ascii.stl");
+  const Mesh& b = cache.load(kMeshes / ".." / "meshes" / "." / "box_ascii.stl");
+  EXPECT_EQ(&a, &b);
+  EXPECT_EQ(cache.size(), 1u);
+  const Mesh& c = cache.load(kMeshes / "box_no_normals.stl");
+  EXPECT_NE(&a, &c);
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_EQ(&cache.load(kMeshes / "box_ascii.stl"), &a);  // still valid after another insertion
+  EXPECT_EQ(triangles(a), 12u);
+}
+
+TEST(MeshCache, ReadsTheFileOnlyOnce) {
+  // Replace the file after the first load: the cache must still hand out the first mesh.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("articula_io_cache_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "part.obj";
+  std::filesystem::copy_file(kMeshes / "two_materials.obj", file,
+                             std::filesystem::copy_options::overwrite_existing);
+  MeshCache cache;
+  EXPECT_EQ(triangles(cache.load(file)), 24u);
+  std::filesystem::copy_file(kMeshes / "zero_area_only.obj", file,
+                             std::filesystem::copy_options::overwrite_existing);
+  EXPECT_EQ(triangles(cache.load(file)), 24u);
+  EXPECT_THROW(loadMesh(file), InputError);  // what a second read would have given
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MeshCache, DoesNotRememberFailures) {
+  MeshCache cache;
+  EXPECT_THROW(cache.load(kMeshes / "missing.stl"), InputError);
+  EXPECT_THROW(cache.load(kMeshes / "garbage.glb"), InputError);
+  EXPECT_EQ(cache.size(), 0u);
+}
+
+// ---- The project's own assets
+// -----------------------------------------------------------------------
+
+struct Asset {
+  const char* file;
+  std::size_t triangles;
+  std::size_t parts;
+  bool colored;
+  Eigen::Vector3d min, max;  // in the units loadMesh returns (mm for the STL files)
+};
+
+void PrintTo(const Asset& a, std::ostream* os) {
+  *os << a.file;
+}
+
+class LoadAsset : public ::testing::TestWithParam<Asset> {};
+
+TEST_P(LoadAsset, HasItsDocumentedShapeFrameAndColours) {
+  const Asset& asset = GetParam();
+  const Mesh mesh = loadMesh(kAssets / asset.file);
+  EXPECT_EQ(triangles(mesh), asset.triangles);
+  EXPECT_EQ(mesh.parts.size(), asset.parts);
+  const double size = (asset.max - asset.min).maxCoeff();
+  EXPECT_TRUE(boundsAre(mesh, asset.min, asset.max, 1e-5 * size));
+  EXPECT_TRUE(normalsAreUnit(mesh));
+  EXPECT_TRUE(closedAndOutward(mesh));
+  for (const MeshPart& part : mesh.parts) EXPECT_EQ(part.color.has_value(), asset.colored);
+}
+
+// The numbers follow scripts/make-assets (and assets/README.md).
+INSTANTIATE_TEST_SUITE_P(
+    Assets, LoadAsset,
+    ::testing::Values(
+        Asset{"arm_base.stl", 808, 1, false, {-150, -150, 0}, {150, 150, 100}},
+        Asset{"arm_upper.obj", 1156, 2, true, {-0.062, -0.062, -0.045}, {0.412, 0.062, 0.045}},
+        Asset{"arm_forearm.gltf", 1092, 2, true, {-0.052, -0.052, -0.04}, {0.338, 0.052, 0.04}},
+        Asset{"arm_wrist.glb", 632, 2, true, {-0.046, -0.046, 0.0}, {0.046, 0.046, 0.066}},
+        Asset{"arm_finger.stl", 132, 1, false, {-12, -8, 0}, {12, 8, 80}},
+        Asset{"figure_torso.dae", 448, 2, true, {-0.18, -0.11, 0.0}, {0.18, 0.11, 0.56}},
+        Asset{"figure_limb.ply", 640, 1, true, {-0.042, -0.042, -0.32}, {0.042, 0.042, 0.02}},
+        Asset{"figure_foot.fbx", 520, 2, true, {-0.075, -0.05, -0.09}, {0.19, 0.05, 0.012}}),
+    [](const ::testing::TestParamInfo<Asset>& p) { return testName(p.param.file); });
+
+TEST(LoadAsset, SameDisplayColourFromEveryFormat) {
+  // Graphite is stored as Kd in OBJ, as linear baseColorFactor in glTF, as <diffuse> in Collada and
+  // as DiffuseColor in FBX: all must load as the same linear colour.
+  const Eigen::Vector3f graphite(srgbToLinear(0.22f), srgbToLinear(0.23f), srgbToLinear(0.25f));
+  for (const char* file :
+       {"arm_upper.obj", "arm_forearm.gltf", "figure_torso.dae", "figure_foot.fbx"}) {
+    SCOPED_TRACE(file);
+    const Mesh mesh = loadMesh(kAssets / file);
+    bool found = false;
+    for (const MeshPart& part : mesh.parts)
+      found = found || (part.color && (*part.color - graphite).cwiseAbs().maxCoeff() < 2e-6f);
+    EXPECT_TRUE(found);
+  }
+}
+
+}  // namespace
+}  // namespace articula::io
