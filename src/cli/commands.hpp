@@ -51,4 +51,16 @@ struct RenderOptions {
 };
 int renderCommand(const RenderOptions&, std::ostream& out, std::ostream& err);
 
+struct PreviewOptions {
+  std::vector<std::filesystem::path> assets;  // mesh files, at least one
+  std::filesystem::path output = "preview.png";
+  int views = 3;                              // turntable views per asset on the sheet
+  int cellSize = 256;                         // pixels, each view is cellSize x cellSize
+  std::optional<std::filesystem::path> turntable;  // instead: DIR/<stem>/frame_####.png per asset
+  int frames = 36;                            // turntable frames per asset
+};
+// A contact sheet (or turntable sequences) of mesh files. A file that fails to load gets a cell
+// that says why; the command then returns kNegative and names the files on err.
+int previewCommand(const PreviewOptions&, std::ostream& out, std::ostream& err);
+
 }  // namespace articula::cli

@@ -74,9 +74,15 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   compareCmd->add_option("--max-fraction", compare.maxFraction, "largest fraction of differing pixels [0.001]")
       ->check(CLI::Range(0.0, 1.0));
 
-  CLI::App* previewCmd = app.add_subcommand("preview", "render a contact sheet of mesh files");
-  std::vector<std::string> previewAssets;
-  previewCmd->add_option("assets", previewAssets, "mesh files");
+  PreviewOptions preview;
+  CLI::App* previewCmd = app.add_subcommand("preview", "render a contact sheet (or turntables) of mesh files");
+  previewCmd->add_option("assets", preview.assets, "mesh files (.obj .stl .ply .gltf .glb .dae .fbx)");
+  previewCmd->add_option("-o,--output", preview.output, "contact sheet PNG [preview.png]");
+  previewCmd->add_option("--views", preview.views, "turntable views per file on the sheet [3]")->check(CLI::Range(1, 64));
+  previewCmd->add_option("--cell-size", preview.cellSize, "pixels per square view [256]")->check(CLI::Range(32, 2048));
+  previewCmd->add_option("--turntable", preview.turntable,
+                         "instead of a sheet, write DIR/<file stem>/frame_####.png for each file");
+  previewCmd->add_option("--frames", preview.frames, "frames per turntable [36]")->check(CLI::Range(1, 100000));
 
   // CLI11 reads an unknown word as a positional argument; name it as a command instead.
   if (args.size() > 1 && !args[1].empty() && args[1][0] != '-') {
@@ -123,8 +129,15 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       return curvesCommand(curves, out, err);
     }
     if (compareCmd->parsed()) return compareCommand(compare, out);
-    err << "articula: error: 'preview' is not available in this build yet\n";
-    return kEnvironment;
+    if (previewCmd->parsed()) {
+      if (preview.assets.empty()) {
+        err << "articula: error: preview: give at least one mesh file\n" << kUsage;
+        return kBadInput;
+      }
+      return previewCommand(preview, out, err);
+    }
+    err << "articula: error: no command\n" << kUsage;
+    return kBadInput;
   } catch (const scene::SceneError& e) {
     err << e.what();
     return kBadInput;

@@ -1,0 +1,293 @@
+// `articula preview`: a contact sheet of mesh files (a few turntable views of each, its name, its
+// triangle count and its size), or a turntable PNG sequence per file. One renderer for the whole
+// run (one OSMesa context per process); each view draws one asset on a dummy link rotated about z.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <ostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "canvas/draw.hpp"
+#include "canvas/font.hpp"
+#include "cli/commands.hpp"
+#include "cli/run.hpp"
+#include "common/error.hpp"
+#include "io/mesh_loader.hpp"
+#include "io/png.hpp"
+#include "render/renderer.hpp"
+
+namespace articula::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Asset {
+  fs::path file;
+  bool loaded = false;
+  std::string error;            // assimp's (or the loader's) message when !loaded
+  int mesh = -1;                // Renderer::addMesh index
+  std::size_t triangles = 0;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // bounding box, as loaded (metres)
+  Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();  // centres it on the z axis, standing on z = 0, ~1 m tall
+  geometry::Bounds turnBounds;  // bounds of the placed mesh under any rotation about z
+};
+
+// "0.12 x 0.08 x 0.30": the largest dimension with three significant digits, the others alike.
+std::string formatSize(const Eigen::Vector3d& size) {
+  const double largest = std::max(size.maxCoeff(), 1e-12);
+  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(largest))), 0, 6);
+  std::string text;
+  for (int i = 0; i < 3; ++i) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, size[i]);
+    text += (i ? " x " : "") + std::string(buffer);
+  }
+  return text;
+}
+
+// STL, OBJ and PLY have no units (sizes are as written); glTF, Collada and FBX are converted to
+// metres by the loader.
+std::string unitSuffix(const fs::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return (ext == ".gltf" || ext == ".glb" || ext == ".dae" || ext == ".fbx") ? " m" : "";
+}
+
+std::string withThousands(std::size_t n) {
+  std::string digits = std::to_string(n), text;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) text += ',';
+    text += digits[i];
+  }
+  return text;
+}
+
+void place(Asset& asset, const geometry::Mesh& mesh) {
+  const geometry::Bounds b = geometry::bounds(mesh);
+  asset.triangles = mesh.triangleCount();
+  if (b.empty()) {
+    asset.turnBounds.extend(Eigen::Vector3d(-0.5, -0.5, 0));
+    asset.turnBounds.extend(Eigen::Vector3d(0.5, 0.5, 1));
+    return;
+  }
+  asset.size = b.size();
+  const double largest = asset.size.maxCoeff();
+  const double scale = largest > 0 ? 1.0 / largest : 1.0;
+  const Eigen::Vector3d c = b.center();
+  asset.X_LM = Eigen::Scaling(scale) * Eigen::Translation3d(-c.x(), -c.y(), -b.min.z());
+  const double r = 0.5 * scale * std::hypot(asset.size.x(), asset.size.y());
+  asset.turnBounds.extend(Eigen::Vector3d(-r, -r, 0));
+  asset.turnBounds.extend(Eigen::Vector3d(r, r, std::max(scale * asset.size.z(), 1e-3)));
+}
+
+// Words to lines no wider than width; a word wider than a line is broken between characters.
+std::vector<std::string> wrap(canvas::Font& font, const std::string& text, int pixelSize, int width) {
+  std::vector<std::string> words, lines;
+  std::string word;
+  for (const char ch : text + ' ') {
+    if (ch == ' ' || ch == '\n' || ch == '\t') {
+      if (!word.empty()) words.push_back(word);
+      word.clear();
+    } else {
+      word += ch;
+    }
+  }
+  std::string line;
+  for (std::string w : words) {
+    const std::string candidate = line.empty() ? w : line + ' ' + w;
+    if (font.measure(candidate, pixelSize).width <= width) {
+      line = candidate;
+      continue;
+    }
+    if (!line.empty()) lines.push_back(line);
+    line.clear();
+    while (font.measure(w, pixelSize).width > width && w.size() > 1) {
+      std::size_t n = 1;
+      while (n < w.size() && font.measure(w.substr(0, n + 1), pixelSize).width <= width) ++n;
+      // Do not split a UTF-8 sequence.
+      while (n > 1 && n < w.size() && (static_cast<unsigned char>(w[n]) & 0xC0) == 0x80) --n;
+      lines.push_back(w.substr(0, n));
+      w = w.substr(n);
+    }
+    line = w;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+// Fits text into width by cutting its end with an ellipsis.
+std::string ellipsize(canvas::Font& font, std::string text, int pixelSize, int width) {
+  if (font.measure(text, pixelSize).width <= width) return text;
+  while (!text.empty() && font.measure(text + "\u2026", pixelSize).width > width) {
+    text.pop_back();
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
+  }
+  return text + "\u2026";
+}
+
+void blit(image::Image& sheet, const image::Image& view, int x0, int y0) {
+  for (int y = 0; y < view.height; ++y) {
+    const std::uint8_t* src = view.pixel(0, y);
+    std::copy(src, src + static_cast<std::ptrdiff_t>(view.width) * 4, sheet.pixel(x0, y0 + y));
+  }
+}
+
+constexpr canvas::Color kPaper = canvas::rgb(0xeceff4);
+constexpr canvas::Color kCard = canvas::rgb(0xffffff);
+constexpr canvas::Color kBorder = canvas::rgb(0xc8ced8);
+constexpr canvas::Color kInk = canvas::rgb(0x2e3440);
+constexpr canvas::Color kMuted = canvas::rgb(0x5b6577);
+constexpr canvas::Color kError = canvas::rgb(0xb03a48);
+constexpr canvas::Color kErrorBack = canvas::rgb(0xfbecee);
+
+}  // namespace
+
+int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.assets.empty()) throw InputError("preview: give at least one mesh file");
+  if (options.views < 1 || options.views > 64) throw InputError("preview: --views must be 1-64");
+  if (options.cellSize < 32 || options.cellSize > 2048) throw InputError("preview: --cell-size must be 32-2048");
+  if (options.frames < 1 || options.frames > 100000) throw InputError("preview: --frames must be 1-100000");
+
+  render::Settings settings;
+  settings.width = settings.height = options.cellSize;
+  settings.backFaceCulling = false;  // arbitrary files: open or inconsistently wound meshes too
+  render::Renderer renderer(settings);
+
+  std::vector<Asset> assets;
+  for (const fs::path& file : options.assets) {
+    Asset asset;
+    asset.file = file;
+    try {
+      const geometry::Mesh mesh = io::loadMesh(file);
+      asset.mesh = renderer.addMesh(mesh);
+      place(asset, mesh);
+      asset.loaded = true;
+    } catch (const InputError& e) {
+      asset.error = e.what();
+    } catch (const std::invalid_argument& e) {
+      asset.error = e.what();
+    }
+    assets.push_back(std::move(asset));
+  }
+
+  // One asset on link 0, turned by `angle` about z; the camera frames every turn alike.
+  const auto view = [&](const Asset& asset, double angle, image::Image& image) {
+    render::Instance instance;
+    instance.mesh = asset.mesh;
+    instance.link = 0;
+    instance.X_LM = asset.X_LM;
+    renderer.setInstances({instance});
+    renderer.setStageBounds(asset.turnBounds);
+    const render::Camera camera = render::frameBounds(asset.turnBounds, 1.0);
+    const Eigen::Isometry3d X_WL(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
+    renderer.draw(std::span<const Eigen::Isometry3d>(&X_WL, 1), camera, image);
+  };
+
+  std::vector<const Asset*> failed;
+  for (const Asset& a : assets)
+    if (!a.loaded) failed.push_back(&a);
+
+  if (options.turntable) {
+    std::set<std::string> used;
+    image::Image frame;
+    for (const Asset& asset : assets) {
+      if (!asset.loaded) continue;
+      std::string stem = asset.file.stem().string();
+      if (!used.insert(stem).second) {
+        stem = asset.file.filename().string();
+        std::replace(stem.begin(), stem.end(), '.', '_');
+        used.insert(stem);
+      }
+      const fs::path folder = *options.turntable / stem;
+      std::error_code ec;
+      fs::create_directories(folder, ec);
+      if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
+      for (int f = 0; f < options.frames; ++f) {
+        view(asset, 2 * std::numbers::pi * f / options.frames, frame);
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", f);
+        io::writePng(frame, folder / name);
+      }
+      out << "preview: " << asset.file.string() << " -> " << folder.string() << " (" << options.frames << " frames)\n";
+    }
+  } else {
+    // Layout: cells in a grid, each cell N views side by side over a label strip.
+    const int margin = 20, gap = 16, pad = 8, nameSize = 15, infoSize = 13;
+    canvas::Font font;
+    const canvas::TextMetrics nameM = font.measure("Ag", nameSize), infoM = font.measure("Ag", infoSize);
+    const int stripH = pad + nameM.height() + 4 + infoM.height() + pad;
+    const int viewsW = options.views * options.cellSize;
+    const int cellW = viewsW, cellH = options.cellSize + stripH;
+    const int count = static_cast<int>(assets.size());
+    const int columns = std::clamp(2400 / (cellW + gap), 1, count);
+    const int rows = (count + columns - 1) / columns;
+    image::Image sheet(margin * 2 + columns * cellW + (columns - 1) * gap, margin * 2 + rows * cellH + (rows - 1) * gap);
+    canvas::fill(sheet, kPaper);
+
+    image::Image image;
+    for (int i = 0; i < count; ++i) {
+      const Asset& asset = assets[static_cast<std::size_t>(i)];
+      const int x0 = margin + (i % columns) * (cellW + gap);
+      const int y0 = margin + (i / columns) * (cellH + gap);
+      const double x0d = x0, y0d = y0;
+      canvas::fillRect(sheet, {x0d - 1, y0d - 1, x0d + cellW + 1, y0d + cellH + 1}, kBorder);
+      canvas::fillRect(sheet, {x0d, y0d, x0d + cellW, y0d + cellH}, kCard);
+      const int textW = cellW - 2 * pad;
+      const double textX = x0 + pad;
+      const double nameY = y0 + options.cellSize + pad + nameM.ascent;
+      const double infoY = nameY + nameM.descent + 4 + infoM.ascent;
+      const std::string name = ellipsize(font, asset.file.filename().string(), nameSize, textW);
+      if (asset.loaded) {
+        for (int v = 0; v < options.views; ++v) {
+          view(asset, 2 * std::numbers::pi * v / options.views, image);
+          blit(sheet, image, x0 + v * options.cellSize, y0);
+        }
+        for (int v = 1; v < options.views; ++v) {  // hairlines between the views
+          const double x = x0 + v * options.cellSize;
+          canvas::fillRect(sheet, {x, y0d, x + 1, y0d + options.cellSize}, canvas::rgb(0xffffff, 160));
+        }
+        font.draw(sheet, name, {textX, nameY}, {nameSize, kInk});
+        const std::string info = withThousands(asset.triangles) + (asset.triangles == 1 ? " triangle" : " triangles") +
+                                 "   \u00b7   " + formatSize(asset.size) + unitSuffix(asset.file);
+        font.draw(sheet, ellipsize(font, info, infoSize, textW), {textX, infoY}, {infoSize, kMuted});
+      } else {
+        canvas::fillRect(sheet, {x0d, y0d, x0d + cellW, y0d + options.cellSize}, kErrorBack);
+        const canvas::Clip clip{x0 + pad, y0 + pad, x0 + cellW - pad, y0 + options.cellSize - pad};
+        double y = y0 + 2 * pad + nameM.ascent;
+        font.draw(sheet, "Cannot load this file", {textX, y}, {nameSize, kError}, clip);
+        y += nameM.descent + 8;
+        for (const std::string& line : wrap(font, asset.error, infoSize, textW)) {
+          y += infoM.ascent;
+          font.draw(sheet, line, {textX, y}, {infoSize, kInk}, clip);
+          y += infoM.descent + 2;
+        }
+        font.draw(sheet, name, {textX, nameY}, {nameSize, kInk});
+        font.draw(sheet, "failed to load", {textX, infoY}, {infoSize, kError});
+      }
+    }
+    const fs::path folder = fs::absolute(options.output).parent_path();
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
+    io::writePng(sheet, options.output);
+    out << "preview: " << options.output.string() << " (" << count << " files, " << failed.size() << " failed, "
+        << sheet.width << "x" << sheet.height << ")\n";
+  }
+
+  for (const Asset* a : failed) err << "articula: preview: cannot load '" << a->file.string() << "': " << a->error << '\n';
+  if (!failed.empty()) {
+    err << "articula: preview: " << failed.size() << " of " << assets.size() << " files failed to load:";
+    for (const Asset* a : failed) err << ' ' << a->file.string();
+    err << '\n';
+    return kNegative;
+  }
+  return kOk;
+}
+
+}  // namespace articula::cli

@@ -1,0 +1,133 @@
+// `articula preview` end to end: the real executable on a small file of every mesh format the
+// loader claims, and on corrupt files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/png.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int runShell(const std::string& command, std::string* output = nullptr) {
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  std::array<char, 4096> buffer{};
+  std::string text;
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) text.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  if (output) *output = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string mesh(const char* name) { return std::string(ARTICULA_SOURCE_DIR) + "/tests/data/meshes/" + name; }
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(ARTICULA_BINARY_DIR) / "preview_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// One small file per format the loader claims (.obj .stl ascii and binary .ply .gltf .glb .dae .fbx).
+const std::vector<const char*> kEveryFormat = {"box_ascii.stl",     "box_no_normals.stl", "box_indexed_no_normals.ply",
+                                               "box_y_up.gltf",     "box_y_up.glb",       "box_z_up.dae",
+                                               "box_cm_y_up.fbx",   "two_materials.obj"};
+
+std::string files(const std::vector<const char*>& names) {
+  std::string s;
+  for (const char* n : names) {
+    s += ' ';
+    s += mesh(n);
+  }
+  return s;
+}
+
+TEST(Preview, EveryFormatGivesASheetAndExitsZero) {
+  const fs::path dir = freshDir("every_format");
+  const fs::path sheet = dir / "sheet.png";
+  std::string out;
+  const int code = runShell(std::string(ARTICULA_EXE) + " preview" + files(kEveryFormat) + " -o " + sheet.string(), &out);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_EQ(out.find("cannot load"), std::string::npos) << out;
+  ASSERT_TRUE(fs::exists(sheet)) << out;
+  const articula::image::Image image = articula::io::readPng(sheet);
+  // 8 cells of 3 x 256 px views, three to a row: 3 rows.
+  EXPECT_GT(image.width, 3 * 3 * 256);
+  EXPECT_GT(image.height, 3 * 256);
+  EXPECT_NE(out.find("sheet.png"), std::string::npos) << out;
+}
+
+TEST(Preview, ACorruptFileGetsACellExitsOneAndIsNamed) {
+  const fs::path dir = freshDir("corrupt");
+  const fs::path sheet = dir / "sub" / "sheet.png";  // the folder is created
+  std::string out;
+  const int code = runShell(std::string(ARTICULA_EXE) + " preview" + files({"box_ascii.stl", "truncated.stl", "garbage.glb"}) +
+                                " --views 2 --cell-size 128 -o " + sheet.string(),
+                            &out);
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("truncated.stl"), std::string::npos) << out;
+  EXPECT_NE(out.find("garbage.glb"), std::string::npos) << out;
+  EXPECT_EQ(out.find("box_ascii.stl"), std::string::npos) << "only the failing files are named:\n" << out;
+  ASSERT_TRUE(fs::exists(sheet)) << out;
+  const articula::image::Image image = articula::io::readPng(sheet);
+  EXPECT_EQ(image.width, 2 * 20 + 3 * 2 * 128 + 2 * 16);  // margins, three cells of two views, gaps
+}
+
+TEST(Preview, AMissingFileIsAFailedCellToo) {
+  const fs::path dir = freshDir("missing");
+  std::string out;
+  const int code = runShell(std::string(ARTICULA_EXE) + " preview " + mesh("box_ascii.stl") + " " + (dir / "nope.stl").string() +
+                                " --cell-size 64 -o " + (dir / "sheet.png").string(),
+                            &out);
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("nope.stl"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(dir / "sheet.png"));
+}
+
+TEST(Preview, NoFilesIsAUsageError) {
+  std::string out;
+  EXPECT_EQ(runShell(std::string(ARTICULA_EXE) + " preview", &out), 2) << out;
+  EXPECT_NE(out.find("usage"), std::string::npos) << out;
+  EXPECT_EQ(runShell(std::string(ARTICULA_EXE) + " preview " + mesh("box_ascii.stl") + " --views 0", &out), 2) << out;
+}
+
+TEST(Preview, TurntableWritesAFrameSequencePerFile) {
+  const fs::path dir = freshDir("turntable");
+  std::string out;
+  const int code = runShell(std::string(ARTICULA_EXE) + " preview" + files({"box_ascii.stl", "box_y_up.glb"}) +
+                                " --turntable " + dir.string() + " --frames 4 --cell-size 64",
+                            &out);
+  ASSERT_EQ(code, 0) << out;
+  for (const char* stem : {"box_ascii", "box_y_up"}) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir / stem)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png"}));
+  }
+  // The box turns: a quarter turn later the view differs.
+  EXPECT_NE(articula::io::readPng(dir / "box_ascii" / "frame_0000.png"),
+            articula::io::readPng(dir / "box_ascii" / "frame_0001.png"));
+  EXPECT_FALSE(fs::exists(dir / "preview.png"));
+}
+
+TEST(Preview, TurntableWithACorruptFileExitsOne) {
+  const fs::path dir = freshDir("turntable_corrupt");
+  std::string out;
+  const int code = runShell(std::string(ARTICULA_EXE) + " preview" + files({"box_ascii.stl", "garbage.glb"}) + " --turntable " +
+                                dir.string() + " --frames 2 --cell-size 64",
+                            &out);
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("garbage.glb"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(dir / "box_ascii" / "frame_0001.png"));
+}
+
+}  // namespace

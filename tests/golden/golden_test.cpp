@@ -1,0 +1,173 @@
+// Golden images: every example scene rendered in-process through the same path as
+// `articula render` (loadScene, buildStage, Renderer, cameraFor, poseAt) at 320x240 and compared
+// with tests/golden/<scene>_<frame>.png by image::compare with its default thresholds.
+// ARTICULA_UPDATE_GOLDENS=1 writes the goldens instead (see README.md in this folder).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "cli/stage.hpp"
+#include "image/compare.hpp"
+#include "io/png.hpp"
+#include "kinematics/figure.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene.hpp"
+
+namespace fs = std::filesystem;
+using namespace articula;
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+bool updating() {
+  const char* v = std::getenv("ARTICULA_UPDATE_GOLDENS");
+  return v != nullptr && std::string(v) == "1";
+}
+
+fs::path goldenDir() { return fs::path(ARTICULA_SOURCE_DIR) / "tests" / "golden"; }
+fs::path outputDir() { return fs::path(ARTICULA_BINARY_DIR) / "golden"; }
+
+struct Rig {
+  scene::Scene scene;
+  cli::Stage stage;
+  render::Renderer renderer;
+  render::Camera camera;
+
+  explicit Rig(const std::string& name)
+      : scene(scene::loadScene(fs::path(ARTICULA_SOURCE_DIR) / "scenes" / (name + ".yaml"),
+                               {{fs::path(ARTICULA_SOURCE_DIR "/assets")}})),
+        stage(cli::buildStage(scene)),
+        renderer(settings()),
+        camera(cli::cameraFor(scene, stage, kWidth, kHeight)) {
+    for (const geometry::Mesh& m : stage.meshes) renderer.addMesh(m);
+    renderer.setInstances(stage.instances);
+    renderer.setStageBounds(stage.bounds);
+  }
+
+  static render::Settings settings() {
+    render::Settings s;  // what `articula render --size 320x240` uses
+    s.width = kWidth;
+    s.height = kHeight;
+    return s;
+  }
+
+  image::Image frame(int f) {
+    std::vector<double> q;
+    std::vector<Eigen::Isometry3d> X_WL;
+    cli::poseAt(scene, scene.frameTime(f), q, X_WL);
+    return renderer.draw(X_WL, camera);
+  }
+};
+
+// The frames each scene is checked at: the first and two in between, spread over the clip.
+std::vector<int> goldenFrames(const scene::Scene& s) {
+  const int n = s.frameCount();
+  return {0, n / 3, (2 * n) / 3};
+}
+
+// Compares (or, when updating, writes) one golden; reports a mismatch with the paths of the
+// actual image and the diff written into the build tree.
+void checkGolden(const std::string& name, const image::Image& actual) {
+  const fs::path golden = goldenDir() / (name + ".png");
+  if (updating()) {
+    io::PngOptions small;  // goldens live in git: the smallest encoding
+    small.level = 9;
+    small.filter = io::PngFilter::Adaptive;
+    io::writePng(actual, golden, small);
+    std::printf("wrote %s\n", golden.string().c_str());
+    return;
+  }
+  if (!fs::exists(golden)) {
+    ADD_FAILURE() << "missing golden tests/golden/" << name << ".png: run ARTICULA_UPDATE_GOLDENS=1 ctest -L golden";
+    return;
+  }
+  const image::Image reference = io::readPng(golden);
+  const image::CompareOptions options;  // the documented defaults: threshold 3, maxFraction 0.001
+  const image::CompareResult r = image::compare(reference, actual, options);
+  if (r.alike) return;
+  fs::create_directories(outputDir());
+  const fs::path actualPath = outputDir() / (name + ".actual.png");
+  io::writePng(actual, actualPath);
+  std::string diffNote;
+  if (r.sameSize) {
+    const fs::path diffPath = outputDir() / (name + ".diff.png");
+    io::writePng(image::diffImage(reference, actual, options.threshold), diffPath);
+    diffNote = "\n  diff:     " + diffPath.string();
+  }
+  ADD_FAILURE() << name << ": " << image::summary(r, options) << "\n  golden:   " << golden.string()
+                << "\n  actual:   " << actualPath.string() << diffNote
+                << "\n  (if the change is intended: ARTICULA_UPDATE_GOLDENS=1 ctest -L golden)";
+}
+
+class Golden : public testing::TestWithParam<const char*> {};
+
+TEST_P(Golden, FramesMatchTheGoldens) {
+  Rig rig(GetParam());
+  for (const int f : goldenFrames(rig.scene)) checkGolden(std::string(GetParam()) + "_" + std::to_string(f), rig.frame(f));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
+                         testing::Values("ur5", "puma560", "stanford_arm", "walker", "interpolation"),
+                         [](const testing::TestParamInfo<const char*>& p) {
+                           std::string name = p.param;
+                           name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
+                           return name;
+                         });
+
+// The tolerances must catch real changes, not only pass equal images.
+
+TEST(GoldenTolerance, OneDegreeOnTheUr5ShoulderLiftDiffers) {
+  Rig rig("ur5");
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  cli::poseAt(rig.scene, rig.scene.frameTime(0), q, X_WL);  // sizes q and X_WL
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  rig.scene.sample(rig.scene.frameTime(0), q, X_WR);
+  const image::Image base = rig.renderer.draw(X_WL, rig.camera);
+
+  const int link = rig.scene.figure.findLink("shoulder_lift");
+  ASSERT_GE(link, 0);
+  const int joint = rig.scene.figure.jointIndex(link);
+  ASSERT_GE(joint, 0);
+  q[static_cast<std::size_t>(joint)] += std::numbers::pi / 180;
+  kinematics::forwardKinematics(rig.scene.figure, X_WR, q, X_WL);
+  const image::Image moved = rig.renderer.draw(X_WL, rig.camera);
+
+  const image::CompareResult r = image::compare(base, moved);
+  EXPECT_FALSE(r.alike) << image::summary(r, {});
+}
+
+TEST(GoldenTolerance, AOnePixelCameraShiftDiffers) {
+  Rig rig("ur5");
+  const image::Image base = rig.frame(0);
+
+  // One pixel's worth in world units at the target's distance, along the image's x axis.
+  render::Camera shifted = rig.camera;
+  const Eigen::Vector3d forward = (rig.camera.target - rig.camera.position).normalized();
+  const Eigen::Vector3d right = forward.cross(rig.camera.up).normalized();
+  const double distance = (rig.camera.target - rig.camera.position).norm();
+  const double pixel = 2 * distance * std::tan(rig.camera.fovYDegrees * std::numbers::pi / 360) / kHeight;
+  shifted.position += pixel * right;
+  shifted.target += pixel * right;
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  cli::poseAt(rig.scene, rig.scene.frameTime(0), q, X_WL);
+  const image::Image moved = rig.renderer.draw(X_WL, shifted);
+
+  const image::CompareResult r = image::compare(base, moved);
+  EXPECT_FALSE(r.alike) << image::summary(r, {});
+}
+
+TEST(GoldenTolerance, TheSameFrameTwiceIsIdentical) {
+  Rig rig("ur5");
+  const image::Image a = rig.frame(10), b = rig.frame(10);
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace
