@@ -1,6 +1,8 @@
 #include "kinematics/figure.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <unordered_set>
 #include <utility>
@@ -69,21 +71,81 @@ Matrix34 topRows(const Eigen::Isometry3d& X) {
   return X.matrix().topRows<3>();
 }
 
-// Exact comparisons on purpose: only a placement that really is the identity (or has no rotation)
-// may skip work, or the shortcut would change the pose.
+// Exact comparisons on purpose: only a placement whose zeros and ones are exact may skip the work
+// they stand for, or the shortcut would change the pose. (A product term skipped is a term times
+// an exact 0 or 1, so the result is the same up to the sign of a zero.)
 FkStep::Shape shapeOf(const Matrix34& X) {
-  if (X.leftCols<3>() != Eigen::Matrix3d::Identity()) return FkStep::Shape::General;
-  return X.col(3).isZero(0.0) ? FkStep::Shape::Identity : FkStep::Shape::Translation;
+  const Eigen::Matrix3d R = X.leftCols<3>();
+  if (R == Eigen::Matrix3d::Identity()) {
+    return X.col(3).isZero(0.0) ? FkStep::Shape::Identity : FkStep::Shape::Translation;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    if (R.row(k) == Eigen::RowVector3d::Unit(k) && R.col(k) == Eigen::Vector3d::Unit(k) &&
+        R(a, a) == R(b, b) && R(a, b) == -R(b, a)) {
+      return static_cast<FkStep::Shape>(static_cast<int>(FkStep::Shape::AboutX) + k);
+    }
+  }
+  return FkStep::Shape::General;
 }
 
-FkStep compile(const LinkSpec& spec, int q) {
+// Appends the fixed placement X of the given shape to the packet pool, in the layout multiply()
+// reads, and returns where it starts. With X = [R | p], two doubles per packet:
+//   Translation: p0 p0 | p1 p1 | p2 p2
+//   AboutK:      the same, then c c | s s for R's columns (c, s) and (-s, c) after K
+//   General:     X(k, c) X(k, c) for c = 0..3, k = 0..2 (12 packets, column by column), then
+//                X(k, 0) X(k, 1) | X(k, 2) X(k, 3) for k = 0..2 (rows of X in pairs)
+std::uint32_t packPlacement(const Matrix34& X, FkStep::Shape shape,
+                            std::vector<detail::FkPacket>& pool) {
+  const auto start = static_cast<std::uint32_t>(pool.size());
+  const auto add = [&pool](double a, double b) { pool.push_back({{a, b}}); };
+  if (shape == FkStep::Shape::General) {
+    for (Eigen::Index c = 0; c < 4; ++c) {
+      for (Eigen::Index k = 0; k < 3; ++k) add(X(k, c), X(k, c));
+    }
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      add(X(k, 0), X(k, 1));
+      add(X(k, 2), X(k, 3));
+    }
+  } else if (shape != FkStep::Shape::Identity) {
+    for (Eigen::Index k = 0; k < 3; ++k) add(X(k, 3), X(k, 3));
+    if (shape != FkStep::Shape::Translation) {
+      // About axis k: the rotation's c and s as rotate() multiplies by them.
+      const int k = static_cast<int>(shape) - static_cast<int>(FkStep::Shape::AboutX);
+      const int a = (k + 1) % 3, b = (k + 2) % 3;
+      add(X(a, a), X(a, a));
+      add(X(b, a), X(b, a));
+    }
+  }
+  return start;
+}
+
+FkStep::Kind kindOf(const FkStep& step) {
+  using Kind = FkStep::Kind;
+  using Shape = FkStep::Shape;
+  if (step.motion != FkStep::Motion::Rotate) return Kind::Other;
+  const Shape pj = step.shapePJ, jl = step.shapeJL;
+  if (pj == Shape::Identity && step.axis == 2) {
+    if (jl == Shape::Translation) return Kind::RotateZ_Translation;
+    if (jl == Shape::AboutX) return Kind::RotateZ_AboutX;
+  }
+  if (pj == Shape::AboutX && step.axis == 2 && jl == Shape::Identity) return Kind::AboutX_RotateZ;
+  if (pj == Shape::Translation && jl == Shape::Translation) {
+    return static_cast<Kind>(static_cast<int>(Kind::Translation_RotateX_Translation) + step.axis);
+  }
+  return Kind::Other;
+}
+
+FkStep compile(const LinkSpec& spec, int q, std::vector<detail::FkPacket>& pool) {
   const JointPlacement& joint = spec.joint;
   FkStep step;
+  Matrix34 X_PJ = Matrix34::Identity();
+  Matrix34 X_JL = Matrix34::Identity();
   step.parent = spec.parent;
   step.offset = joint.offset;
   step.q = q;
   if (joint.type == JointType::Fixed) {
-    step.X_PJ = topRows(joint.X_PJ * joint.X_JL);
+    X_PJ = topRows(joint.X_PJ * joint.X_JL);
   } else {
     step.motion =
         joint.type == JointType::Revolute ? FkStep::Motion::Rotate : FkStep::Motion::Translate;
@@ -94,19 +156,22 @@ FkStep compile(const LinkSpec& spec, int q) {
     if (axisAligned) {
       step.axis = static_cast<std::uint8_t>(k);
       step.sign = u[k];
-      step.X_PJ = topRows(joint.X_PJ);
-      step.X_JL = topRows(joint.X_JL);
+      X_PJ = topRows(joint.X_PJ);
+      X_JL = topRows(joint.X_JL);
     } else {
       // X_PJ * M_u(q) * X_JL == (X_PJ * R_u) * M_z(q) * (R_u^T * X_JL), since R_u M_z R_u^T = M_u.
       Eigen::Isometry3d R_u = Eigen::Isometry3d::Identity();
       R_u.linear() = rotationTakingZTo(u);
       step.axis = 2;
-      step.X_PJ = topRows(joint.X_PJ * R_u);
-      step.X_JL = topRows(R_u.inverse(Eigen::Isometry) * joint.X_JL);
+      X_PJ = topRows(joint.X_PJ * R_u);
+      X_JL = topRows(R_u.inverse(Eigen::Isometry) * joint.X_JL);
     }
   }
-  step.shapePJ = shapeOf(step.X_PJ);
-  step.shapeJL = shapeOf(step.X_JL);
+  step.shapePJ = shapeOf(X_PJ);
+  step.shapeJL = shapeOf(X_JL);
+  step.X_PJ = packPlacement(X_PJ, step.shapePJ, pool);
+  step.X_JL = packPlacement(X_JL, step.shapeJL, pool);
+  step.kind = kindOf(step);
   return step;
 }
 
@@ -121,6 +186,7 @@ Figure::Figure(std::vector<LinkSpec> specs) {
   joints_.reserve(n);
   limits_.reserve(n);
   steps_.reserve(n);
+  size_t revolute = 0;
   for (size_t i = 0; i < n; ++i) {
     LinkSpec& spec = specs[i];
     if (spec.joint.type == JointType::Fixed) {
@@ -131,7 +197,17 @@ Figure::Figure(std::vector<LinkSpec> specs) {
       jointLink_.push_back(static_cast<int>(i));
       ++dof_;
     }
-    steps_.push_back(compile(spec, jointIndex_.back()));
+    steps_.push_back(compile(spec, jointIndex_.back(), packets_));
+    const FkStep& step = steps_.back();
+    if (step.motion == FkStep::Motion::Rotate) {
+      if (revolute % 2 == 0) anglePairs_.emplace_back();
+      detail::FkAnglePair& pair = anglePairs_.back();
+      const size_t lane = revolute % 2;
+      pair.sign.lanes[lane] = step.sign;
+      pair.offset.lanes[lane] = step.offset;
+      pair.joint[lane] = step.q;
+      ++revolute;
+    }
     names_.push_back(std::move(spec.name));
     parents_.push_back(spec.parent);
     joints_.push_back(spec.joint);
@@ -165,38 +241,182 @@ Eigen::Isometry3d linkPlacement(const JointPlacement& joint, double q) {
 
 namespace {
 
-// X_AC = X_AB * X_BC on 3x4 [R | p] blocks, doing only the work the shape of X_BC needs:
-// [R_AB | p_AB] [R_BC | p_BC] = [R_AB R_BC | R_AB p_BC + p_AB]. X_AC must not alias X_AB.
-template <typename Out, typename In>
-inline void compose(Out&& X_AC, const In& X_AB, const Matrix34& X_BC, FkStep::Shape shape) {
-  // An if chain rather than a switch: every path writes X_AC, which g++ can then see.
-  if (shape == FkStep::Shape::Identity) {
-    X_AC = X_AB;
-  } else if (shape == FkStep::Shape::Translation) {
-    X_AC.template leftCols<3>() = X_AB.template leftCols<3>();
-    X_AC.col(3).noalias() = X_AB.template leftCols<3>() * X_BC.col(3) + X_AB.col(3);
-  } else {
-    X_AC.noalias() = X_AB.template leftCols<3>() * X_BC;
-    X_AC.col(3) += X_AB.col(3);
+using detail::Double2;
+
+[[gnu::always_inline]] inline Double2 load2(const double* p) {
+  Double2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+// From 16-byte aligned memory: g++ can then use it as an SSE2 memory operand directly.
+[[gnu::always_inline]] inline Double2 load2(const detail::FkPacket& p) {
+  Double2 v;
+  std::memcpy(&v, __builtin_assume_aligned(p.lanes.data(), 16), sizeof v);
+  return v;
+}
+[[gnu::always_inline]] inline void store2(double* p, Double2 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// The loop's working pose, the top three rows of [R | p; 0 0 0 1]: col[c] holds rows 0 and 1 of
+// column c as a packet, row2 row 2 as four doubles. Twelve doubles in eight SSE registers, no lane
+// wasted on the constant bottom row, and few enough registers that the pose can stay in them from
+// one link to the next. (Row 2 is kept as scalars because g++ keeps a vector whose lanes are
+// written one at a time in memory, and reading it back whole then stalls on the two stores.)
+struct Pose {
+  Double2 col[4];
+  double row2[4];
+};
+
+// Reads rows 0..2 only: the bottom row of an Isometry3d is not trusted (nor even read).
+[[gnu::always_inline]] inline Pose loadPose(const Eigen::Isometry3d& X) {
+  const double* m = X.data();  // column-major 4x4
+  Pose P;
+  for (int c = 0; c < 4; ++c) {
+    P.col[c] = load2(m + 4 * c);
+    P.row2[c] = m[4 * c + 2];
+  }
+  return P;
+}
+
+[[gnu::always_inline]] inline void storePose(Eigen::Isometry3d& X, const Pose& P) {
+  double* m = X.data();
+  for (int c = 0; c < 4; ++c) {
+    store2(m + 4 * c, P.col[c]);
+    m[4 * c + 2] = P.row2[c];
+    m[4 * c + 3] = c == 3 ? 1.0 : 0.0;
   }
 }
 
-// X_WJ * M for a motion about or along axis K of J by `amount` (rad or m). A rotation mixes only
-// the other two columns a, b (for z: x' = c x + s y, y' = c y - s x; the same cyclically for x and
-// y); a translation moves only p. K is a template parameter so that the columns are fixed at
-// compile time and X_WJ can stay in registers.
+// One revolute joint's (or AboutK placement's) cosine and sine, each in both lanes.
+struct Rotation {
+  Double2 cc;
+  Double2 ss;
+};
+
+// A = A * M for the rotation about axis K: it mixes only the other two columns a, b (for z:
+// x' = c x + s y, y' = c y - s x; the same cyclically for x and y). K is a template parameter so
+// that the columns are fixed at compile time and A stays in registers.
 template <int K>
-void applyMotion(Matrix34& X_WJ, FkStep::Motion motion, double amount) {
+[[gnu::always_inline]] inline void rotate(Pose& A, const Rotation& R) {
   constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
-  if (motion == FkStep::Motion::Rotate) {
-    const auto [s, c] = detail::sinCos(amount);
-    const Eigen::Vector3d column_a = X_WJ.col(a);
-    X_WJ.col(a) = c * column_a + s * X_WJ.col(b);
-    X_WJ.col(b) = c * X_WJ.col(b) - s * column_a;
-  } else if (motion == FkStep::Motion::Translate) {
-    X_WJ.col(3) += amount * X_WJ.col(K);
+  const Double2 col_a = A.col[a];
+  A.col[a] = R.cc * col_a + R.ss * A.col[b];
+  A.col[b] = R.cc * A.col[b] - R.ss * col_a;
+  const double c = R.cc[0], s = R.ss[0];
+  const double row2_a = A.row2[a];
+  A.row2[a] = c * row2_a + s * A.row2[b];
+  A.row2[b] = c * A.row2[b] - s * row2_a;
+}
+
+// A = A * X for a fixed placement X (packed by packPlacement at x), doing only the work its shape
+// needs: [R_A | p_A] [R_X | p_X] = [R_A R_X | R_A p_X + p_A]. Rows 0 and 1 column by column, each
+// column of the product a sum of A's columns scaled by broadcast entries of X.
+
+// Translation: p_A += R_A p_X.
+[[gnu::always_inline]] inline void multiplyTranslation(Pose& A, const detail::FkPacket* x) {
+  const Double2 t0 = load2(x[0]), t1 = load2(x[1]), t2 = load2(x[2]);
+  A.col[3] = (A.col[0] * t0 + A.col[1] * t1) + (A.col[2] * t2 + A.col[3]);
+  A.row2[3] = (A.row2[0] * t0[0] + A.row2[1] * t1[0]) + (A.row2[2] * t2[0] + A.row2[3]);
+}
+
+// AboutK: the translation, then, since [R | p] = [I | p] [R | 0], the rotation about axis K.
+template <int K>
+[[gnu::always_inline]] inline void multiplyAbout(Pose& A, const detail::FkPacket* x) {
+  multiplyTranslation(A, x);
+  rotate<K>(A, Rotation{load2(x[3]), load2(x[4])});
+}
+
+// General; row 2 as (a0, a1, a2) times X's rows, two columns at a time. Row 2 first, so that its
+// inputs die before the columns' outputs are live (fewer registers in use at once).
+[[gnu::always_inline]] inline void multiplyGeneral(Pose& A, const detail::FkPacket* x) {
+  const Double2 a0{A.row2[0], A.row2[0]};
+  const Double2 a1{A.row2[1], A.row2[1]};
+  const Double2 a2{A.row2[2], A.row2[2]};
+  const Double2 row2_01 = (a0 * load2(x[12]) + a1 * load2(x[14])) + a2 * load2(x[16]);
+  const Double2 row2_23 = (a0 * load2(x[13]) + a1 * load2(x[15])) +
+                          (a2 * load2(x[17]) + Double2{0.0, A.row2[3]});
+  A.row2[0] = row2_01[0];
+  A.row2[1] = row2_01[1];
+  A.row2[2] = row2_23[0];
+  A.row2[3] = row2_23[1];
+  const Double2 col3 = (A.col[0] * load2(x[9]) + A.col[1] * load2(x[10])) +
+                       (A.col[2] * load2(x[11]) + A.col[3]);
+  Double2 col[3];
+  for (int c = 0; c < 3; ++c) {
+    col[c] = (A.col[0] * load2(x[3 * c]) + A.col[1] * load2(x[3 * c + 1])) +
+             A.col[2] * load2(x[3 * c + 2]);
+  }
+  for (int c = 0; c < 3; ++c) A.col[c] = col[c];
+  A.col[3] = col3;
+}
+
+[[gnu::always_inline]] inline void multiply(Pose& A, const detail::FkPacket* x,
+                                            FkStep::Shape shape) {
+  switch (shape) {
+    case FkStep::Shape::Identity:
+      break;
+    case FkStep::Shape::Translation:
+      multiplyTranslation(A, x);
+      break;
+    case FkStep::Shape::AboutX:
+      multiplyAbout<0>(A, x);
+      break;
+    case FkStep::Shape::AboutY:
+      multiplyAbout<1>(A, x);
+      break;
+    case FkStep::Shape::AboutZ:
+      multiplyAbout<2>(A, x);
+      break;
+    case FkStep::Shape::General:
+      multiplyGeneral(A, x);
+      break;
   }
 }
+
+// A = A * M for the translation along axis K by d.
+template <int K>
+[[gnu::always_inline]] inline void translate(Pose& A, double d) {
+  A.col[3] += Double2{d, d} * A.col[K];
+  A.row2[3] += d * A.row2[K];
+}
+
+// The sines and cosines of the revolute joints' angles, evaluated two at a time (detail::sinCos2)
+// a block ahead of the links that use them: the evaluations are independent of each other and of
+// the chain of poses, so they overlap freely.
+class Rotations {
+ public:
+  Rotations(const detail::FkAnglePair* pairs, size_t pairCount, const double* q)
+      : pairs_(pairs), pairsLeft_(pairCount), q_(q) {}
+
+  // Evaluates the next block of (up to) 2 * kPairs joints, in link order, into values(); returns
+  // the end of the block. The caller keeps its place in the block in locals, not in this object,
+  // whose address this out-of-line call takes.
+  [[gnu::noinline]] const Rotation* refill() {
+    const size_t n = std::min(kPairs, pairsLeft_);
+    for (size_t p = 0; p < n; ++p) {
+      const detail::FkAnglePair& pair = pairs_[p];
+      const Double2 q{q_[pair.joint[0]], q_[pair.joint[1]]};
+      const detail::SinCos2 sc =
+          detail::sinCos2(load2(pair.sign) * (q + load2(pair.offset)));
+      values_[2 * p] = {Double2{sc.cos[0], sc.cos[0]}, Double2{sc.sin[0], sc.sin[0]}};
+      values_[2 * p + 1] = {Double2{sc.cos[1], sc.cos[1]}, Double2{sc.sin[1], sc.sin[1]}};
+    }
+    pairs_ += n;
+    pairsLeft_ -= n;
+    return values_ + 2 * n;
+  }
+
+  const Rotation* values() const { return values_; }
+
+ private:
+  static constexpr size_t kPairs = 16;
+
+  const detail::FkAnglePair* pairs_;
+  size_t pairsLeft_;
+  const double* q_;
+  Rotation values_[2 * kPairs];
+};
 
 }  // namespace
 
@@ -217,30 +437,101 @@ void forwardKinematics(const Figure& figure, const Eigen::Isometry3d& X_WR,
   const FkStep* const step0 = steps.data();
   const size_t count = steps.size();
   const double* const q0 = q.data();
+  const detail::FkPacket* const packets = figure.packets_.data();
   Eigen::Isometry3d* const X_WL0 = X_WL.data();
+  // The parent's pose: read before X_WL[0] is written (X_WR may alias it), and afterwards carried
+  // over in registers from one link to the next whenever the parent is the previous link.
+  // Carried over as separate scalars and packets rather than as a Pose: g++ keeps a loop-carried
+  // struct of this size in memory (a store and a reload on the chain of poses every link).
+  Double2 c0, c1, c2, c3;
+  double r0, r1, r2, r3;
+  {
+    const Pose root = loadPose(X_WR);
+    c0 = root.col[0], c1 = root.col[1], c2 = root.col[2], c3 = root.col[3];
+    r0 = root.row2[0], r1 = root.row2[1], r2 = root.row2[2], r3 = root.row2[3];
+  }
+  Rotations rotations(figure.anglePairs_.data(), figure.anglePairs_.size(), q0);
+  const Rotation* rotation = rotations.values();
+  const Rotation* rotationsEnd = rotations.refill();
+  const auto nextRotation = [&]() -> const Rotation& {
+    if (rotation == rotationsEnd) [[unlikely]] {
+      rotationsEnd = rotations.refill();
+      rotation = rotations.values();
+    }
+    return *rotation++;
+  };
   for (size_t i = 0; i < count; ++i) {
     const FkStep& step = step0[i];
-    const Eigen::Matrix4d& X_WP = step.parent < 0 ? X_WR.matrix() : X_WL0[step.parent].matrix();
-
-    Matrix34 X_WJ;
-    compose(X_WJ, X_WP.topRows<3>(), step.X_PJ, step.shapePJ);
-    if (step.motion != FkStep::Motion::None) {
-      const double amount = step.sign * (q0[step.q] + step.offset);
-      switch (step.axis) {
-        case 0:
-          applyMotion<0>(X_WJ, step.motion, amount);
-          break;
-        case 1:
-          applyMotion<1>(X_WJ, step.motion, amount);
-          break;
-        default:
-          applyMotion<2>(X_WJ, step.motion, amount);
-          break;
-      }
+    Pose P = static_cast<size_t>(step.parent + 1) == i
+                 ? Pose{{c0, c1, c2, c3}, {r0, r1, r2, r3}}
+                 : loadPose(X_WL0[step.parent]);
+    const detail::FkPacket* const X_PJ = packets + step.X_PJ;
+    const detail::FkPacket* const X_JL = packets + step.X_JL;
+    // The common links have their own straight-line code (see FkStep::Kind); the rest go through
+    // the general path one stage at a time.
+    switch (step.kind) {
+      case FkStep::Kind::RotateZ_Translation:
+        rotate<2>(P, nextRotation());
+        multiplyTranslation(P, X_JL);
+        break;
+      case FkStep::Kind::RotateZ_AboutX:
+        rotate<2>(P, nextRotation());
+        multiplyAbout<0>(P, X_JL);
+        break;
+      case FkStep::Kind::AboutX_RotateZ:
+        multiplyAbout<0>(P, X_PJ);
+        rotate<2>(P, nextRotation());
+        break;
+      case FkStep::Kind::Translation_RotateX_Translation:
+        multiplyTranslation(P, X_PJ);
+        rotate<0>(P, nextRotation());
+        multiplyTranslation(P, X_JL);
+        break;
+      case FkStep::Kind::Translation_RotateY_Translation:
+        multiplyTranslation(P, X_PJ);
+        rotate<1>(P, nextRotation());
+        multiplyTranslation(P, X_JL);
+        break;
+      case FkStep::Kind::Translation_RotateZ_Translation:
+        multiplyTranslation(P, X_PJ);
+        rotate<2>(P, nextRotation());
+        multiplyTranslation(P, X_JL);
+        break;
+      case FkStep::Kind::Other:
+        multiply(P, X_PJ, step.shapePJ);
+        if (step.motion == FkStep::Motion::Rotate) {
+          const Rotation& R = nextRotation();
+          switch (step.axis) {
+            case 0:
+              rotate<0>(P, R);
+              break;
+            case 1:
+              rotate<1>(P, R);
+              break;
+            default:
+              rotate<2>(P, R);
+              break;
+          }
+        } else if (step.motion == FkStep::Motion::Translate) {
+          const double d = step.sign * (q0[step.q] + step.offset);
+          switch (step.axis) {
+            case 0:
+              translate<0>(P, d);
+              break;
+            case 1:
+              translate<1>(P, d);
+              break;
+            default:
+              translate<2>(P, d);
+              break;
+          }
+        }
+        multiply(P, X_JL, step.shapeJL);
+        break;
     }
-    Eigen::Matrix4d& X_WLi = X_WL0[i].matrix();
-    compose(X_WLi.topRows<3>(), X_WJ, step.X_JL, step.shapeJL);
-    X_WLi.row(3) = Eigen::RowVector4d(0.0, 0.0, 0.0, 1.0);
+    storePose(X_WL0[i], P);
+    c0 = P.col[0], c1 = P.col[1], c2 = P.col[2], c3 = P.col[3];
+    r0 = P.row2[0], r1 = P.row2[1], r2 = P.row2[2], r3 = P.row2[3];
   }
 }
 

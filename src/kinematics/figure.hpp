@@ -9,6 +9,7 @@
 // or the identity for a fixed joint), and X_JL the fixed pose of the link's body frame in J.
 // Units: metres and radians inside, always.
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -52,21 +53,54 @@ namespace detail {
 // interface. Every joint is rewritten to move about or along a coordinate axis of its joint frame:
 // an axis +-x, +-y or +-z is kept (a minus sign flips the motion), any other axis u becomes z of
 // the frame X_PJ * R_u, with R_u z = u and X_JL replaced by R_u^T * X_JL. Fixed joints are folded
-// into X_PJ, and each fixed placement records whether it is the identity or a pure translation so
-// that the loop can skip work. Placements are 3x4 [R | p].
+// into X_PJ, and each fixed placement records its Shape (identity, pure translation, rotation about
+// a coordinate axis) so that the loop can skip work.
 struct FkStep {
   enum class Motion : std::uint8_t { None, Rotate, Translate };
-  enum class Shape : std::uint8_t { Identity, Translation, General };
-  Eigen::Matrix<double, 3, 4> X_PJ = Eigen::Matrix<double, 3, 4>::Identity();
-  Eigen::Matrix<double, 3, 4> X_JL = Eigen::Matrix<double, 3, 4>::Identity();
+  // Of a fixed placement [R | p]: R = I and p = 0; R = I; R a rotation about x, y or z (exactly:
+  // the axis' row and column of R are those of I, and the other two columns are (c, s) and
+  // (-s, c)); anything else.
+  enum class Shape : std::uint8_t { Identity, Translation, AboutX, AboutY, AboutZ, General };
+  // Revolute links of these shapes have their own code in the loop (standard DH rows with and
+  // without a twist, modified DH rows, paired joints about a coordinate axis); Other is the
+  // general path, stage by stage.
+  enum class Kind : std::uint8_t {
+    Other,
+    RotateZ_Translation,  // X_PJ Identity, about z, X_JL Translation
+    RotateZ_AboutX,  // X_PJ Identity, about z, X_JL AboutX
+    AboutX_RotateZ,  // X_PJ AboutX, about z, X_JL Identity
+    Translation_RotateX_Translation,  // X_PJ and X_JL Translation, about x, y or z
+    Translation_RotateY_Translation,
+    Translation_RotateZ_Translation,
+  };
   double sign = 1.0;  // the motion is by sign * (q + offset)
   double offset = 0.0;
   int parent = -1;
   int q = -1;  // index into the joint variables, -1 for Motion::None
+  // Where X_PJ and X_JL start in the figure's FkPacket pool, in the layout figure.cpp's
+  // packPlacement writes for their shape (nothing for the identity).
+  std::uint32_t X_PJ = 0;
+  std::uint32_t X_JL = 0;
   Motion motion = Motion::None;
   std::uint8_t axis = 2;  // 0, 1, 2: about / along x, y, z of J
   Shape shapePJ = Shape::Identity;
   Shape shapeJL = Shape::Identity;
+  Kind kind = Kind::Other;
+};
+
+// Two doubles that the loop reads with one aligned 16-byte load.
+struct FkPacket {
+  alignas(16) std::array<double, 2> lanes{};
+};
+
+// Two revolute joints' angles, sign * (q[joint] + offset) lane by lane (FkStep's sign, offset and
+// q), whose sines and cosines forwardKinematics evaluates together, ahead of the links that use
+// them. A figure's revolute joints are paired in link order; an odd one out is paired with a dummy
+// (sign 0, offset 0, joint 0).
+struct FkAnglePair {
+  FkPacket sign;
+  FkPacket offset;
+  std::array<int, 2> joint{};
 };
 }  // namespace detail
 
@@ -110,6 +144,8 @@ class Figure {
   std::vector<JointPlacement> joints_;
   std::vector<std::optional<JointLimits>> limits_;
   std::vector<detail::FkStep> steps_;  // what forwardKinematics runs
+  std::vector<detail::FkPacket> packets_;  // the steps' placements
+  std::vector<detail::FkAnglePair> anglePairs_;  // the angles it takes sin and cos of
   int dof_ = 0;
 };
 
