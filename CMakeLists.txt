@@ -52,3 +52,9 @@ if(ARTICULA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# libFuzzer targets for the scene and mesh loaders (clang; see fuzz/CMakeLists.txt, scripts/fuzz).
+option(ARTICULA_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only; use the fuzz preset)" OFF)
+if(ARTICULA_FUZZ)
+  add_subdirectory(fuzz)
+endif()

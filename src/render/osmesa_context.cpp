@@ -4,7 +4,9 @@
 // gl.hpp first: osmesa.h needs GL's types.
 #include <GL/osmesa.h>
 
+#include <cstdlib>
 #include <string>
+#include <string_view>
 
 #include "common/error.hpp"
 
@@ -14,6 +16,20 @@ namespace {
 constexpr int kMajor = 3;
 constexpr int kMinor = 3;
 constexpr int kDepthBits = 24;
+
+// The variables by which Mesa's environment decides what OSMesa can create, "NAME=value, ...",
+// for the message when it creates nothing.
+std::string mesaEnvironment() {
+  std::string set;
+  for (const char* name : {"GALLIUM_DRIVER", "MESA_GL_VERSION_OVERRIDE",
+                           "MESA_GLSL_VERSION_OVERRIDE", "LIBGL_ALWAYS_SOFTWARE"}) {
+    if (const char* value = std::getenv(name)) {
+      if (!set.empty()) set += ", ";
+      set += std::string(name) + "=" + value;
+    }
+  }
+  return set;
+}
 
 std::string glString(GLenum name) {
   const GLubyte* s = glGetString(name);
@@ -41,12 +57,25 @@ OsmesaContext::OsmesaContext(int width, int height)
                          OSMESA_CONTEXT_MINOR_VERSION,
                          kMinor,
                          0};
+  // libOSMesa 22.3 (Debian 12) has these two drivers; for any other GALLIUM_DRIVER,
+  // OSMesaCreateContextAttribs dereferences a null screen and the process dies of SIGSEGV.
+  if (const char* driver = std::getenv("GALLIUM_DRIVER"); driver != nullptr && *driver != '\0' &&
+                                                          std::string_view(driver) != "llvmpipe" &&
+                                                          std::string_view(driver) != "softpipe") {
+    throw EnvironmentError("OSMesa: GALLIUM_DRIVER=" + std::string(driver) +
+                           " names a driver that libOSMesa does not have (it has llvmpipe and "
+                           "softpipe); unset GALLIUM_DRIVER or set it to llvmpipe");
+  }
   context_ = OSMesaCreateContextAttribs(attribs, nullptr);
   if (context_ == nullptr) {
+    const std::string environment = mesaEnvironment();
     throw EnvironmentError(
         "OSMesa: OSMesaCreateContextAttribs failed for an OpenGL " + std::to_string(kMajor) + "." +
         std::to_string(kMinor) + " core-profile context (RGBA8, " + std::to_string(kDepthBits) +
-        "-bit depth); libOSMesa from Mesa with the llvmpipe driver is needed (Debian: libosmesa6)");
+        "-bit depth); libOSMesa from Mesa with the llvmpipe driver is needed (Debian: libosmesa6)" +
+        (environment.empty()
+             ? std::string()
+             : "; Mesa's environment has " + environment + ", which may forbid it"));
   }
   try {
     makeCurrent();

@@ -20,6 +20,29 @@ std::string_view lineOf(std::string_view text, int line) {
   return result;
 }
 
+bool isUtf8Continuation(char c) {
+  return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+
+// Text from the file as it may be printed to a terminal: control characters (an escape sequence
+// in a hostile file, a newline inside a quoted key) are shown as \xNN, never sent as they are.
+std::string printable(std::string_view text, bool keepTabs) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && !(keepTabs && c == '\t')) || u == 0x7F) {
+      static const char* const kHex = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xF];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 std::size_t editDistance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -39,22 +62,49 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 
 std::string formatDiagnostics(std::string_view fileName, std::string_view text,
                               const std::vector<Diagnostic>& diagnostics) {
+  // Longer source lines (a scene written as one line of JSON) are shown as a window around the
+  // column, so that each error stays a few lines long.
+  constexpr std::size_t kMaxShown = 120;
   std::ostringstream out;
   for (const Diagnostic& d : diagnostics) {
     out << fileName;
     if (d.where.line > 0) out << ':' << d.where.line << ':' << d.where.column;
-    out << ": error: " << d.message << '\n';
+    out << ": error: " << printable(d.message, false) << '\n';
     if (d.where.line > 0) {
       const std::string_view source = lineOf(text, d.where.line);
+      const std::size_t column =
+          std::min(static_cast<std::size_t>(std::max(d.where.column, 1) - 1), source.size());
+      std::size_t begin = 0, end = source.size();
+      if (source.size() > kMaxShown) {
+        begin = column > kMaxShown / 2 ? column - kMaxShown / 2 : 0;
+        end = std::min(source.size(), begin + kMaxShown);
+        begin = end - std::min(end, kMaxShown);
+        while (begin > 0 && isUtf8Continuation(source[begin])) --begin;
+        while (end < source.size() && isUtf8Continuation(source[end])) ++end;
+      }
+      const std::string before = begin > 0 ? "..." : "";
+      const std::string after = end < source.size() ? "..." : "";
       const std::string number = std::to_string(d.where.line);
-      out << ' ' << number << " | " << source << '\n';
-      out << ' ' << std::string(number.size(), ' ') << " | ";
-      // Keep tabs so the caret lines up under the column in a terminal.
-      for (int c = 1; c < d.where.column && static_cast<std::size_t>(c - 1) < source.size(); ++c)
-        out << (source[static_cast<std::size_t>(c - 1)] == '\t' ? '\t' : ' ');
+      out << ' ' << number << " | " << before << printable(source.substr(begin, end - begin), true)
+          << after << '\n';
+      out << ' ' << std::string(number.size(), ' ') << " | " << std::string(before.size(), ' ');
+      // One space per character the terminal shows: tabs kept so the caret lines up, a UTF-8
+      // character counted once, a control character as the four of its \xNN.
+      for (std::size_t c = begin; c < column; ++c) {
+        const char ch = source[c];
+        const auto u = static_cast<unsigned char>(ch);
+        if (isUtf8Continuation(ch)) continue;
+        if (ch == '\t')
+          out << '\t';
+        else if (u < 0x20 || u == 0x7F)
+          out << "    ";
+        else
+          out << ' ';
+      }
       out << "^\n";
     }
-    for (const std::string& note : d.notes) out << fileName << ": note: " << note << '\n';
+    for (const std::string& note : d.notes)
+      out << fileName << ": note: " << printable(note, false) << '\n';
   }
   return out.str();
 }

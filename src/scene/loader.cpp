@@ -3,8 +3,10 @@
 // checks never run on half-built data.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <numbers>
 #include <set>
@@ -54,12 +56,16 @@ struct RawChannel {
 class Loader {
  public:
   Loader(std::string_view text, std::filesystem::path file, const LoadOptions& options)
-      : text_(text), file_(std::move(file)), options_(options) {}
+      : text_(text), file_(std::move(file)), options_(options) {
+    // A UTF-8 byte order mark is not part of the text: yaml-cpp skips it, so do the messages.
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);
+  }
 
   Scene load();
 
  private:
-  void fail() {
+  Scene loadStages();
+  [[noreturn]] void fail() {
     throw SceneError(formatDiagnostics(file_.string(), text_, r_.diagnostics()), r_.diagnostics());
   }
   void stopIfFailed() {
@@ -99,13 +105,17 @@ class Loader {
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 Scene Loader::load() {
-  YAML::Node root;
   try {
-    root = YAML::Load(std::string(text_));
-  } catch (const YAML::Exception& e) {
-    r_.error(SourceLocation{e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+    return loadStages();
+  } catch (const YamlReader::TooManyErrors&) {
     fail();
   }
+}
+
+Scene Loader::loadStages() {
+  const std::optional<YAML::Node> parsed = r_.parse(text_);
+  if (!parsed) fail();
+  const YAML::Node& root = *parsed;
   if (!root.IsDefined() || root.IsNull()) {
     r_.error(SourceLocation{}, "the file is empty: a scene needs at least 'articula: 1' and a 'figure'");
     fail();
@@ -161,7 +171,9 @@ void Loader::readUnits(const YAML::Node& root) {
 
 std::optional<Eigen::Matrix3d> Loader::readAxes(const YAML::Node& node, const std::string& what) {
   if (!node.IsSequence() || node.size() != 3) {
-    r_.error(node, what + " must be a list of three axis vectors [i, j, k], not " + detail::describe(node));
+    r_.error(node, what + " axes must be a list of three axis vectors [i, j, k], not " +
+                       (node.IsSequence() ? "a list of " + std::to_string(node.size())
+                                          : detail::describe(node)));
     return std::nullopt;
   }
   Eigen::Matrix3d R;
@@ -312,18 +324,41 @@ void Loader::readFigure(const YAML::Node& figure) {
                                         " is the root and has no parent; place it in the world with 'figure.root'");
     return;
   }
-  // Cycles: walk up from every link; more steps than links means a loop.
-  for (std::size_t i = 0; i < links_.size(); ++i) {
-    int at = static_cast<int>(i);
-    std::size_t steps = 0;
-    while (at >= 0 && steps <= links_.size()) {
-      at = links_[static_cast<std::size_t>(at)].parent;
-      ++steps;
-    }
-    if (at >= 0) {
-      r_.error(*links_[i].parentNode, "link " + quote(links_[i].name) +
-                                          " is part of a cycle of parents: a figure must be a tree");
-      return;
+  // Cycles: walk up from every link not yet known to reach the root, marking the path; meeting
+  // the path itself again is a cycle. Linear in the number of links.
+  {
+    enum : char { kUnseen, kOnPath, kReachesRoot };
+    std::vector<char> state(links_.size(), kUnseen);
+    std::vector<int> path;
+    for (std::size_t i = 0; i < links_.size(); ++i) {
+      path.clear();
+      int at = static_cast<int>(i);
+      while (at >= 0 && state[static_cast<std::size_t>(at)] == kUnseen) {
+        state[static_cast<std::size_t>(at)] = kOnPath;
+        path.push_back(at);
+        at = links_[static_cast<std::size_t>(at)].parent;
+      }
+      if (at >= 0 && state[static_cast<std::size_t>(at)] == kOnPath) {
+        // The cycle is the path from `at` on. Report it at its first member in declaration order
+        // that names a parent (a cycle needs one: an omitted parent points to an earlier link).
+        const auto first = std::find(path.begin(), path.end(), at);
+        std::vector<int> cycle(first, path.end());
+        int reported = -1;
+        for (const int c : cycle)
+          if (links_[static_cast<std::size_t>(c)].parentNode && (reported < 0 || c < reported))
+            reported = c;
+        const auto start = std::find(cycle.begin(), cycle.end(), reported);
+        std::rotate(cycle.begin(), start, cycle.end());
+        std::string chain;
+        for (const int c : cycle) chain += links_[static_cast<std::size_t>(c)].name + " -> ";
+        chain += links_[static_cast<std::size_t>(reported)].name;
+        r_.error(*links_[static_cast<std::size_t>(reported)].parentNode,
+                 "link " + quote(links_[static_cast<std::size_t>(reported)].name) +
+                     " is part of a cycle of parents: a figure must be a tree",
+                 {"the cycle, each link followed by its parent: " + chain});
+        return;
+      }
+      for (const int p : path) state[static_cast<std::size_t>(p)] = kReachesRoot;
     }
   }
 
@@ -478,11 +513,13 @@ std::optional<kinematics::LinkSpec> Loader::readJoint(const LinkDecl& link, cons
           r_.error(*axis, what + " axis is zero: a joint needs a direction");
           ok = false;
         } else if (std::abs(norm - 1.0) > kFrameTolerance) {
-          std::ostringstream m;
+          std::ostringstream m, unit;
           m.precision(9);
           m << what << " axis has length " << norm << ", not 1 (within 1e-6)";
-          r_.error(*axis, m.str(), {"write the unit vector, e.g. [" + std::to_string(v->x() / norm) + ", " +
-                                        std::to_string(v->y() / norm) + ", " + std::to_string(v->z() / norm) + "]"});
+          unit.precision(9);
+          unit << "write the unit vector: [" << v->x() / norm << ", " << v->y() / norm << ", "
+               << v->z() / norm << "]";
+          r_.error(*axis, m.str(), {unit.str()});
           ok = false;
         } else {
           u = *v;
@@ -621,8 +658,12 @@ std::optional<animation::Key> Loader::readKey(const YAML::Node& node, double val
       return std::nullopt;
     }
     if (forward ? (*v)[0] < 0 : (*v)[0] > 0) {
-      r_.error(*h, std::string("bad handle: '") + name + "' must point " + (forward ? "forward" : "backward") +
-                       " in time (dt " + (forward ? ">=" : "<=") + " 0)");
+      std::ostringstream m;
+      m << what << " handle '" << name << "' must point " << (forward ? "forward" : "backward")
+        << " in time (dt " << (forward ? ">=" : "<=") << " 0), not dt = " << (*v)[0];
+      r_.error(*h, m.str(),
+               {"handles are [dt, dv] relative to the key: 'in' reaches back to the previous key, "
+                "'out' forward to the next"});
       ok = false;
       return std::nullopt;
     }
@@ -634,7 +675,7 @@ std::optional<animation::Key> Loader::readKey(const YAML::Node& node, double val
     if (const auto n = YamlReader::child(node, name)) {
       const auto v = r_.number(*n, what + " " + name);
       if (v && std::abs(*v) > 1.0) {
-        r_.error(*n, what + " " + name + " must lie in [-1, 1]");
+        r_.error(*n, what + " " + name + " must lie in [-1, 1], not " + n->Scalar());
         ok = false;
       }
       ok = ok && v.has_value();
@@ -679,6 +720,9 @@ void Loader::readAnimation(const YAML::Node& node) {
     }
 
     std::map<std::pair<int, int>, std::size_t> byTarget;  // (kind, index) -> raw index
+    // (kind, index) -> the first channel naming it, also when that channel failed and never
+    // reached `raw` (byTarget holds only channels that did).
+    std::map<std::pair<int, int>, YAML::Node> firstChannel;
     auto targetKey = [](const ChannelTarget& t) { return std::make_pair(static_cast<int>(t.kind), t.index); };
 
     if (const auto channels = YamlReader::child(node, "channels"); channels && r_.expectSequence(*channels, "'animation.channels'")) {
@@ -705,9 +749,9 @@ void Loader::readAnimation(const YAML::Node& node) {
         if (!target) continue;
         rc.target = *target;
         rc.name = joint ? *targetName : "root." + *targetName;
-        if (const auto [it, inserted] = byTarget.emplace(targetKey(rc.target), raw.size()); !inserted) {
+        if (const auto [it, inserted] = firstChannel.emplace(targetKey(rc.target), ch); !inserted) {
           r_.error(targetNode, rc.name + " is keyed twice",
-                   {"its first channel is at line " + std::to_string(r_.at(raw[it->second].where).line)});
+                   {"its first channel is at line " + std::to_string(r_.at(it->second).line)});
           continue;
         }
         rc.spec.interpolation = defaultInterpolation;
@@ -741,6 +785,7 @@ void Loader::readAnimation(const YAML::Node& node) {
           rc.keyNodes.push_back(keyNode);
           rc.valueNodes.push_back(keyNode.IsSequence() ? keyNode[1] : keyNode["v"]);
         }
+        byTarget.emplace(targetKey(rc.target), raw.size());
         raw.push_back(std::move(rc));
       }
     }
@@ -778,6 +823,13 @@ void Loader::readAnimation(const YAML::Node& node) {
           const auto value = r_.number(entry.second, what + " value of " + *name);
           if (!value) continue;
           auto it = byTarget.find(targetKey(*target));
+          if (const auto channel = firstChannel.find(targetKey(*target));
+              channel != firstChannel.end()) {
+            r_.error(entry.first, *name + " is keyed both in 'channels' and in 'keyframes'",
+                     {"its channel is at line " + std::to_string(r_.at(channel->second).line) +
+                      "; key a joint one way only"});
+            continue;
+          }
           if (it == byTarget.end()) {
             RawChannel rc;
             rc.target = *target;
@@ -788,11 +840,6 @@ void Loader::readAnimation(const YAML::Node& node) {
             rc.spec.extrapolation = defaultExtrapolation;
             it = byTarget.emplace(targetKey(*target), raw.size()).first;
             raw.push_back(std::move(rc));
-          } else if (!raw[it->second].fromKeyframes) {
-            r_.error(entry.first, *name + " is keyed both in 'channels' and in 'keyframes'",
-                     {"its channel is at line " + std::to_string(r_.at(raw[it->second].where).line) +
-                      "; key a joint one way only"});
-            continue;
           }
           animation::Key key;
           key.t = *t;
@@ -807,14 +854,33 @@ void Loader::readAnimation(const YAML::Node& node) {
     finishChannels(raw, node);
     if (r_.failed()) return;
 
+    // Without a 'duration' the clip ends at the last key; that key then answers for its length.
     double lastKey = 0;
-    for (const RawChannel& rc : raw) lastKey = std::max(lastKey, rc.spec.keys.back().t);
+    std::optional<YAML::Node> lastKeyNode;
+    for (const RawChannel& rc : raw) {
+      if (rc.spec.keys.back().t > lastKey) {
+        lastKey = rc.spec.keys.back().t;
+        lastKeyNode = rc.keyNodes.back();
+      }
+    }
     timing.duration = lastKey;
-    if (const auto d = YamlReader::child(node, "duration")) {
+    const auto d = YamlReader::child(node, "duration");
+    if (d) {
       const auto v = r_.number(*d, "'animation.duration'");
       if (v && *v < 0) r_.error(*d, "'animation.duration' must not be negative");
-      else if (v && *v * timing.fps > 1e7) r_.error(*d, "'animation.duration' makes more than 10 million frames");
       if (v) timing.duration = *v;
+    }
+    if (!r_.failed() && timing.duration * timing.fps > 1e7) {
+      std::ostringstream m;
+      m.precision(15);
+      if (d)
+        m << "'animation.duration' of " << d->Scalar() << " s makes ";
+      else
+        m << "the clip ends at its last key, t = " << timing.duration << " s, which makes ";
+      m << std::fixed << std::setprecision(0) << std::floor(timing.duration * timing.fps)
+        << " frames at " << std::defaultfloat << std::setprecision(15) << timing.fps
+        << " fps: the limit is 10 million";
+      r_.error(d ? *d : *lastKeyNode, m.str());
     }
     bool allCycle = !raw.empty();
     for (const RawChannel& rc : raw) {
@@ -823,11 +889,18 @@ void Loader::readAnimation(const YAML::Node& node) {
       allCycle = allCycle && (e == E::Cycle || e == E::CycleOffset || e == E::PingPong);
     }
     timing.loop = allCycle;
-    if (const auto l = YamlReader::child(node, "loop")) {
+    const auto l = YamlReader::child(node, "loop");
+    if (l) {
       if (const auto v = r_.boolean(*l, "'animation.loop'")) timing.loop = *v;
     }
-    if (timing.loop && timing.duration <= 0)
-      r_.error(node, "a looping animation needs a positive duration");
+    if (timing.loop && timing.duration <= 0 && !r_.failed()) {
+      r_.error(d ? *d : (l ? *l : node),
+               "a looping clip needs a positive duration, and this one lasts 0 s",
+               {d ? "'animation.duration' is 0"
+                  : std::string("the clip ends at its last key, t = 0; give 'animation.duration' "
+                                "or a later key") +
+                        (l ? "" : " (the clip loops because every channel cycles)")});
+    }
   }
   if (r_.failed()) return;
   scene_.timing = timing;

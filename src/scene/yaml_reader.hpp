@@ -14,8 +14,26 @@
 
 namespace articula::scene::detail {
 
+// A load records at most this many errors, then stops: a broken or hostile file cannot make the
+// loader collect (and print) without end.
+inline constexpr std::size_t kMaxErrors = 20;
+// Deeper YAML nesting is refused before yaml-cpp's recursive parser sees it; a scene needs 8.
+inline constexpr int kMaxYamlDepth = 64;
+// Every number in a scene lies within +-kMaxMagnitude (1000 km in millimetres, 31 years in
+// seconds): chained placements, interpolated curves and their extrapolation then stay finite.
+inline constexpr double kMaxMagnitude = 1e9;
+
 class YamlReader {
  public:
+  // Thrown by error() when it records the kMaxErrors-th error (with a last "too many errors").
+  struct TooManyErrors {};
+
+  // Parses text as one YAML document (a null node when the text holds none). Records an error
+  // and returns nullopt for a YAML syntax error (located; an unclosed bracket is reported where
+  // it opens), a quoted string that is never closed (which yaml-cpp 0.7 silently accepts),
+  // more than one document, nesting deeper than kMaxYamlDepth, and text that is not UTF-8.
+  std::optional<YAML::Node> parse(std::string_view text);
+
   SourceLocation at(const YAML::Node& node) const;
   void error(const YAML::Node& node, std::string message, std::vector<std::string> notes = {});
   void error(SourceLocation where, std::string message, std::vector<std::string> notes = {});
@@ -33,7 +51,8 @@ class YamlReader {
   // The child `key`, recording "missing required key" at the map when absent.
   std::optional<YAML::Node> required(const YAML::Node& map, std::string_view key, std::string_view what);
 
-  std::optional<double> number(const YAML::Node& node, std::string_view what);  // finite
+  std::optional<double> number(const YAML::Node& node,
+                               std::string_view what);  // finite, |x| <= kMaxMagnitude
   std::optional<std::string> string(const YAML::Node& node, std::string_view what);
   std::optional<bool> boolean(const YAML::Node& node, std::string_view what);
   std::optional<Eigen::Vector3d> vector3(const YAML::Node& node, std::string_view what);
@@ -41,6 +60,8 @@ class YamlReader {
   std::optional<std::vector<double>> numbers(const YAML::Node& node, std::size_t n, std::string_view what);
 
  private:
+  void syntaxError(std::string_view text, const YAML::Exception& e);
+
   std::vector<Diagnostic> diagnostics_;
 };
 

@@ -179,8 +179,11 @@ TEST(SceneLoader, RejectsNaNAnywhere) {
 }
 
 TEST(SceneLoader, ReportsYamlSyntaxErrorsWithTheirLocation) {
-  const std::string e = errorsOf("articula: 1\nfigure: {links: [\n");
-  EXPECT_EQ(e.rfind("scene.yaml:3:1: error: YAML syntax error: ", 0), 0u) << e;
+  // yaml-cpp gives up at the end of the file; the message points at the bracket left open.
+  EXPECT_EQ(errorsOf("articula: 1\nfigure: {links: [\n"),
+            "scene.yaml:2:17: error: YAML syntax error: this '[' is never closed by a ']'\n"
+            " 2 | figure: {links: [\n"
+            "   |                 ^\n");
 }
 
 TEST(SceneLoader, ReportsACycleOfParents) {

@@ -1,0 +1,488 @@
+// Reliability, end to end (issue 7): every bad input exits 2 with its one expected message and
+// writes nothing; every environment failure (an output folder that cannot be created or written,
+// a disk that fills up mid-sequence, no GL context) exits 3 with a message naming the path, leaves
+// no partial PNG and keeps the frames already written intact; a signal stops a render cleanly.
+//
+// The bad corpus (tests/data/scenes/bad/, see its README) runs through cli::run in this process,
+// which is what main() calls: every file, fast. A few cases also run through the real executable.
+// The full-disk and read-only cases mount a small tmpfs (root only; skipped where mounting is not
+// permitted) and always unmount it.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/run.hpp"
+#include "io/png.hpp"
+
+namespace articula::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path source() {
+  static const fs::path dir = fs::canonical(ARTICULA_SOURCE_DIR);
+  return dir;
+}
+// A valid scene of the test's own (built-in shapes, frames 0-60), so that the examples in scenes/
+// can change without changing these tests.
+fs::path arm() {
+  static const fs::path file =
+      fs::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/reliability_arm.yaml");
+  return file;
+}
+fs::path corpus() {
+  static const fs::path dir = fs::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/bad");
+  return dir;
+}
+
+// Mesh-file errors are found when the render loads the meshes; this test is where their messages
+// are checked (the scene test only checks that their scene text loads).
+const std::set<std::string> kFoundWhenMeshesLoad = {"mesh_empty_file",    "mesh_garbage_glb",
+                                                    "mesh_nan_vertex",    "mesh_no_triangles",
+                                                    "mesh_truncated_stl", "mesh_zero_triangles"};
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+  if (from.empty()) return text;
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// A fresh, empty folder in the build tree.
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(ARTICULA_BINARY_DIR) / "reliability_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return fs::canonical(dir);
+}
+
+std::vector<std::string> listing(const fs::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> namesWithExtension(const std::string& ext) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(corpus()))
+    if (e.path().extension() == ext) names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool updating() {
+  const char* v = std::getenv("ARTICULA_UPDATE_EXPECTED");
+  return v != nullptr && std::string(v) == "1";
+}
+
+struct Outcome {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+// cli::run in this process, as main() calls it.
+Outcome runInProcess(std::vector<std::string> args) {
+  args.insert(args.begin(), "articula");
+  std::ostringstream out, err;
+  Outcome o;
+  o.exitCode = run(args, out, err);
+  o.out = out.str();
+  o.err = err.str();
+  return o;
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> w;
+  for (std::string s; in >> s;) w.push_back(s);
+  return w;
+}
+
+// The real executable through the shell: `env` goes before it, `args` after; stderr is captured,
+// stdout dropped.
+Outcome runExecutable(const std::string& args, const std::string& env = "") {
+  const std::string command = env + " " ARTICULA_EXE " " + args + " 2>&1 >/dev/null";
+  Outcome o;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return o;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    o.err.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  o.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return o;
+}
+
+std::string withPlaceholders(const std::string& text, const fs::path& out) {
+  return replaceAll(
+      replaceAll(replaceAll(text, out.string(), "<out>"), corpus().string(), "<corpus>"),
+      source().string(), "<source>");
+}
+
+std::string expectedFor(const std::string& name) {
+  const fs::path file = corpus() / (name + ".expected");
+  EXPECT_TRUE(fs::exists(file)) << "missing " << file
+                                << " (ARTICULA_UPDATE_EXPECTED=1 writes it; review it)";
+  return readText(file);
+}
+
+// ---- The bad corpus through the command line ---------------------------------------------------
+
+// One test per kind for the whole corpus (one process under CTest); each failure names its file.
+TEST(BadCorpus, EveryBadSceneExitsTwoWithItsMessageAndWritesNothing) {
+  for (const std::string& name : namesWithExtension(".yaml")) {
+    SCOPED_TRACE("scene: " + (corpus() / (name + ".yaml")).string());
+    const fs::path out = freshDir("scene_" + name);
+    const Outcome o = runInProcess({"render", (corpus() / (name + ".yaml")).string(), "--size",
+                                    "64x48", "-q", "-o", (out / "frames" / "f_####.png").string()});
+    const std::string err = withPlaceholders(o.err, out);
+    if (updating() && kFoundWhenMeshesLoad.count(name))
+      std::ofstream(corpus() / (name + ".expected"), std::ios::binary | std::ios::trunc) << err;
+    EXPECT_EQ(o.exitCode, kBadInput) << err;
+    EXPECT_EQ(err, expectedFor(name));
+    EXPECT_EQ(o.out, "");
+    EXPECT_EQ(listing(out), std::vector<std::string>{})
+        << "a bad scene must not create the output folder";
+    fs::remove_all(out);
+  }
+}
+
+// NAME.args: one command line (after "articula"), words separated by spaces, with <source>,
+// <corpus> and <out> (an empty folder that must stay empty) for the paths.
+TEST(BadCorpus, EveryBadCommandLineExitsTwoWithItsMessageAndWritesNothing) {
+  for (const std::string& name : namesWithExtension(".args")) {
+    SCOPED_TRACE("command line: " + (corpus() / (name + ".args")).string());
+    const fs::path out = freshDir("args_" + name);
+    std::string line = readText(corpus() / (name + ".args"));
+    line = replaceAll(
+        replaceAll(replaceAll(line, "<source>", source().string()), "<corpus>", corpus().string()),
+        "<out>", out.string());
+    const Outcome o = runInProcess(words(line));
+    const std::string err = withPlaceholders(o.err, out);
+    if (updating())
+      std::ofstream(corpus() / (name + ".expected"), std::ios::binary | std::ios::trunc) << err;
+    EXPECT_EQ(o.exitCode, kBadInput) << err;
+    EXPECT_EQ(err, expectedFor(name));
+    EXPECT_EQ(o.out, "");
+    EXPECT_EQ(listing(out), std::vector<std::string>{}) << "bad arguments must not write anything";
+    fs::remove_all(out);
+  }
+}
+
+// The same, through the real executable, for one of each kind.
+TEST(Reliability, TheExecutableGivesTheSameMessagesAndExitCodes) {
+  const fs::path out = freshDir("executable");
+  for (const char* name : {"unknown_parent", "mesh_truncated_stl", "yaml_unclosed_quote"}) {
+    const Outcome o =
+        runExecutable("render " + (corpus() / (std::string(name) + ".yaml")).string() + " -q -o " +
+                      (out / "frames" / "f_####.png").string());
+    EXPECT_EQ(o.exitCode, 2) << name;
+    EXPECT_EQ(withPlaceholders(o.err, out), expectedFor(name)) << name;
+  }
+  const Outcome o = runExecutable("render " + arm().string() + " --size 100000x100000 -o " +
+                                  (out / "frames" / "f_####.png").string());
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_EQ(withPlaceholders(o.err, out), expectedFor("size_too_large"));
+  EXPECT_EQ(listing(out), std::vector<std::string>{});
+}
+
+// ---- Mesh paths stay inside the scene's folder
+// ---------------------------------------------------
+
+// A scene folder with a mesh in it, a folder outside it with another, and symlinks between them.
+class MeshPaths : public testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = freshDir("mesh_paths");
+    scenes_ = root_ / "scenes";
+    outside_ = root_ / "outside";
+    fs::create_directories(scenes_ / "parts");
+    fs::create_directories(outside_);
+    fs::copy_file(source() / "tests/data/meshes/box_ascii.stl", scenes_ / "parts" / "box.stl");
+    fs::copy_file(source() / "tests/data/meshes/box_ascii.stl", outside_ / "box.stl");
+    fs::create_symlink(outside_ / "box.stl", scenes_ / "link_to_outside.stl");  // absolute target
+    fs::create_symlink("../outside", scenes_ / "outside_folder");            // relative, a folder
+    fs::create_symlink("parts/box.stl", scenes_ / "link_inside.stl");        // stays inside
+    fs::create_symlink(scenes_ / "parts", outside_ / "parts_from_outside");  // into the folder
+  }
+
+  // `articula pose` checks mesh paths as `render` does, without needing GL.
+  Outcome pose(const std::string& file, const std::vector<std::string>& extra = {}) {
+    const fs::path scene = scenes_ / "scene.yaml";
+    std::ofstream(scene, std::ios::trunc)
+        << "articula: 1\nfigure:\n  links:\n    - name: base\n      meshes: [{file: " << file
+        << "}]\n";
+    std::vector<std::string> args{"pose", scene.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    Outcome o = runInProcess(args);
+    o.err = replaceAll(o.err, root_.string(), "<root>");
+    return o;
+  }
+
+  std::string refused(const std::string& file, const std::string& folder) {
+    return "<root>/scenes/scene.yaml:5:23: error: mesh file '" + file +
+           "' is outside the scene's folder '<root>/scenes'\n"
+           " 5 |       meshes: [{file: " +
+           file +
+           "}]\n"
+           "   |                       ^\n"
+           "<root>/scenes/scene.yaml: note: scenes may read files only under their own folder; to "
+           "allow another, "
+           "pass --allow-path " +
+           folder + "\n";
+  }
+
+  fs::path root_, scenes_, outside_;
+};
+
+TEST_F(MeshPaths, AFileInsideTheFolderLoads) {
+  EXPECT_EQ(pose("parts/box.stl").exitCode, 0);
+  EXPECT_EQ(pose("parts/../parts/box.stl").exitCode, 0);                  // '..' that stays inside
+  EXPECT_EQ(pose((scenes_ / "parts" / "box.stl").string()).exitCode, 0);  // absolute, inside
+  EXPECT_EQ(pose("link_inside.stl").exitCode, 0);  // a symlink whose target is inside
+}
+
+TEST_F(MeshPaths, DotDotThatLeavesTheFolderIsRefusedWithTheWayToAllowIt) {
+  const Outcome o = pose("../outside/box.stl");
+  EXPECT_EQ(o.exitCode, kBadInput);
+  EXPECT_EQ(o.err, refused("../outside/box.stl", "<root>/outside"));
+}
+
+TEST_F(MeshPaths, AnAbsolutePathOutsideIsRefused) {
+  const Outcome o = pose((outside_ / "box.stl").string());
+  EXPECT_EQ(o.exitCode, kBadInput);
+  EXPECT_EQ(o.err, refused("<root>/outside/box.stl", "<root>/outside"));
+}
+
+TEST_F(MeshPaths, SymlinksArePathsToWhereTheyPoint) {
+  Outcome o = pose("link_to_outside.stl");
+  EXPECT_EQ(o.exitCode, kBadInput);
+  EXPECT_EQ(o.err, refused("link_to_outside.stl", "<root>/outside"));
+  o = pose("outside_folder/box.stl");  // through a symlinked folder
+  EXPECT_EQ(o.exitCode, kBadInput);
+  EXPECT_EQ(o.err, refused("outside_folder/box.stl", "<root>/outside"));
+}
+
+TEST_F(MeshPaths, AllowPathLetsAnotherFolderIn) {
+  EXPECT_EQ(pose("../outside/box.stl", {"--allow-path", outside_.string()}).exitCode, 0);
+  EXPECT_EQ(pose("link_to_outside.stl", {"--allow-path", outside_.string()}).exitCode, 0);
+  // Allowed by where it points, not by how it is named: a symlink into the scene's folder is fine.
+  EXPECT_EQ(pose((outside_ / "parts_from_outside" / "box.stl").string()).exitCode, 0);
+  // And a relative --allow-path is relative to the working directory, not to the scene.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(root_);
+  const Outcome o = pose("../outside/box.stl", {"--allow-path", "outside"});
+  fs::current_path(cwd);
+  EXPECT_EQ(o.exitCode, 0) << o.err;
+}
+
+// ---- Environment failures: exit 3, nothing partial
+// -----------------------------------------------
+
+std::string renderArgs(const fs::path& pattern, const std::string& frames,
+                       const std::string& extra = "") {
+  return "render " + arm().string() + " --size 160x120 -q --frames " + frames + " -o " +
+         pattern.string() + " " + extra;
+}
+
+bool isPng(const fs::path& p) {
+  try {
+    const image::Image image = io::readPng(p);
+    return image.width == 160 && image.height == 120;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+TEST(Reliability, AnOutputFolderThatCannotBeCreatedExitsThree) {
+  const fs::path dir = freshDir("cannot_create");
+  std::ofstream(dir / "file") << "x";  // a file where the folder should be
+  const Outcome o = runExecutable(renderArgs(dir / "file" / "sub" / "f_####.png", "0"));
+  EXPECT_EQ(o.exitCode, 3) << o.err;
+  EXPECT_EQ(o.err, "articula: error: output: cannot create the folder '" +
+                       (dir / "file" / "sub").string() + "': Not a directory\n");
+  EXPECT_EQ(listing(dir), std::vector<std::string>{"file"});
+}
+
+// A tmpfs mounted for one test, unmounted by the destructor whatever happens in between.
+class Tmpfs {
+ public:
+  Tmpfs(const fs::path& dir, const std::string& options, unsigned long flags = 0) : dir_(dir) {
+    ::umount2(dir_.c_str(), MNT_DETACH);  // left over from a run that was killed
+    fs::create_directories(dir_);
+    if (::mount("tmpfs", dir_.c_str(), "tmpfs", flags, options.c_str()) == 0)
+      mounted_ = true;
+    else
+      error_ = std::strerror(errno);
+  }
+  ~Tmpfs() {
+    if (mounted_ && ::umount2(dir_.c_str(), 0) != 0) ::umount2(dir_.c_str(), MNT_DETACH);
+  }
+  Tmpfs(const Tmpfs&) = delete;
+  Tmpfs& operator=(const Tmpfs&) = delete;
+  bool mounted() const { return mounted_; }
+  const std::string& error() const { return error_; }
+  bool remount(const std::string& options) {
+    return ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT, options.c_str()) == 0;
+  }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+  std::string error_;
+};
+
+bool isMountPoint(const fs::path& dir) {
+  const std::string mounts = readText("/proc/self/mounts");
+  return mounts.find(" " + dir.string() + " ") != std::string::npos;
+}
+
+TEST(Reliability, AFullDiskStopsWithExitThreeAndKeepsTheFramesAlreadyWritten) {
+  const fs::path reference = freshDir("full_disk_reference");
+  const fs::path disk = freshDir("full_disk") / "mnt";
+  ASSERT_EQ(runExecutable(renderArgs(reference / "f_####.png", "0-9")).exitCode, 0);
+  {
+    // 64 KiB: room for about four 160x120 frames of ~14 KB each.
+    Tmpfs tmpfs(disk, "size=64k,mode=0755");
+    if (!tmpfs.mounted())
+      GTEST_SKIP() << "cannot mount a tmpfs here (" << tmpfs.error() << "); run as root";
+    const Outcome o = runExecutable(renderArgs(disk / "f_####.png", "0-9"));
+    EXPECT_EQ(o.exitCode, 3) << o.err;
+    const std::string prefix = "articula: error: png: cannot write '" + disk.string() + "/f_00";
+    EXPECT_EQ(o.err.rfind(prefix, 0), 0u) << o.err;
+    EXPECT_NE(o.err.find(".png': No space left on device\n"), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "one message:\n" << o.err;
+
+    const std::vector<std::string> written = listing(disk);
+    EXPECT_GE(written.size(), 1u) << "the disk should have held a few frames";
+    EXPECT_LT(written.size(), 10u) << "the disk should have filled up";
+    for (const std::string& name : written) {
+      EXPECT_EQ(name.find(".tmp"), std::string::npos) << "a partial file is left: " << name;
+      EXPECT_TRUE(isPng(disk / name)) << name;
+      EXPECT_EQ(readText(disk / name), readText(reference / name))
+          << name << " differs from the reference";
+    }
+    // With room again, --skip-existing completes the very same sequence.
+    ASSERT_TRUE(tmpfs.remount("size=1m"));
+    const Outcome rerun = runExecutable(renderArgs(disk / "f_####.png", "0-9", "--skip-existing"));
+    EXPECT_EQ(rerun.exitCode, 0) << rerun.err;
+    EXPECT_EQ(listing(disk), listing(reference));
+    for (const std::string& name : listing(reference))
+      EXPECT_EQ(readText(disk / name), readText(reference / name)) << name;
+  }
+  EXPECT_FALSE(isMountPoint(disk)) << "the tmpfs is still mounted";
+}
+
+TEST(Reliability, AReadOnlyOutputFolderExitsThree) {
+  const fs::path disk = freshDir("read_only") / "mnt";
+  {
+    Tmpfs tmpfs(disk, "size=64k", MS_RDONLY);
+    if (!tmpfs.mounted())
+      GTEST_SKIP() << "cannot mount a tmpfs here (" << tmpfs.error() << "); run as root";
+    // Root may write into any folder whatever its mode; a read-only file system stops even root.
+    const Outcome o = runExecutable(renderArgs(disk / "f_####.png", "0-2"));
+    EXPECT_EQ(o.exitCode, 3) << o.err;
+    EXPECT_EQ(o.err,
+              "articula: error: output: cannot write into the folder '" + disk.string() + "'\n");
+    EXPECT_EQ(listing(disk), std::vector<std::string>{});
+  }
+  EXPECT_FALSE(isMountPoint(disk));
+}
+
+TEST(Reliability, NoGlContextExitsThreeSayingWhatWasTriedAndWritesNothing) {
+  const fs::path out = freshDir("no_gl");
+  // Mesa cannot offer the 3.3 core profile articula asks for when told to expose GL 2.1 only, so
+  // OSMesaCreateContextAttribs fails as it does on a machine without a usable driver.
+  const Outcome o = runExecutable(renderArgs(out / "frames" / "f_####.png", "0-2"),
+                                  "MESA_GL_VERSION_OVERRIDE=2.1");
+  EXPECT_EQ(o.exitCode, 3) << o.err;
+  EXPECT_EQ(o.err,
+            "articula: error: OSMesa: OSMesaCreateContextAttribs failed for an OpenGL 3.3 "
+            "core-profile context (RGBA8, "
+            "24-bit depth); libOSMesa from Mesa with the llvmpipe driver is needed (Debian: "
+            "libosmesa6); Mesa's "
+            "environment has MESA_GL_VERSION_OVERRIDE=2.1, which may forbid it\n");
+  EXPECT_EQ(listing(out), std::vector<std::string>{}) << "no output folder without a GL context";
+}
+
+// Mesa 22.3's OSMesaCreateContextAttribs dereferences a null screen when GALLIUM_DRIVER names a
+// driver libOSMesa does not have, and the process would die of SIGSEGV inside it: the context
+// refuses such a value first.
+TEST(Reliability, AnUnknownGalliumDriverExitsThreeInsteadOfCrashingInMesa) {
+  const fs::path out = freshDir("unknown_gallium_driver");
+  const Outcome o =
+      runExecutable(renderArgs(out / "frames" / "f_####.png", "0"), "GALLIUM_DRIVER=nonexistent");
+  EXPECT_EQ(o.exitCode, 3) << o.err;
+  EXPECT_EQ(o.err,
+            "articula: error: OSMesa: GALLIUM_DRIVER=nonexistent names a driver that libOSMesa "
+            "does not have (it has "
+            "llvmpipe and softpipe); unset GALLIUM_DRIVER or set it to llvmpipe\n");
+  EXPECT_EQ(listing(out), std::vector<std::string>{});
+}
+
+TEST(Reliability, SigintStopsBetweenFramesAndKeepsEveryWrittenFrameWhole) {
+  const fs::path cut = freshDir("sigint");
+  const std::string pattern = (cut / "f_####.png").string();
+  const std::string scene = arm().string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::execl(ARTICULA_EXE, ARTICULA_EXE, "render", scene.c_str(), "--size", "320x240", "--frames",
+            "0-59", "-q", "-o", pattern.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int i = 0; i < 400 && listing(cut).size() < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(child, SIGINT);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  const std::vector<std::string> written = listing(cut);
+  ASSERT_GE(written.size(), 1u);
+  EXPECT_LT(written.size(), 60u) << "the signal came too late to interrupt anything";
+  // Every file there is a whole frame, the same as an uninterrupted render of that frame.
+  const fs::path reference = freshDir("sigint_reference");
+  std::string frames;
+  for (const std::string& name : written) {
+    ASSERT_EQ(name.find(".tmp"), std::string::npos) << "a partial file is left: " << name;
+    frames += (frames.empty() ? "" : ",") + std::to_string(std::stoi(name.substr(2, 4)));
+  }
+  ASSERT_EQ(runExecutable("render " + scene + " --size 320x240 -q --frames " + frames + " -o " +
+                          (reference / "f_####.png").string())
+                .exitCode,
+            0);
+  for (const std::string& name : written)
+    EXPECT_EQ(readText(cut / name), readText(reference / name)) << name;
+}
+
+}  // namespace
+}  // namespace articula::cli

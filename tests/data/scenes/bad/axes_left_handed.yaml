@@ -1,0 +1,5 @@
+articula: 1
+figure:
+  root: {axes: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}
+  links:
+    - name: base

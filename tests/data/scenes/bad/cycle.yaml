@@ -1,0 +1,6 @@
+articula: 1
+figure:
+  links:
+    - name: base
+    - {name: upper, parent: lower, joint: {type: fixed}}
+    - {name: lower, parent: upper, joint: {type: fixed}}

@@ -1,0 +1,8 @@
+articula: 1
+figure:
+  links:
+    - name: base
+    - name: arm
+      joint: {type: fixed}
+    - name: arm
+      joint: {type: fixed}

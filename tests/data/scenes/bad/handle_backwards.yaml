@@ -1,0 +1,15 @@
+articula: 1
+figure:
+  links:
+    - name: base
+    - name: shoulder
+      joint: {type: revolute, axis: [0, 0, 1], limits: [-90, 90]}
+    - name: elbow
+      joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0, 0.3]}}
+animation:
+  channels:
+    - joint: shoulder
+      interpolation: bezier
+      keys:
+        - {t: 0, v: 0, out: [-0.3, 10]}
+        - {t: 1, v: 45}

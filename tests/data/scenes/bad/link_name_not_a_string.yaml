@@ -1,0 +1,4 @@
+articula: 1
+figure:
+  links:
+    - name: [base]

@@ -1,0 +1,3 @@
+articula: 1
+figure:
+  links: {name: base}

@@ -1,0 +1,2 @@
+articula: 1
+units: {length: m, angle: deg}

@@ -1,0 +1,3 @@
+figure:
+  links:
+    - name: base

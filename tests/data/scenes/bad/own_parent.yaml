@@ -1,0 +1,7 @@
+articula: 1
+figure:
+  links:
+    - name: base
+    - name: arm
+      parent: arm
+      joint: {type: fixed}

@@ -1,0 +1,5 @@
+articula: 1
+figure:
+  links:
+    - name: base
+      joint: {type: revolute, axis: [0, 0, 1]}

@@ -1,0 +1,2 @@
+- articula: 1
+- figure: {links: [{name: base}]}

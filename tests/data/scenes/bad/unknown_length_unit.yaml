@@ -1,0 +1,5 @@
+articula: 1
+units: {length: inch}
+figure:
+  links:
+    - name: base

@@ -1,0 +1,4 @@
+articula: 2
+figure:
+  links:
+    - name: base

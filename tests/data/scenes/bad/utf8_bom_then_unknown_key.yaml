@@ -1,0 +1,3 @@
+﻿articla: 1
+figure:
+  links: [{name: base}]

@@ -1,0 +1,4 @@
+articula: one
+figure:
+  links:
+    - name: base

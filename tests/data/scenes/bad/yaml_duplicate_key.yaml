@@ -1,0 +1,7 @@
+articula: 1
+figure:
+  links:
+    - name: base
+    - name: arm
+      joint: {type: revolute, axis: [0, 0, 1]}
+      joint: {type: fixed}

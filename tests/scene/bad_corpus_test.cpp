@@ -1,0 +1,150 @@
+// The bad-input corpus, tests/data/scenes/bad/: one error per file, named after it. Each scene
+// NAME.yaml sits next to NAME.expected, the loader's whole message (locations, source lines,
+// carets and notes) with the corpus folder's absolute path written as <corpus> and the
+// repository's as <source>. This test loads
+// every scene in-process and compares the full text; tests/cli/reliability_test.cpp runs the same
+// files through `articula render` and also checks the exit code and that nothing was written.
+//
+// ARTICULA_UPDATE_EXPECTED=1 rewrites the .expected files from what the loader says: for a new
+// file or an improved message; review the diff before keeping it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace articula::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Scenes whose text is valid: their error is in the mesh file, which the io module reads when a
+// render starts, so their message can only be checked through the executable (reliability_test).
+const std::set<std::string> kFoundWhenMeshesLoad = {"mesh_empty_file",    "mesh_garbage_glb",
+                                                    "mesh_nan_vertex",    "mesh_no_triangles",
+                                                    "mesh_truncated_stl", "mesh_zero_triangles"};
+
+// Files about how errors combine: several errors, or too many of them.
+const std::set<std::string> kManyErrors = {"too_many_errors",
+                                           "joint_keyed_twice_after_a_failed_channel"};
+
+fs::path corpus() {
+  // Canonical, because the loader reports mesh paths and folders canonically.
+  static const fs::path dir = fs::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/bad");
+  return dir;
+}
+
+fs::path source() {
+  static const fs::path dir = fs::canonical(ARTICULA_SOURCE_DIR);
+  return dir;
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// The scenes' names (NAME of NAME.yaml), sorted.
+std::vector<std::string> sceneNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(corpus()))
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool updating() {
+  const char* v = std::getenv("ARTICULA_UPDATE_EXPECTED");
+  return v != nullptr && std::string(v) == "1";
+}
+
+TEST(BadCorpus, EveryFileHasItsExpectationAndNothingElseIsThere) {
+  std::set<std::string> scenes, expectations, cliCases;
+  for (const auto& entry : fs::directory_iterator(corpus())) {
+    const std::string file = entry.path().filename().string();
+    const std::string ext = entry.path().extension().string();
+    const std::string stem = entry.path().stem().string();
+    if (entry.is_directory()) {
+      EXPECT_EQ(file, "meshes") << "unexpected folder in the corpus: " << file;
+    } else if (ext == ".yaml") {
+      scenes.insert(stem);
+    } else if (ext == ".args") {
+      cliCases.insert(stem);
+    } else if (ext == ".expected") {
+      expectations.insert(stem);
+    } else {
+      EXPECT_EQ(file, "README.md")
+          << "unexpected file in the corpus (a scene is NAME.yaml, a command line NAME.args, "
+             "each with NAME.expected; meshes go in meshes/): "
+          << file;
+    }
+  }
+  for (const std::string& s : scenes)
+    EXPECT_TRUE(expectations.count(s)) << s << ".yaml has no " << s << ".expected";
+  for (const std::string& s : cliCases)
+    EXPECT_TRUE(expectations.count(s)) << s << ".args has no " << s << ".expected";
+  for (const std::string& s : scenes)
+    EXPECT_FALSE(cliCases.count(s)) << s << " is both a scene and a command line";
+  for (const std::string& e : expectations)
+    EXPECT_TRUE(scenes.count(e) || cliCases.count(e))
+        << e << ".expected belongs to no NAME.yaml or NAME.args";
+  for (const std::string& m : kFoundWhenMeshesLoad)
+    EXPECT_TRUE(scenes.count(m)) << m << " is listed but not in the corpus";
+  EXPECT_GE(scenes.size() + cliCases.size(), 50u);
+}
+
+// One test for the whole corpus (one process under CTest, however many files there are); each
+// failure names its file.
+TEST(BadCorpus, EveryScenesMessageIsExactlyTheExpectedOne) {
+  const std::vector<std::string> names = sceneNames();
+  for (const std::string& name : names) {
+    SCOPED_TRACE("scene: " + (corpus() / (name + ".yaml")).string());
+    const fs::path expectedFile = corpus() / (name + ".expected");
+    std::string actual = "(the scene loaded without an error)\n";
+    try {
+      loadScene(corpus() / (name + ".yaml"));
+    } catch (const SceneError& e) {
+      actual = replaceAll(replaceAll(e.what(), corpus().string(), "<corpus>"), source().string(),
+                          "<source>");
+    }
+    if (kFoundWhenMeshesLoad.count(name)) {
+      // The scene itself is fine; the message is checked end to end (reliability_test.cpp).
+      EXPECT_EQ(actual, "(the scene loaded without an error)\n");
+      EXPECT_NE(readText(expectedFile).find(": error: cannot load mesh: "), std::string::npos)
+          << expectedFile;
+      continue;
+    }
+    if (updating()) std::ofstream(expectedFile, std::ios::binary | std::ios::trunc) << actual;
+    if (!fs::exists(expectedFile)) {
+      ADD_FAILURE() << "missing expectation " << expectedFile
+                    << " (ARTICULA_UPDATE_EXPECTED=1 writes it; review it)";
+      continue;
+    }
+    EXPECT_EQ(actual, readText(expectedFile));
+    // One error per file: the corpus names the error each file makes.
+    std::size_t errors = 0;
+    for (std::size_t at = actual.find(": error: "); at != std::string::npos;
+         at = actual.find(": error: ", at + 1))
+      ++errors;
+    if (!kManyErrors.count(name)) {
+      EXPECT_EQ(errors, 1u) << "a corpus file should make exactly one error:\n" << actual;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace articula::scene
