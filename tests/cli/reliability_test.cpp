@@ -126,9 +126,12 @@ std::vector<std::string> words(const std::string& line) {
 }
 
 // The real executable through the shell: `env` goes before it, `args` after; stderr is captured,
-// stdout dropped.
+// stdout dropped. Under LeakSanitizer (the asan preset) the child's list of suppressions, printed
+// at exit, would follow the message: it is turned off.
 Outcome runExecutable(const std::string& args, const std::string& env = "") {
-  const std::string command = env + " " ARTICULA_EXE " " + args + " 2>&1 >/dev/null";
+  const std::string command =
+      "LSAN_OPTIONS=\"${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0\" " + env +
+      " " ARTICULA_EXE " " + args + " 2>&1 >/dev/null";
   Outcome o;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return o;
