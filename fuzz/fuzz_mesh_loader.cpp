@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes as a mesh file. io::loadMesh reads files (assimp picks the importer
 // from the extension and the content), so the bytes go to a temporary file whose extension comes
-// from the first byte. loadMesh must return a mesh or throw InputError; anything else is a bug.
+// from the first byte (modulo 7). loadMesh must return a mesh or throw InputError; anything else is
+// a bug.
 #include <unistd.h>
 
 #include <cmath>
@@ -39,9 +40,10 @@ std::filesystem::path scratchFolder() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  // The formats of docs/scene-format.md; the first byte chooses, the rest is the file.
+  // The formats io::loadMesh accepts (any other extension is refused before assimp); the first
+  // byte chooses, the rest is the file.
   static const char* const kExtensions[] = {".stl", ".obj", ".ply", ".gltf",
-                                            ".glb", ".dae", ".fbx", ".off"};
+                                            ".glb", ".dae", ".fbx"};
   constexpr std::size_t kCount = sizeof kExtensions / sizeof kExtensions[0];
   if (size < 1) return 0;
   const std::filesystem::path file =

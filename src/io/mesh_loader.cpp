@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -434,6 +435,35 @@ void checkFinite(const aiScene& scene, const std::filesystem::path& file) {
   }
 }
 
+// Why the import failed, for the message. Two of assimp's reasons say little about the file; for
+// those, what is wrong with it.
+std::string importFailure(const std::filesystem::path& file, const std::string& reason) {
+  if (reason.rfind("Failed to determine STL storage representation", 0) == 0) {
+    // assimp reads a file as binary STL when its size is 84 + 50 * (the header's triangle count),
+    // else as ASCII STL when it starts with "solid": this file is neither.
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    unsigned char head[84] = {};
+    std::ifstream in(file, std::ios::binary);
+    in.read(reinterpret_cast<char*>(head), sizeof head);
+    if (ec || in.gcount() != static_cast<std::streamsize>(sizeof head))
+      return "not an STL file: " + std::to_string(ec ? 0 : size) +
+             " bytes are too few for a binary STL (84 at least), and an ASCII STL starts with "
+             "'solid'";
+    const std::uint32_t count =
+        static_cast<std::uint32_t>(head[80]) | static_cast<std::uint32_t>(head[81]) << 8 |
+        static_cast<std::uint32_t>(head[82]) << 16 | static_cast<std::uint32_t>(head[83]) << 24;
+    const std::uint64_t expected = 84 + 50 * std::uint64_t{count};
+    return "not an STL file: as binary STL its header announces " + std::to_string(count) +
+           " triangles, which take " + std::to_string(expected) + " bytes, but the file has " +
+           std::to_string(size) + (size < expected ? " (truncated?)" : "") +
+           "; an ASCII STL starts with 'solid'";
+  }
+  if (reason == "No meshes remaining")  // SortByPType removed every point and line
+    return "no triangles (empty mesh): the file holds only points or lines";
+  return "assimp cannot import it: " + reason;
+}
+
 void checkReadable(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) fail(file, "cannot read mesh: is a directory");
@@ -466,8 +496,7 @@ Mesh loadMesh(const std::filesystem::path& file) {
   // Two stages: the raw (validated) scene is checked for NaN/Inf first, because FindInvalidData
   // would otherwise drop such a mesh silently, then the post-processing runs.
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
-  if (scene == nullptr)
-    fail(file, std::string("assimp cannot import it: ") + importer.GetErrorString());
+  if (scene == nullptr) fail(file, importFailure(file, importer.GetErrorString()));
   checkFinite(*scene, file);
   // No aiProcess_GenSmoothNormals: assimp computes it per vertex index, which is wrong for indexed
   // files (glTF, PLY: a shared box corner gets one face's normal); normals are generated below.
@@ -475,8 +504,7 @@ Mesh loadMesh(const std::filesystem::path& file) {
                                        aiProcess_FindDegenerates | aiProcess_FindInvalidData |
                                        aiProcess_JoinIdenticalVertices |
                                        aiProcess_ValidateDataStructure);
-  if (scene == nullptr)
-    fail(file, std::string("assimp cannot import it: ") + importer.GetErrorString());
+  if (scene == nullptr) fail(file, importFailure(file, importer.GetErrorString()));
   if (scene->mRootNode == nullptr) fail(file, "no triangles (empty mesh)");
 
   const Format format = formatOf(*scene, file);
