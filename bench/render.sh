@@ -31,6 +31,7 @@ scene=$data/heavy_arm.yaml
 long=$data/heavy_arm_long.yaml
 frames=120
 size=1280x720
+encoder_threads=2  # cli::kEncoderThreads
 
 now() { date +%s.%N; }
 median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR + 1) / 2]; else printf "%.4f\n", (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
@@ -60,38 +61,44 @@ echo "- Mesa (libosmesa6): $(dpkg-query -W -f='${Version}' libosmesa6 2>/dev/nul
 echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC'), load average at start: $(load)"
 echo
 
-echo "## Frames/s: $frames frames at $size, shadows on, PNG level 1 (Sub), median of $repeats"
+echo "## Frames/s: $frames frames at $size, shadows on, PNG level 1, no filter"
 echo
-echo "| AA | render only (frames/s) | encode only, 2 threads (frames/s) | encode 1 thread (ms/frame) | end-to-end process (frames/s) | end-to-end after 1st PNG (frames/s) | end-to-end / render only | PNG KiB | load |"
+echo "Render only and end to end are timed in one bench_render_stages process, $repeats alternated pairs"
+echo "(medians; the ratio's range over the pairs in brackets). The whole process is \`articula render\`"
+echo "from start to exit (start-up included), median of $repeats."
+echo
+echo "| AA | render only (frames/s) | end to end (frames/s) | end to end / render only | encode only, $encoder_threads threads (frames/s) | encode, 1 thread (ms/frame) | whole process (frames/s) | PNG KiB | load |"
 echo "|---|---|---|---|---|---|---|---|---|"
-ttf_msaa=""
 for aa in none msaa fxaa; do
-  # Time to the first PNG for this AA mode (median of 10), for the "after the first PNG" rate.
-  ttf=$(for _ in $(seq 10); do render_seconds "$scene" --frames 0 --size "$size" --aa "$aa"; done | median)
-  [[ $aa == msaa ]] && ttf_msaa=$ttf
   e2e=$(for _ in $(seq "$repeats"); do render_seconds "$scene" --frames "0-$((frames - 1))" --size "$size" --aa "$aa"; done | median)
-  render_fps=- encode_fps=- encode1=- kib=- ratio=-
+  process_fps=$(awk -v n="$frames" -v s="$e2e" 'BEGIN {printf "%.2f", n / s}')
   if ((have_stages)); then
-    lines=$(for _ in $(seq "$repeats"); do "$stages" stages "$scene" "$size" "$aa" "$frames" "$data"; done)
-    render_fps=$(echo "$lines" | field render_fps | median)
-    encode_fps=$(echo "$lines" | field encode2_fps | median)
-    encode1=$(echo "$lines" | field encode1_ms | median)
-    kib=$(echo "$lines" | field png_kib | median)
+    line=$("$stages" stages "$scene" "$size" "$aa" "$frames" "$repeats" "$data")
+    f() { echo "$line" | field "$1"; }
+    ratio=$(awk -v r="$(f ratio)" -v a="$(f ratio_min)" -v b="$(f ratio_max)" 'BEGIN {printf "%.0f%% (%.0f-%.0f%%)", 100 * r, 100 * a, 100 * b}')
+    echo "| $aa | $(f render_fps) | $(f e2e_fps) | $ratio | $(f encode_fps) | $(f encode1_ms) | $process_fps | $(f png_kib) | $(load) |"
+  else
+    echo "| $aa | - | - | - | - | - | $process_fps | - | $(load) |"
   fi
-  e2e_fps=$(awk -v n="$frames" -v s="$e2e" 'BEGIN {printf "%.2f", n / s}')
-  steady_fps=$(awk -v n="$frames" -v s="$e2e" -v t="$ttf" 'BEGIN {printf "%.2f", (n - 1) / (s - t)}')
-  if ((have_stages)); then
-    ratio=$(awk -v e="$e2e_fps" -v s="$steady_fps" -v r="$render_fps" 'BEGIN {printf "%.0f%% (%.0f%% after 1st PNG)", 100 * e / r, 100 * s / r}')
-  fi
-  echo "| $aa | $render_fps | $encode_fps | $encode1 | $e2e_fps | $steady_fps | $ratio | $kib | $(load) |"
 done
 echo
 
-echo "## Time to the first PNG (process start to exit, --frames 0, $size, msaa; median of 10)"
+echo "## Time to the first PNG (process start to exit, --frames 0, $size; median of 10)"
 echo
-echo "| median (s) | load |"
-echo "|---|---|"
-echo "| $ttf_msaa | $(load) |"
+echo "| AA | median (s) | load |"
+echo "|---|---|---|"
+for aa in none msaa fxaa; do
+  ttf=$(for _ in $(seq 10); do render_seconds "$scene" --frames 0 --size "$size" --aa "$aa"; done | median)
+  echo "| $aa (reference arm) | $ttf | $(load) |"
+done
+default_scene=$(cd "$here/.." && pwd)/scenes/ur5.yaml
+ttf=$(for _ in $(seq 10); do
+  rm -rf "$out"; a=$(now)
+  "$articula" render "$default_scene" --allow-path "$(dirname "$default_scene")/../assets" -o "$out/frame_####.png" --frames 0 -q
+  b=$(now); echo "$a $b" | awk '{printf "%.4f\n", $2 - $1}'
+done | median)
+rm -rf "$out"
+echo "| msaa (default scene, scenes/ur5.yaml) | $ttf | $(load) |"
 echo
 
 echo "## Peak memory: 10 vs 1000 frames (640x360, msaa, GNU time 'Maximum resident set size')"

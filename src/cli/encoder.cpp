@@ -1,5 +1,12 @@
 #include "cli/encoder.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+
 namespace articula::cli {
 
 Encoder::Encoder(int threads, std::size_t capacity, io::PngOptions options, std::function<void(int)> onWritten)
@@ -43,7 +50,26 @@ image::Image Encoder::takeSpare() {
   return spare;
 }
 
+namespace {
+
+// Encoding is background work: at a lower priority than the render thread and llvmpipe's
+// rasteriser threads, it fills the moments they leave a core idle instead of taking cores from
+// them (measured: end-to-end rose from 89-94% to 93-96% of render-only on 2 cores; see
+// docs/PERFORMANCE.md). Linux applies a nice value to one thread when given its thread id. A
+// failure (a sandbox that forbids it) only costs that gain, so it is ignored.
+void lowerThisThreadsPriority() {
+#ifdef __linux__
+  const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
+  errno = 0;
+  const int nice = ::getpriority(PRIO_PROCESS, tid);
+  if (errno == 0) (void)::setpriority(PRIO_PROCESS, tid, std::min(nice + 10, 19));
+#endif
+}
+
+}  // namespace
+
 void Encoder::work() {
+  lowerThisThreadsPriority();
   for (;;) {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return !queue_.empty() || closing_; });

@@ -15,6 +15,11 @@
 
 namespace articula::cli {
 
+// What `articula render` uses (docs/PERFORMANCE.md): two workers keep up with any frame llvmpipe
+// renders on 2 cores, and a queue of 3 lets a slow encode overlap the next frames.
+inline constexpr int kEncoderThreads = 2;
+inline constexpr std::size_t kEncoderQueue = 3;
+
 class Encoder {
  public:
   // onWritten(frame) runs on a worker thread after a frame's PNG is in place.

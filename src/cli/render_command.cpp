@@ -17,6 +17,7 @@
 #include "cli/encoder.hpp"
 #include "cli/frames.hpp"
 #include "cli/run.hpp"
+#include "cli/sequence.hpp"
 #include "cli/stage.hpp"
 #include "common/error.hpp"
 #include "io/png.hpp"
@@ -187,19 +188,12 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   png.alpha = settings.transparentBackground;
 
   StopSignals signals;
-  std::vector<double> q;
-  std::vector<Eigen::Isometry3d> X_WL;
   int stopped = 0;
   {
-    Encoder encoder(2, 3, png, [&](int f) { progress.written(f, pattern.path(f)); });
+    Encoder encoder(kEncoderThreads, kEncoderQueue, png, [&](int f) { progress.written(f, pattern.path(f)); });
     try {
-      for (const int f : todo) {
-        if ((stopped = StopSignals::received()) != 0) break;
-        poseAt(scene, scene.frameTime(f), q, X_WL);
-        image::Image frame = encoder.takeSpare();
-        renderer.draw(X_WL, camera, frame);
-        encoder.push(f, std::move(frame), pattern.path(f));
-      }
+      stopped = renderSequence(
+          scene, renderer, camera, todo, [&](int f) { return pattern.path(f); }, encoder, [] { return StopSignals::received(); });
       encoder.finish();
     } catch (...) {
       progress.finish();

@@ -1,0 +1,117 @@
+// The PNG encoder behind `articula render`: frames written whole and in place, a worker's error
+// rethrown on the render thread, storage recycled, and the workers below the caller's priority.
+#include "cli/encoder.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <string>
+
+#include "common/error.hpp"
+#include "io/png.hpp"
+
+namespace articula::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+class EncoderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("articula-encoder-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A small image that differs from frame to frame, so that a mixed-up frame shows.
+  static image::Image frameImage(int f) {
+    image::Image im(16, 8);
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x) {
+        std::uint8_t* p = im.pixel(x, y);
+        p[0] = static_cast<std::uint8_t>(f * 17 + x);
+        p[1] = static_cast<std::uint8_t>(y * 9);
+        p[2] = static_cast<std::uint8_t>(f);
+        p[3] = 255;
+      }
+    return im;
+  }
+  fs::path path(int f) const { return dir_ / ("frame_" + std::to_string(f) + ".png"); }
+
+  fs::path dir_;
+};
+
+TEST_F(EncoderTest, WritesEveryQueuedFrameAsItsOwnPngAndCallsBackOncePerFrame) {
+  std::mutex mutex;
+  std::multiset<int> written;
+  {
+    Encoder encoder(kEncoderThreads, kEncoderQueue, {}, [&](int f) {
+      std::lock_guard lock(mutex);
+      written.insert(f);
+    });
+    for (int f = 0; f < 12; ++f) encoder.push(f, frameImage(f), path(f));
+    encoder.finish();
+  }
+  std::multiset<int> expected;
+  for (int f = 0; f < 12; ++f) {
+    expected.insert(f);
+    image::Image back = io::readPng(path(f));
+    image::Image want = frameImage(f);
+    EXPECT_EQ(back, want) << "frame " << f;
+  }
+  EXPECT_EQ(written, expected);
+  // Only the frames: no temporary left beside them.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 12);
+}
+
+TEST_F(EncoderTest, AWorkersErrorIsRethrownOnTheRenderThreadAndNothingMoreIsWritten) {
+  Encoder encoder(1, 1, {}, nullptr);
+  encoder.push(0, frameImage(0), dir_ / "missing-folder" / "frame_0.png");
+  bool threw = false;
+  try {
+    for (int f = 1; f < 50; ++f) encoder.push(f, frameImage(f), path(f));
+    encoder.finish();
+  } catch (const EnvironmentError& e) {
+    threw = true;
+    EXPECT_NE(std::string(e.what()).find("missing-folder"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(threw);
+  // The frames queued behind the failure are dropped, not written: at most the ones a worker had
+  // taken before the error was seen.
+  EXPECT_LE(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);
+}
+
+TEST_F(EncoderTest, AWrittenFramesStorageComesBackAsASpare) {
+  Encoder encoder(1, 2, {}, nullptr);
+  EXPECT_TRUE(encoder.takeSpare().rgba.empty()) << "nothing written yet";
+  encoder.push(0, frameImage(0), path(0));
+  encoder.finish();
+  const image::Image spare = encoder.takeSpare();
+  EXPECT_EQ(spare.rgba.size(), frameImage(0).rgba.size());
+}
+
+TEST_F(EncoderTest, WorkersRunTenNiceLevelsBelowTheCaller) {
+  const int caller = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)));
+  std::atomic<int> worker{-100};
+  {
+    Encoder encoder(1, 1, {}, [&](int) {
+      worker = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)));
+    });
+    encoder.push(0, frameImage(0), path(0));
+    encoder.finish();
+  }
+  EXPECT_EQ(worker.load(), std::min(caller + 10, 19));
+}
+
+}  // namespace
+}  // namespace articula::cli
