@@ -17,13 +17,14 @@ namespace articula::io {
 enum class PngFilter { None, Sub, Up, Average, Paeth, Adaptive };
 
 struct PngOptions {
-  // zlib level, 0 (store) to 9 (smallest). Default: level 1 with the Sub filter, chosen by
-  // measuring 1920x1080 rendered-looking frames (gradient sky, shaded spheres and boxes, a floor
-  // grid; with and without +-0.75 noise): 5-8x less CPU than libpng's default (level 6, adaptive;
-  // 20 vs 107 ms clean, 59 vs 487 ms noisy), no larger than level 1 with adaptive filters (434 vs
-  // 433 KiB clean, 1799 vs 1879 KiB noisy), at 1.2-1.6x the default's size.
+  // zlib level, 0 (store) to 9 (smallest). Default: level 1 with no row filter, chosen by
+  // measurement (docs/PERFORMANCE.md, "PNG level and filter"). On frames of the six example and
+  // benchmark scenes at 1280x720 and 1920x1080, None encodes 17-21% faster than Sub and its files
+  // are 7-11% smaller; Sub still beats Up, Paeth and adaptive. Level 1 takes a quarter of the CPU
+  // of libpng's default (level 6, adaptive) for files about 1.2x its size. (Sub wins on noisy
+  // synthetic frames; rendered frames are smooth, and their flat runs compress best unfiltered.)
   int level = 1;
-  PngFilter filter = PngFilter::Sub;
+  PngFilter filter = PngFilter::None;
   // true: 8-bit RGBA; false: 8-bit RGB, the alpha channel dropped (rendered frames are opaque).
   bool alpha = false;
   // fsync the temporary file before renaming it onto the final name, so that the frame survives
