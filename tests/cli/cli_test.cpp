@@ -12,93 +12,80 @@
 
 #include "cli/frames.hpp"
 #include "common/error.hpp"
+#include "run_support.hpp"
 
 namespace articula::cli {
 namespace {
 
-struct Result {
-  int exitCode = -1;
-  std::string out;  // stdout and stderr, merged when asked
-};
-
 // Runs the articula executable through the shell; `args` is appended verbatim.
-Result runArticula(const std::string& args, bool mergeStderr = false) {
-  const std::string command = std::string(ARTICULA_EXE) + " " + args + (mergeStderr ? " 2>&1" : " 2>/dev/null");
-  Result r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+test::ShellResult runArticula(const std::string& args, bool mergeStderr = false) {
+  return test::capture(std::string(ARTICULA_EXE) + " " + args + (mergeStderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 TEST(Cli, HelpListsEveryCommand) {
-  const Result r = runArticula("--help");
+  const test::ShellResult r = runArticula("--help");
   EXPECT_EQ(r.exitCode, 0);
   for (const char* command : {"render", "pose", "curves", "compare", "preview"})
-    EXPECT_NE(r.out.find(std::string("  ") + command), std::string::npos) << command << " missing from\n" << r.out;
+    EXPECT_NE(r.output.find(std::string("  ") + command), std::string::npos) << command << " missing from\n" << r.output;
 }
 
 TEST(Cli, VersionPrintsTheVersion) {
-  const Result r = runArticula("--version");
+  const test::ShellResult r = runArticula("--version");
   EXPECT_EQ(r.exitCode, 0);
-  EXPECT_EQ(r.out.rfind("articula ", 0), 0u) << r.out;
+  EXPECT_EQ(r.output.rfind("articula ", 0), 0u) << r.output;
 }
 
 TEST(Cli, AnUnknownCommandExitsTwoWithUsage) {
-  const Result r = runArticula("rendr scene.yaml", true);
+  const test::ShellResult r = runArticula("rendr scene.yaml", true);
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.out.find("unknown command 'rendr'"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("usage: articula"), std::string::npos) << r.out;
+  EXPECT_NE(r.output.find("unknown command 'rendr'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("usage: articula"), std::string::npos) << r.output;
 }
 
 TEST(Cli, AnUnknownOptionExitsTwoWithUsage) {
-  const Result r = runArticula("pose --bogus x.yaml", true);
+  const test::ShellResult r = runArticula("pose --bogus x.yaml", true);
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.out.find("usage: articula"), std::string::npos) << r.out;
+  EXPECT_NE(r.output.find("usage: articula"), std::string::npos) << r.output;
 }
 
 TEST(Cli, NoCommandExitsTwo) { EXPECT_EQ(runArticula("").exitCode, 2); }
 
 TEST(Cli, PosePrintsJsonThatReadsBackExactly) {
-  const Result r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
+  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
                                "/assets --joints 0,0,0,0,0,0");
-  ASSERT_EQ(r.exitCode, 0) << r.out;
-  EXPECT_EQ(r.out.rfind("{\"time\": 0,", 0), 0u) << r.out;
-  EXPECT_NE(r.out.find("\"end_effector\": {\"link\": \"wrist_3\""), std::string::npos) << r.out;
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("{\"time\": 0,", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("\"end_effector\": {\"link\": \"wrist_3\""), std::string::npos) << r.output;
   // The UR5 flange at q = 0, as published: (-0.81725, -0.19145, -0.005491), rotated by
   // [[1,0,0],[0,0,-1],[0,1,0]], which is psi_x = 90 degrees.
-  const std::size_t at = r.out.find("\"state\": [");
-  ASSERT_NE(at, std::string::npos) << r.out;
-  const char* p = r.out.c_str() + at + 10;
+  const std::size_t at = r.output.find("\"state\": [");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const char* p = r.output.c_str() + at + 10;
   const double expected[6] = {-0.81725, -0.19145, -0.005491, 1.5707963267948966, 0, 0};
   for (const double e : expected) {
     char* end = nullptr;
-    EXPECT_NEAR(std::strtod(p, &end), e, 1e-12) << r.out;
+    EXPECT_NEAR(std::strtod(p, &end), e, 1e-12) << r.output;
     ASSERT_NE(end, p);
     p = end + 1;
   }
 }
 
 TEST(Cli, PoseSaysHowManyJointValuesItExpects) {
-  const Result r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
+  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
                                "/assets --joints 1,2", true);
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.out.find("--joints: expected 6 values, one per joint in declaration order (shoulder_pan, "
+  EXPECT_NE(r.output.find("--joints: expected 6 values, one per joint in declaration order (shoulder_pan, "
                        "shoulder_lift, elbow, wrist_1, wrist_2, wrist_3), got 2"),
-            std::string::npos) << r.out;
+            std::string::npos) << r.output;
 }
 
 TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
   const std::filesystem::path dir = std::filesystem::path(ARTICULA_BINARY_DIR) / "cli_test";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "bad.yaml") << "articula: 1\nfigure:\n  links: [{name: base, colour: red}]\n";
-  const Result r = runArticula("pose " + (dir / "bad.yaml").string(), true);
+  const test::ShellResult r = runArticula("pose " + (dir / "bad.yaml").string(), true);
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.out.find("bad.yaml:3:24: error: unknown key 'colour' in link 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.output.find("bad.yaml:3:24: error: unknown key 'colour' in link 1"), std::string::npos) << r.output;
 }
 
 TEST(FrameList, ParsesRangesStepsAndLists) {

@@ -11,31 +11,17 @@
 #include <vector>
 
 #include "io/png.hpp"
+#include "run_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-int runShell(const std::string& command, std::string* output = nullptr) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buffer{};
-  std::string text;
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) text.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  if (output) *output = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using articula::test::runShell;
 
 std::string mesh(const char* name) { return std::string(ARTICULA_SOURCE_DIR) + "/tests/data/meshes/" + name; }
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(ARTICULA_BINARY_DIR) / "preview_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return articula::test::freshDir("preview_test", name); }
 
 // One small file per format the loader claims (.obj .stl ascii and binary .ply .gltf .glb .dae .fbx).
 const std::vector<const char*> kEveryFormat = {"box_ascii.stl",     "box_no_normals.stl", "box_indexed_no_normals.ply",

@@ -31,6 +31,7 @@
 
 #include "cli/run.hpp"
 #include "io/png.hpp"
+#include "run_support.hpp"
 
 namespace articula::cli {
 namespace {
@@ -73,12 +74,7 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
 }
 
 // A fresh, empty folder in the build tree.
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(ARTICULA_BINARY_DIR) / "reliability_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return fs::canonical(dir);
-}
+fs::path freshDir(const std::string& name) { return test::freshDir("reliability_test", name); }
 
 std::vector<std::string> listing(const fs::path& dir) {
   std::vector<std::string> names;
@@ -129,18 +125,12 @@ std::vector<std::string> words(const std::string& line) {
 // stdout dropped. Under LeakSanitizer (the asan preset) the child's list of suppressions, printed
 // at exit, would follow the message: it is turned off.
 Outcome runExecutable(const std::string& args, const std::string& env = "") {
-  const std::string command =
-      "LSAN_OPTIONS=\"${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0\" " + env +
-      " " ARTICULA_EXE " " + args + " 2>&1 >/dev/null";
+  const test::ShellResult r =
+      test::capture("LSAN_OPTIONS=\"${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0\" " + env +
+                    " " ARTICULA_EXE " " + args + " 2>&1 >/dev/null");
   Outcome o;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    o.err.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  o.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  o.exitCode = r.exitCode;
+  o.err = r.output;
   return o;
 }
 
@@ -224,7 +214,13 @@ TEST(Reliability, TheExecutableGivesTheSameMessagesAndExitCodes) {
 class MeshPaths : public testing::Test {
  protected:
   void SetUp() override {
-    root_ = freshDir("mesh_paths");
+    // One folder per test process (ctest runs this fixture's tests in parallel), with a short
+    // path whatever the checkout's: the expected messages quote the source line, and a long one
+    // would be shown as a window around the column.
+    root_ = fs::temp_directory_path() / ("articula-mesh-paths-" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    root_ = fs::canonical(root_);
     scenes_ = root_ / "scenes";
     outside_ = root_ / "outside";
     fs::create_directories(scenes_ / "parts");
@@ -262,6 +258,8 @@ class MeshPaths : public testing::Test {
            "pass --allow-path " +
            folder + "\n";
   }
+
+  void TearDown() override { fs::remove_all(root_); }
 
   fs::path root_, scenes_, outside_;
 };

@@ -14,32 +14,19 @@
 #include <string>
 #include <thread>
 
+#include "run_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-int runShell(const std::string& command, std::string* output = nullptr) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buffer{};
-  std::string text;
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) text.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  if (output) *output = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using articula::test::runShell;
 
 std::string articula() { return std::string(ARTICULA_EXE) + " "; }
 std::string allow() { return " --allow-path " ARTICULA_SOURCE_DIR "/assets "; }
 std::string scene(const char* name) { return std::string(ARTICULA_SOURCE_DIR) + "/scenes/" + name; }
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(ARTICULA_BINARY_DIR) / "render_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return articula::test::freshDir("render_test", name); }
 
 std::string bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
