@@ -23,6 +23,8 @@ namespace {
 using detail::YamlReader;
 using kinematics::JointType;
 
+// How far a frame's written axes may be from orthonormal (the three axes of `axes:`); a joint axis
+// is held to the kinematics core's own kinematics::kAxisUnitTolerance.
 constexpr double kFrameTolerance = 1e-6;
 
 struct Units {
@@ -512,9 +514,10 @@ std::optional<kinematics::LinkSpec> Loader::readJoint(const LinkDecl& link, cons
         if (norm == 0.0) {
           r_.error(*axis, what + " axis is zero: a joint needs a direction");
           ok = false;
-        } else if (std::abs(norm - 1.0) > kFrameTolerance) {
+        } else if (std::abs(norm - 1.0) > kinematics::kAxisUnitTolerance) {
           std::ostringstream m, unit;
           m.precision(9);
+          static_assert(kinematics::kAxisUnitTolerance == 1e-6, "the message below names the tolerance");
           m << what << " axis has length " << norm << ", not 1 (within 1e-6)";
           unit.precision(9);
           unit << "write the unit vector: [" << v->x() / norm << ", " << v->y() / norm << ", "
