@@ -8,51 +8,31 @@
 
 namespace articula::render {
 namespace gl_kind {
+namespace {
 
-GLuint Buffer::create() {
+// The glGen* functions fill an array; every handle here holds one name.
+GLuint one(void (*generate)(GLsizei, GLuint*)) {
   GLuint id = 0;
-  glGenBuffers(1, &id);
+  generate(1, &id);
   return id;
 }
-void Buffer::destroy(GLuint id) {
-  glDeleteBuffers(1, &id);
-}
 
-GLuint VertexArray::create() {
-  GLuint id = 0;
-  glGenVertexArrays(1, &id);
-  return id;
-}
-void VertexArray::destroy(GLuint id) {
-  glDeleteVertexArrays(1, &id);
-}
+}  // namespace
 
-GLuint Texture::create() {
-  GLuint id = 0;
-  glGenTextures(1, &id);
-  return id;
-}
-void Texture::destroy(GLuint id) {
-  glDeleteTextures(1, &id);
-}
+GLuint Buffer::create() { return one(glGenBuffers); }
+void Buffer::destroy(GLuint id) { glDeleteBuffers(1, &id); }
 
-GLuint Framebuffer::create() {
-  GLuint id = 0;
-  glGenFramebuffers(1, &id);
-  return id;
-}
-void Framebuffer::destroy(GLuint id) {
-  glDeleteFramebuffers(1, &id);
-}
+GLuint VertexArray::create() { return one(glGenVertexArrays); }
+void VertexArray::destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
 
-GLuint Renderbuffer::create() {
-  GLuint id = 0;
-  glGenRenderbuffers(1, &id);
-  return id;
-}
-void Renderbuffer::destroy(GLuint id) {
-  glDeleteRenderbuffers(1, &id);
-}
+GLuint Texture::create() { return one(glGenTextures); }
+void Texture::destroy(GLuint id) { glDeleteTextures(1, &id); }
+
+GLuint Framebuffer::create() { return one(glGenFramebuffers); }
+void Framebuffer::destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
+
+GLuint Renderbuffer::create() { return one(glGenRenderbuffers); }
+void Renderbuffer::destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
 
 GLuint Shader::create(GLenum stage) {
   return glCreateShader(stage);
