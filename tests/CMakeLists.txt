@@ -1,7 +1,8 @@
 include(GoogleTest)
 
-# articula_test(MODULE [LIBS targets...]): one test executable per folder tests/MODULE/, built from
-# its .cpp files, every test labelled MODULE so `ctest -L MODULE` runs that module alone.
+# articula_test(MODULE [LIBS targets...] [LABELS more...]): one test executable per folder
+# tests/MODULE/, built from its .cpp files, every test labelled MODULE (so `ctest -L MODULE` runs
+# that module alone) and LABELS (`gl`: the tests that need an OSMesa context).
 # ARTICULA_SOURCE_DIR and ARTICULA_BINARY_DIR let tests find files in the repository and write
 # into the build tree.
 function(articula_test module)
@@ -19,11 +20,15 @@ function(articula_test module)
     target_compile_definitions(test_${module} PRIVATE ARTICULA_EXE="$<TARGET_FILE:articula>")
     add_dependencies(test_${module} articula)
   endif()
-  # A list inside PROPERTIES would be flattened into separate arguments: escape its separators.
-  set(labels ${module} ${ARG_LABELS})
-  string(REPLACE ";" "\\;" labels "${labels}")
-  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60
-    WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS "${labels}")
+  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 TEST_LIST test_${module}_TESTS
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES LABELS ${module})
+  # gtest_discover_tests (CMake 3.25) turns a list in PROPERTIES into separate words, so a second
+  # label would be lost: this file, which ctest includes after the discovered tests, adds them.
+  if(ARG_LABELS)
+    set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/test_${module}_labels.cmake)
+    file(WRITE ${labels_file} "set_tests_properties(\${test_${module}_TESTS} PROPERTIES LABELS \"${module};${ARG_LABELS}\")\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
+  endif()
 endfunction()
 
 articula_test(kinematics LIBS articula::kinematics)
