@@ -319,6 +319,15 @@ std::string_view attribute(std::string_view tag, std::string_view name) {
   return {};
 }
 
+// A number attribute as assimp reads it (pugixml's as_uint): absent or not a number counts as 0.
+std::uint64_t numberAttribute(std::string_view tag, std::string_view name, std::uint64_t absent) {
+  std::string_view value = attribute(tag, name);
+  while (!value.empty() && isSpace(value.front())) value.remove_prefix(1);
+  while (!value.empty() && isSpace(value.back())) value.remove_suffix(1);
+  if (value.empty()) return absent;
+  return parseCount(value).value_or(0);
+}
+
 void checkCollada(const std::filesystem::path& file, std::string_view text) {
   // Index lists: only digits and white space.
   for (const std::string_view tag : {std::string_view("<p>"), std::string_view("<h>")}) {
@@ -343,6 +352,20 @@ void checkCollada(const std::filesystem::path& file, std::string_view text) {
   std::vector<std::string_view> ids;
   std::vector<std::pair<std::size_t, std::string_view>> instances;
   std::vector<std::size_t> open;
+  // Data arrays and the accessors that read them: assimp indexes an array through its accessor
+  // without checking that the accessor fits, and an array without a count is empty, so reading
+  // it dereferences a null pointer.
+  struct DataArray {
+    std::string_view id;
+    std::uint64_t count;
+  };
+  struct Accessor {
+    std::size_t at;
+    std::string_view source;
+    std::uint64_t count, stride, offset;
+  };
+  std::vector<DataArray> arrays;
+  std::vector<Accessor> accessors;
   for (std::size_t at = text.find('<'); at != std::string_view::npos; at = text.find('<', at + 1)) {
     const std::string_view rest = text.substr(at);
     std::string_view skipTo;
@@ -376,9 +399,35 @@ void checkCollada(const std::filesystem::path& file, std::string_view text) {
     } else if (named("instance_node") && !open.empty()) {
       const std::string_view url = attribute(tag, "url");
       if (url.size() > 1 && url[0] == '#') instances.emplace_back(open.back(), url.substr(1));
+    } else if (named("float_array") || named("int_array") || named("Name_array") ||
+               named("IDREF_array") || named("bool_array") || named("SIDREF_array") ||
+               named("token_array")) {
+      arrays.push_back({attribute(tag, "id"), numberAttribute(tag, "count", 0)});
+    } else if (named("accessor")) {
+      const std::string_view source = attribute(tag, "source");
+      if (source.size() > 1 && source[0] == '#')
+        accessors.push_back({at, source.substr(1), numberAttribute(tag, "count", 0),
+                             numberAttribute(tag, "stride", 1), numberAttribute(tag, "offset", 0)});
     }
     at = close;
   }
+  for (const Accessor& a : accessors)
+    for (const DataArray& array : arrays) {
+      if (array.id != a.source) continue;
+      // offset + count * stride, saturating: a count near 2^64 must not wrap around to "fits".
+      const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max();
+      const bool overflows = a.stride != 0 && a.count > (limit - a.offset) / a.stride;
+      const std::uint64_t reads = overflows ? limit : a.offset + a.count * a.stride;
+      if (reads > array.count) {
+        const auto line =
+            1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(a.at), '\n');
+        refuse(file, "line " + std::to_string(line) + ": Collada <accessor> of '" +
+                         std::string(a.source) + "' reads " +
+                         (overflows ? std::string("more than 2^64") : std::to_string(reads)) +
+                         " values, but the array holds " + std::to_string(array.count) +
+                         " (its count attribute)");
+      }
+    }
   for (const auto& [from, id] : instances)
     for (std::size_t v = 0; v < ids.size(); ++v)
       if (ids[v] == id) edges[from].push_back(v);

@@ -7,7 +7,9 @@
 //   - PLY whose header lacks its "end_header" line or holds a line that is no header keyword
 //     (hangs), and ASCII PLY with a huge list length, "9999999999 13 14 30" as a face (hangs);
 //   - Collada whose index list <p> or <h> holds anything but digits and white space, "0 1.5 2"
-//     (hangs), and nodes that <instance_node> themselves or an ancestor (stack overflow);
+//     (hangs), nodes that <instance_node> themselves or an ancestor (stack overflow), and an
+//     <accessor> that reads more values than its data array's count (a <float_array> without a
+//     count is empty: a null pointer read; found by fuzz/fuzz_mesh_loader);
 //   - binary glTF whose header or chunk length exceeds the file (reads and allocates what it
 //     claims: minutes for 4 GB);
 //   - FBX, ascii or binary, whose object-object connections form a cycle (stack overflow).

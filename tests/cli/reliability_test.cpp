@@ -56,9 +56,9 @@ fs::path corpus() {
 
 // Mesh-file errors are found when the render loads the meshes; this test is where their messages
 // are checked (the scene test only checks that their scene text loads).
-const std::set<std::string> kFoundWhenMeshesLoad = {"mesh_empty_file",    "mesh_garbage_glb",
-                                                    "mesh_nan_vertex",    "mesh_no_triangles",
-                                                    "mesh_truncated_stl", "mesh_zero_triangles"};
+const std::set<std::string> kFoundWhenMeshesLoad = {
+    "mesh_empty_file",    "mesh_garbage_glb",    "mesh_nan_vertex", "mesh_no_triangles",
+    "mesh_truncated_stl", "mesh_zero_triangles", "mesh_collada_array_without_count"};
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

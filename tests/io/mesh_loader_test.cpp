@@ -397,6 +397,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "PLY list length '9999999999' in element 'face' 0 (line 19) is not a valid count"},
         BadFile{"collada_non_integer_index.dae",
                 "line 13: Collada index list <p> holds something other than digits"},
+        BadFile{"collada_array_without_count.dae",
+                "line 11: Collada <accessor> of 'nor-a' reads 72 values, but the array holds 0 "
+                "(its count attribute)"},
+        BadFile{"collada_accessor_overruns_array.dae",
+                "line 11: Collada <accessor> of 'nor-a' reads 72 values, but the array holds 6 "
+                "(its count attribute)"},
         BadFile{"collada_instance_node_cycle.dae",
                 "Collada nodes instance themselves (a cycle of <instance_node>)"},
         BadFile{"fbx_connection_cycle.fbx", "FBX object connections form a cycle"},
