@@ -36,6 +36,11 @@ void* allocateOrThrow(std::size_t size, std::size_t alignment) {
 
 }  // namespace
 
+// GCC 12 at -O1 and above, once it inlines these replacements into their callers, reports the
+// free() in operator delete as mismatched with operator new; both are this file's malloc/free.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t size) {
   return allocateOrThrow(size, 0);
 }
@@ -96,6 +101,8 @@ void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept 
 void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
   std::free(p);
 }
+
+#pragma GCC diagnostic pop
 
 namespace articula::kinematics::test {
 namespace {
