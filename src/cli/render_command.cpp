@@ -27,6 +27,8 @@
 namespace articula::cli {
 namespace {
 
+constexpr const char* kStampKeyword = "articula";
+
 volatile std::sig_atomic_t gStopSignal = 0;
 
 extern "C" void onStopSignal(int signal) { gStopSignal = signal; }
@@ -124,6 +126,57 @@ void removeTemporaries(const std::filesystem::path& folder) {
   }
 }
 
+// FNV-1a, 64 bits: a fingerprint, not a defence against forgery.
+class Fingerprint {
+ public:
+  void add(const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) hash_ = (hash_ ^ bytes[i]) * 0x100000001b3ULL;
+  }
+  template <class T>
+  void add(const std::vector<T>& values) {
+    add(values.data(), values.size() * sizeof(T));
+  }
+  void add(const std::string& text) { add(text.data(), text.size()); }
+  void add(std::int64_t value) { add(&value, sizeof value); }
+  std::string hex() const {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash_));
+    return text;
+  }
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+};
+
+// What every frame of this run is made from, besides its number: articula's version, the scene
+// file's text, the meshes as loaded, and the render and PNG settings. It goes into each PNG (tEXt
+// "articula") so that --skip-existing keeps a frame only if it would come out the same.
+std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
+                        const io::PngOptions& png) {
+  Fingerprint f;
+  f.add(scene.text);
+  for (const geometry::Mesh& mesh : stage.meshes)
+    for (const geometry::MeshPart& part : mesh.parts) {
+      f.add(part.positions);
+      f.add(part.normals);
+      f.add(part.indices);
+      f.add(part.color ? std::vector<float>{part.color->x(), part.color->y(), part.color->z()} : std::vector<float>{});
+    }
+  for (const std::int64_t v : {std::int64_t{settings.width}, std::int64_t{settings.height}, std::int64_t(settings.aa),
+                               std::int64_t{settings.transparentBackground}, std::int64_t{settings.showFrames},
+                               std::int64_t{settings.shadows}, std::int64_t{settings.ground},
+                               std::int64_t{settings.backFaceCulling}, std::int64_t{png.level}, std::int64_t(png.filter),
+                               std::int64_t{png.alpha}})
+    f.add(v);
+  return "articula " ARTICULA_VERSION " render " + f.hex();
+}
+
+// Whether the PNG at path is a frame this run would write as it is (see renderStamp).
+bool isCurrentFrame(const std::filesystem::path& path, const std::string& stamp) {
+  return io::readPngText(path, kStampKeyword) == stamp;
+}
+
 }  // namespace
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
@@ -172,20 +225,34 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   if (::access(folder.c_str(), W_OK) != 0)
     throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
 
+  io::PngOptions png;
+  if (options.pngLevel >= 0) png.level = options.pngLevel;
+  png.alpha = settings.transparentBackground;
+  const std::string stamp = renderStamp(scene, stage, settings, png);
+  png.text = {{kStampKeyword, stamp}};
+
+  // --skip-existing keeps a frame only if it carries this run's stamp: a frame left by a render
+  // of another version of the scene, its meshes or other settings is rendered again.
   std::vector<int> todo;
-  for (const int f : frames)
-    if (!(options.skipExisting && std::filesystem::exists(pattern.path(f)))) todo.push_back(f);
+  std::size_t stale = 0;
+  for (const int f : frames) {
+    if (options.skipExisting && std::filesystem::exists(pattern.path(f))) {
+      if (isCurrentFrame(pattern.path(f), stamp)) continue;
+      ++stale;
+    }
+    todo.push_back(f);
+  }
 
   Progress progress(err, options.quiet, ::isatty(STDERR_FILENO) != 0, todo.size());
   progress.line("articula: " + scene.file.string() + ": " + std::to_string(todo.size()) + " of " +
                 std::to_string(frameCount) + " frames at " + std::to_string(options.width) + "x" +
                 std::to_string(options.height) + " on " + renderer.glRenderer());
+  const auto count = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); };
   if (todo.size() < frames.size())
-    progress.line("articula: skipping " + std::to_string(frames.size() - todo.size()) + " frames that exist");
-
-  io::PngOptions png;
-  if (options.pngLevel >= 0) png.level = options.pngLevel;
-  png.alpha = settings.transparentBackground;
+    progress.line("articula: skipping " + count(frames.size() - todo.size()) + " already rendered");
+  if (stale > 0)
+    progress.line("articula: rendering " + count(stale) +
+                  " again that exist but were not made from this scene, its meshes and these settings");
 
   StopSignals signals;
   int stopped = 0;

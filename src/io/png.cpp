@@ -10,12 +10,16 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
+#include <utility>
+#include <string_view>
 
 #include "common/error.hpp"
 
@@ -74,7 +78,8 @@ int filterMask(PngFilter filter) {
 
 // Returns false with state->message set when libpng fails.
 bool encodeRows(EncodeState* state, const std::uint8_t* rgba, png_uint_32 width, png_uint_32 height,
-                int level, int filters, bool alpha) {
+                int level, int filters, bool alpha,
+                const std::vector<std::pair<std::string, std::string>>& text) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state, onPngError, onPngWarning);
   if (png == nullptr) {
     std::snprintf(state->message, sizeof state->message, "%s",
@@ -99,6 +104,14 @@ bool encodeRows(EncodeState* state, const std::uint8_t* rgba, png_uint_32 width,
   png_set_compression_buffer_size(png, 1U << 16);
   png_set_IHDR(png, info, width, height, 8, alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  std::vector<png_text> chunks(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
+    chunks[i].key = const_cast<png_charp>(text[i].first.c_str());  // libpng copies them
+    chunks[i].text = const_cast<png_charp>(text[i].second.c_str());
+    chunks[i].text_length = text[i].second.size();
+  }
+  if (!chunks.empty()) png_set_text(png, info, chunks.data(), static_cast<int>(chunks.size()));
   png_write_info(png, info);
   if (!alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);  // libpng drops the 4th byte of each pixel
   const std::size_t stride = static_cast<std::size_t>(width) * 4;
@@ -229,6 +242,9 @@ std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions&
         "encodePng: the rgba buffer does not hold width * height * 4 bytes");
   if (options.level < 0 || options.level > 9)
     throw std::invalid_argument("encodePng: zlib level must be 0-9");
+  for (const auto& [keyword, text] : options.text)
+    if (keyword.empty() || keyword.size() > 79 || text.find('\0') != std::string::npos)
+      throw std::invalid_argument("encodePng: a tEXt keyword must have 1-79 characters, its text no NUL");
 
   std::vector<std::uint8_t> out;
   // A level-1 frame is typically a tenth of the raw size; reserving that avoids most regrowth.
@@ -237,7 +253,7 @@ std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions&
   state.out = &out;
   const bool ok = encodeRows(&state, image.rgba.data(), static_cast<png_uint_32>(image.width),
                              static_cast<png_uint_32>(image.height), options.level,
-                             filterMask(options.filter), options.alpha);
+                             filterMask(options.filter), options.alpha, options.text);
   if (state.outOfMemory)
     throw EnvironmentError("png: out of memory while encoding a " + std::to_string(image.width) +
                            "x" + std::to_string(image.height) + " image");
@@ -286,6 +302,32 @@ image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesyste
   if (png_image_finish_read(&png, nullptr, result.rgba.data(), 0, nullptr) == 0)
     throwReadError(name, std::string("not a valid PNG: ") + png.message);
   return result;
+}
+
+std::optional<std::string> readPngText(const std::filesystem::path& path, std::string_view keyword) {
+  std::ifstream in(path, std::ios::binary);
+  const auto read = [&](char* to, std::size_t n) {
+    return static_cast<bool>(in.read(to, static_cast<std::streamsize>(n)));
+  };
+  char signature[8];
+  if (!read(signature, sizeof signature) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0)
+    return std::nullopt;
+  // Chunks: a 4-byte big-endian length, a 4-byte type, the data, a 4-byte CRC.
+  for (int chunk = 0; chunk < 64; ++chunk) {
+    unsigned char head[8];
+    if (!read(reinterpret_cast<char*>(head), sizeof head)) return std::nullopt;
+    const std::uint32_t length = std::uint32_t{head[0]} << 24 | std::uint32_t{head[1]} << 16 |
+                                 std::uint32_t{head[2]} << 8 | std::uint32_t{head[3]};
+    const std::string_view type(reinterpret_cast<const char*>(head + 4), 4);
+    if (type == "IDAT" || type == "IEND" || length > (1U << 20)) return std::nullopt;
+    std::string data(length, '\0');
+    if (!read(data.data(), length) || !in.ignore(4)) return std::nullopt;
+    if (type != "tEXt") continue;
+    const std::size_t nul = data.find('\0');
+    if (nul != std::string::npos && std::string_view(data).substr(0, nul) == keyword)
+      return data.substr(nul + 1);
+  }
+  return std::nullopt;
 }
 
 image::Image readPng(const std::filesystem::path& path) {

@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <optional>
 #include <span>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "image/image.hpp"
@@ -33,13 +36,17 @@ struct PngOptions {
   // per frame on a busy disk. The rename alone already guarantees that a reader never sees a
   // partial file.
   bool sync = false;
+  // tEXt chunks written before the image data, in this order: (keyword of 1-79 printable Latin-1
+  // characters, text). `articula render` stamps each frame with what it was made from, so that
+  // --skip-existing can tell its own current frames from stale ones (readPngText).
+  std::vector<std::pair<std::string, std::string>> text;
   // Test hook: the file write fails with ENOSPC ("No space left on device") once this many bytes
   // have reached the temporary file, as on a full disk. Never set outside tests.
   std::optional<std::size_t> failAfterBytesForTesting;
 };
 
 // Encodes image (width, height >= 1) into PNG bytes (8-bit RGB or RGBA, no interlacing, no
-// ancillary chunks, so equal images and options give equal bytes).
+// ancillary chunks but options.text, so equal images and options give equal bytes).
 // Throws EnvironmentError("png: ...") if libpng fails or memory runs out, and std::invalid_argument
 // on an empty image, a level outside 0-9 or an rgba buffer whose size does not match.
 std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions& options = {});
@@ -59,6 +66,11 @@ void writePng(const image::Image& image, const std::filesystem::path& path,
 // Throws InputError("<name>: not a valid PNG: <libpng's reason>") on corrupt or truncated data and
 // on images larger than 32768x32768 or 2^28 pixels.
 image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesystem::path& name);
+
+// The text of the first tEXt chunk called keyword among the chunks before the image data of the
+// PNG file at path; nothing if the file is missing, unreadable, not a PNG or has no such chunk.
+// Reads only those first chunks, never the image.
+std::optional<std::string> readPngText(const std::filesystem::path& path, std::string_view keyword);
 
 // Reads and decodes the PNG file at path as decodePng does.
 // Throws InputError("<path>: ...") if the file is missing or unreadable, or as decodePng.

@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "io/png.hpp"
 #include "run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -77,17 +78,28 @@ TEST(Render, AFrameIsTheSameFileAloneInARangeAndInAnotherRun) {
   EXPECT_NE(bytes(b / "f_0006.png"), bytes(b / "f_0007.png"));
 }
 
-TEST(Render, SkipExistingKeepsFramesThatAreThere) {
+TEST(Render, SkipExistingKeepsOnlyFramesThisRenderWouldWrite) {
   const fs::path dir = freshDir("skip");
+  const std::string render = articula() + "render " + scene("ur5.yaml") + allow() + "-o " + (dir / "f_####.png").string();
   std::string out;
-  ASSERT_EQ(runShell(articula() + "render " + scene("ur5.yaml") + allow() + "--size 160x120 --frames 0-1 -q -o " +
-                     (dir / "f_####.png").string(), &out), 0) << out;
-  std::ofstream(dir / "f_0001.png", std::ios::trunc) << "placeholder";
-  ASSERT_EQ(runShell(articula() + "render " + scene("ur5.yaml") + allow() + "--size 160x120 --frames 0-2 --skip-existing -o " +
-                     (dir / "f_####.png").string(), &out), 0) << out;
-  EXPECT_EQ(bytes(dir / "f_0001.png"), "placeholder");
+  ASSERT_EQ(runShell(render + " --size 160x120 --frames 0-1 -q", &out), 0) << out;
+  const std::string frame0 = bytes(dir / "f_0000.png");
+  const auto frame0Time = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  fs::last_write_time(dir / "f_0000.png", frame0Time);
+  std::ofstream(dir / "f_0001.png", std::ios::trunc) << "placeholder";  // not a frame of this render
+
+  ASSERT_EQ(runShell(render + " --size 160x120 --frames 0-2 --skip-existing", &out), 0) << out;
+  EXPECT_NE(out.find("skipping 1 frame already rendered"), std::string::npos) << out;
+  EXPECT_NE(out.find("rendering 1 frame again that exist"), std::string::npos) << out;
+  EXPECT_EQ(fs::last_write_time(dir / "f_0000.png"), frame0Time) << "frame 0 was written again";
+  EXPECT_EQ(articula::io::readPng(dir / "f_0001.png").width, 160);
   EXPECT_TRUE(fs::exists(dir / "f_0002.png"));
-  EXPECT_NE(out.find("skipping 2 frames that exist"), std::string::npos) << out;
+
+  // Other settings: every frame is stale.
+  ASSERT_EQ(runShell(render + " --size 200x150 --frames 0-2 --skip-existing", &out), 0) << out;
+  EXPECT_NE(out.find("rendering 3 frames again"), std::string::npos) << out;
+  EXPECT_EQ(articula::io::readPng(dir / "f_0000.png").width, 200);
+  EXPECT_NE(bytes(dir / "f_0000.png"), frame0);
 }
 
 TEST(Render, AnUnwritableOutputFolderIsAnEnvironmentError) {

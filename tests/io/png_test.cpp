@@ -135,6 +135,31 @@ TEST_F(PngFiles, WriteThenReadGivesIdenticalPixels) {
   EXPECT_EQ(listFolder(dir_), std::vector<std::string>{"frame_0001.png"});  // no temporary left
 }
 
+TEST_F(PngFiles, TextChunksAreWrittenAndReadBackWithoutTheImage) {
+  PngOptions options;
+  options.text = {{"articula", "articula 1.2.3 render 00ff"}, {"Comment", "second"}};
+  const image::Image img = testImage(12, 9, false);
+  writePng(img, dir_ / "stamped.png", options);
+  EXPECT_EQ(readPngText(dir_ / "stamped.png", "articula"), "articula 1.2.3 render 00ff");
+  EXPECT_EQ(readPngText(dir_ / "stamped.png", "Comment"), "second");
+  EXPECT_EQ(readPngText(dir_ / "stamped.png", "Title"), std::nullopt);
+  EXPECT_EQ(readPng(dir_ / "stamped.png"), img);  // the pixels are unchanged
+
+  writePng(img, dir_ / "plain.png");
+  EXPECT_EQ(readPngText(dir_ / "plain.png", "articula"), std::nullopt);
+  std::ofstream(dir_ / "not.png", std::ios::binary) << "\x89PNG\r\n";  // cut inside the signature
+  EXPECT_EQ(readPngText(dir_ / "not.png", "articula"), std::nullopt);
+  EXPECT_EQ(readPngText(dir_ / "missing.png", "articula"), std::nullopt);
+}
+
+TEST(EncodePng, RefusesATextKeywordPngCannotHold) {
+  PngOptions options;
+  options.text = {{"", "x"}};
+  EXPECT_THROW(encodePng(testImage(2, 2, false), options), std::invalid_argument);
+  options.text = {{std::string(80, 'k'), "x"}};
+  EXPECT_THROW(encodePng(testImage(2, 2, false), options), std::invalid_argument);
+}
+
 TEST_F(PngFiles, SyncedWriteWorksToo) {
   const image::Image img = testImage(20, 10, false);
   PngOptions options;
