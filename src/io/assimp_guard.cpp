@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "common/error.hpp"
@@ -319,13 +320,27 @@ std::string_view attribute(std::string_view tag, std::string_view name) {
   return {};
 }
 
-// A number attribute as assimp reads it (pugixml's as_uint): absent or not a number counts as 0.
-std::uint64_t numberAttribute(std::string_view tag, std::string_view name, std::uint64_t absent) {
+// A count attribute of a Collada element: absent gives `absent`; a whole number in plain decimal
+// (as the schema's unsigned types are written: an optional '+', digits) gives its value, beyond
+// 2^64 the largest value; anything else (assimp's pugixml would read "0x18", "24x" or "-1" as
+// numbers of its own) gives nothing, and the file is refused.
+std::optional<std::uint64_t> countAttribute(std::string_view tag, std::string_view name,
+                                            std::uint64_t absent) {
   std::string_view value = attribute(tag, name);
   while (!value.empty() && isSpace(value.front())) value.remove_prefix(1);
   while (!value.empty() && isSpace(value.back())) value.remove_suffix(1);
   if (value.empty()) return absent;
-  return parseCount(value).value_or(0);
+  if (value.front() == '+') value.remove_prefix(1);
+  if (value.empty() || value.find_first_not_of("0123456789") != std::string_view::npos)
+    return std::nullopt;
+  while (value.size() > 1 && value.front() == '0') value.remove_prefix(1);
+  if (value.size() > 19) return std::numeric_limits<std::uint64_t>::max();
+  return parseCount(value);
+}
+
+std::size_t lineAt(std::string_view text, std::size_t at) {
+  return 1 + static_cast<std::size_t>(
+                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
 void checkCollada(const std::filesystem::path& file, std::string_view text) {
@@ -338,34 +353,41 @@ void checkCollada(const std::filesystem::path& file, std::string_view text) {
       const std::size_t end = text.find(close, begin);
       const std::size_t stop = end == std::string_view::npos ? text.size() : end;
       const std::size_t bad = std::min(text.find_first_not_of("0123456789 \t\r\n", begin), stop);
-      if (bad < stop || end == std::string_view::npos) {
-        const auto line =
-            1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
-        refuse(file, "line " + std::to_string(line) + ": Collada index list " + std::string(tag) +
-                         " holds something other than digits");
-      }
+      if (bad < stop || end == std::string_view::npos)
+        refuse(file, "line " + std::to_string(lineAt(text, bad)) + ": Collada index list " +
+                         std::string(tag) + " holds something other than digits");
     }
   }
   // Node graph: containment and <instance_node url="#id"> must not form a cycle (assimp recurses
   // without end and overflows the stack).
   std::vector<std::vector<std::size_t>> edges;
-  std::vector<std::string_view> ids;
+  std::unordered_map<std::string_view, std::vector<std::size_t>> nodesById;
   std::vector<std::pair<std::size_t, std::string_view>> instances;
   std::vector<std::size_t> open;
-  // Data arrays and the accessors that read them: assimp indexes an array through its accessor
-  // without checking that the accessor fits, and an array without a count is empty, so reading
-  // it dereferences a null pointer.
-  struct DataArray {
-    std::string_view id;
-    std::uint64_t count;
-  };
+  // The data arrays assimp reads (float, Name and IDREF) and the accessors of <technique_common>
+  // that read them: assimp indexes an array through its accessor without checking that the
+  // accessor fits, and takes an array without a count as empty, so reading it dereferences a
+  // null pointer.
   struct Accessor {
     std::size_t at;
     std::string_view source;
     std::uint64_t count, stride, offset;
+    std::uint64_t params = 0;
   };
-  std::vector<DataArray> arrays;
+  std::unordered_map<std::string_view, std::uint64_t> arrayCounts;  // id -> the smallest count
   std::vector<Accessor> accessors;
+  constexpr std::size_t kNoAccessor = std::numeric_limits<std::size_t>::max();
+  std::size_t openAccessor = kNoAccessor;  // the accessor whose <param>s are being counted
+  int techniqueCommon = 0;
+  const auto count = [&](std::string_view tag, std::size_t at, std::string_view element,
+                         std::string_view name, std::uint64_t absent) {
+    const std::optional<std::uint64_t> value = countAttribute(tag, name, absent);
+    if (!value)
+      refuse(file, "line " + std::to_string(lineAt(text, at)) + ": Collada <" +
+                       std::string(element) + "> " + std::string(name) + "='" +
+                       std::string(attribute(tag, name)) + "' is not a whole number");
+    return *value;
+  };
   for (std::size_t at = text.find('<'); at != std::string_view::npos; at = text.find('<', at + 1)) {
     const std::string_view rest = text.substr(at);
     std::string_view skipTo;
@@ -391,7 +413,7 @@ void checkCollada(const std::filesystem::path& file, std::string_view text) {
     if (named("node")) {
       const std::size_t v = edges.size();
       edges.emplace_back();
-      ids.push_back(attribute(tag, "id"));
+      nodesById[attribute(tag, "id")].push_back(v);
       if (!open.empty()) edges[open.back()].push_back(v);
       if (!selfClosing) open.push_back(v);
     } else if (named("/node")) {
@@ -399,38 +421,58 @@ void checkCollada(const std::filesystem::path& file, std::string_view text) {
     } else if (named("instance_node") && !open.empty()) {
       const std::string_view url = attribute(tag, "url");
       if (url.size() > 1 && url[0] == '#') instances.emplace_back(open.back(), url.substr(1));
-    } else if (named("float_array") || named("int_array") || named("Name_array") ||
-               named("IDREF_array") || named("bool_array") || named("SIDREF_array") ||
-               named("token_array")) {
-      arrays.push_back({attribute(tag, "id"), numberAttribute(tag, "count", 0)});
-    } else if (named("accessor")) {
+    } else if (named("float_array") || named("Name_array") || named("IDREF_array")) {
+      const std::string_view element = tag.substr(1, tag.find_first_of(" \t\r\n/>") - 1);
+      const std::uint64_t n = count(tag, at, element, "count", 0);
+      const auto [it, added] = arrayCounts.try_emplace(attribute(tag, "id"), n);
+      if (!added) it->second = std::min(it->second, n);
+    } else if (named("technique_common")) {
+      if (!selfClosing) ++techniqueCommon;
+    } else if (named("/technique_common")) {
+      if (techniqueCommon > 0) --techniqueCommon;
+    } else if (named("accessor") && techniqueCommon > 0) {
       const std::string_view source = attribute(tag, "source");
-      if (source.size() > 1 && source[0] == '#')
-        accessors.push_back({at, source.substr(1), numberAttribute(tag, "count", 0),
-                             numberAttribute(tag, "stride", 1), numberAttribute(tag, "offset", 0)});
+      if (source.size() > 1 && source[0] == '#') {
+        accessors.push_back({at, source.substr(1), count(tag, at, "accessor", "count", 0),
+                             count(tag, at, "accessor", "stride", 1),
+                             count(tag, at, "accessor", "offset", 0)});
+        if (!selfClosing) openAccessor = accessors.size() - 1;
+      }
+    } else if (named("/accessor")) {
+      openAccessor = kNoAccessor;
+    } else if (named("param") && openAccessor != kNoAccessor) {
+      ++accessors[openAccessor].params;
     }
     at = close;
   }
-  for (const Accessor& a : accessors)
-    for (const DataArray& array : arrays) {
-      if (array.id != a.source) continue;
-      // offset + count * stride, saturating: a count near 2^64 must not wrap around to "fits".
-      const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max();
-      const bool overflows = a.stride != 0 && a.count > (limit - a.offset) / a.stride;
-      const std::uint64_t reads = overflows ? limit : a.offset + a.count * a.stride;
-      if (reads > array.count) {
-        const auto line =
-            1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(a.at), '\n');
-        refuse(file, "line " + std::to_string(line) + ": Collada <accessor> of '" +
-                         std::string(a.source) + "' reads " +
-                         (overflows ? std::string("more than 2^64") : std::to_string(reads)) +
-                         " values, but the array holds " + std::to_string(array.count) +
-                         " (its count attribute)");
-      }
-    }
+  constexpr std::uint64_t kHuge = std::numeric_limits<std::uint64_t>::max();
+  const auto add = [](std::uint64_t a, std::uint64_t b) { return a > kHuge - b ? kHuge : a + b; };
+  const auto times = [](std::uint64_t a, std::uint64_t b) {
+    return a != 0 && b > kHuge / a ? kHuge : a * b;
+  };
+  for (const Accessor& a : accessors) {
+    if (a.count == 0) continue;  // reads nothing
+    const auto found = arrayCounts.find(a.source);
+    if (found == arrayCounts.end()) continue;  // not a data array assimp reads this way
+    // Counting lines is linear in the file: only for the message.
+    const auto where = [&] {
+      return "line " + std::to_string(lineAt(text, a.at)) + ": Collada <accessor> of '" +
+             std::string(a.source) + "'";
+    };
+    if (a.stride == 0) refuse(file, where() + " has stride 0");
+    // The last element starts at offset + (count - 1) * stride and reads one value per <param>
+    // (assimp reads a param's value at its position in the element).
+    const std::uint64_t reads =
+        add(add(a.offset, times(a.count - 1, a.stride)), std::max<std::uint64_t>(a.params, 1));
+    if (reads > found->second)
+      refuse(file, where() + " reads " +
+                       (reads == kHuge ? std::string("more than 2^64") : std::to_string(reads)) +
+                       " values, but the array holds " + std::to_string(found->second) +
+                       " (its count attribute)");
+  }
   for (const auto& [from, id] : instances)
-    for (std::size_t v = 0; v < ids.size(); ++v)
-      if (ids[v] == id) edges[from].push_back(v);
+    if (const auto it = nodesById.find(id); it != nodesById.end())
+      for (const std::size_t v : it->second) edges[from].push_back(v);
   if (hasCycle(edges))
     refuse(file, "Collada nodes instance themselves (a cycle of <instance_node>)");
 }

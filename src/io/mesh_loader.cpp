@@ -435,29 +435,57 @@ void checkFinite(const aiScene& scene, const std::filesystem::path& file) {
   }
 }
 
-// Why the import failed, for the message. Two of assimp's reasons say little about the file; for
-// those, what is wrong with it.
+// What the size of a binary STL says about the file: its header's triangle count against the
+// file's size. Empty if the file is too short to have a header (84 bytes).
+struct StlSize {
+  bool solid = false;  // the header starts with "solid"
+  std::uint32_t triangles = 0;
+  std::uint64_t expected = 0, actual = 0;
+};
+std::optional<StlSize> stlSize(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  unsigned char head[84] = {};
+  std::ifstream in(file, std::ios::binary);
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  if (ec || in.gcount() != static_cast<std::streamsize>(sizeof head)) return std::nullopt;
+  StlSize s;
+  s.solid = std::memcmp(head, "solid", 5) == 0;
+  s.triangles = static_cast<std::uint32_t>(head[80]) | static_cast<std::uint32_t>(head[81]) << 8 |
+                static_cast<std::uint32_t>(head[82]) << 16 |
+                static_cast<std::uint32_t>(head[83]) << 24;
+  s.expected = 84 + 50 * std::uint64_t{s.triangles};
+  s.actual = size;
+  return s;
+}
+
+std::string binaryStlSays(const StlSize& s) {
+  return "its header announces " + std::to_string(s.triangles) + " triangles, which take " +
+         std::to_string(s.expected) + " bytes, but the file has " + std::to_string(s.actual) +
+         (s.actual < s.expected ? " (truncated?)" : "");
+}
+
+// Why the import failed, for the message. Some of assimp's reasons say little about the file;
+// for those, what is wrong with it.
 std::string importFailure(const std::filesystem::path& file, const std::string& reason) {
+  // assimp reads an .stl file as binary STL when its size is 84 + 50 * (the header's triangle
+  // count), else as ASCII STL when it starts with "solid" (binary headers often do too).
+  const bool stl = lowerExtension(file) == ".stl";
   if (reason.rfind("Failed to determine STL storage representation", 0) == 0) {
-    // assimp reads a file as binary STL when its size is 84 + 50 * (the header's triangle count),
-    // else as ASCII STL when it starts with "solid": this file is neither.
-    std::error_code ec;
-    const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    unsigned char head[84] = {};
-    std::ifstream in(file, std::ios::binary);
-    in.read(reinterpret_cast<char*>(head), sizeof head);
-    if (ec || in.gcount() != static_cast<std::streamsize>(sizeof head))
-      return "not an STL file: " + std::to_string(ec ? 0 : size) +
+    const std::optional<StlSize> s = stlSize(file);
+    if (!s)
+      return "not an STL file: " + std::to_string(std::filesystem::file_size(file)) +
              " bytes are too few for a binary STL (84 at least), and an ASCII STL starts with "
              "'solid'";
-    const std::uint32_t count =
-        static_cast<std::uint32_t>(head[80]) | static_cast<std::uint32_t>(head[81]) << 8 |
-        static_cast<std::uint32_t>(head[82]) << 16 | static_cast<std::uint32_t>(head[83]) << 24;
-    const std::uint64_t expected = 84 + 50 * std::uint64_t{count};
-    return "not an STL file: as binary STL its header announces " + std::to_string(count) +
-           " triangles, which take " + std::to_string(expected) + " bytes, but the file has " +
-           std::to_string(size) + (size < expected ? " (truncated?)" : "") +
+    return "not an STL file: as binary STL " + binaryStlSays(*s) +
            "; an ASCII STL starts with 'solid'";
+  }
+  if (stl && reason.find("contains no vertices") != std::string::npos) {
+    const std::optional<StlSize> s = stlSize(file);
+    if (s && s->solid)
+      return "not a readable STL file: it starts with 'solid', so it was read as ASCII STL, and no "
+             "facet was found; if it is a binary STL, " +
+             binaryStlSays(*s);
   }
   if (reason == "No meshes remaining")  // SortByPType removed every point and line
     return "no triangles (empty mesh): the file holds only points or lines";

@@ -211,6 +211,17 @@ TEST(LoadMesh, ColladaZUpComesOutAsWritten) {
   EXPECT_TRUE(closedAndOutward(mesh));
 }
 
+TEST(LoadMesh, ColladaInterleavedSourcesLoadAsTheSameBox) {
+  // Positions and normals in one array, two accessors at offsets 0 and 3 with stride 6: valid
+  // Collada that the guard against assimp's overruns must let through.
+  const Mesh interleaved = loadMesh(kMeshes / "collada_interleaved_sources.dae");
+  const Mesh separate = loadMesh(kMeshes / "box_z_up.dae");
+  ASSERT_EQ(interleaved.parts.size(), separate.parts.size());
+  EXPECT_EQ(interleaved.parts[0].positions, separate.parts[0].positions);
+  EXPECT_EQ(interleaved.parts[0].normals, separate.parts[0].normals);
+  EXPECT_EQ(interleaved.parts[0].indices, separate.parts[0].indices);
+}
+
 TEST(LoadMesh, FbxCentimetresYUpGiveMetresZUp) {
   // 10 x 20 x 30 cm (UnitScaleFactor 1), Y-up; the file has no normals.
   const Mesh mesh = loadMesh(kMeshes / "box_cm_y_up.fbx");
@@ -375,6 +386,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"truncated.stl",
                 "not an STL file: as binary STL its header announces 12 triangles, which take 684 "
                 "bytes, but the file has 659 (truncated?); an ASCII STL starts with 'solid'"},
+        BadFile{"truncated_solid_header.stl",
+                "not a readable STL file: it starts with 'solid', so it was read as ASCII STL, "
+                "and no facet was found; if it is a binary STL, its header announces 12 "
+                "triangles, which take 684 bytes, but the file has 659 (truncated?)"},
         BadFile{"garbage.stl", "not an STL file: as binary STL its header announces"},
         BadFile{"garbage.glb", "assimp cannot import it: No suitable reader found"},
         BadFile{"garbage.obj", "assimp cannot import it: OBJ: Invalid face index."},
@@ -403,6 +418,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"collada_accessor_overruns_array.dae",
                 "line 11: Collada <accessor> of 'nor-a' reads 72 values, but the array holds 6 "
                 "(its count attribute)"},
+        BadFile{"collada_accessor_count_hex.dae",
+                "line 11: Collada <accessor> count='0x18' is not a whole number"},
+        BadFile{"collada_accessor_stride_zero.dae",
+                "line 11: Collada <accessor> of 'nor-a' has stride 0"},
         BadFile{"collada_instance_node_cycle.dae",
                 "Collada nodes instance themselves (a cycle of <instance_node>)"},
         BadFile{"fbx_connection_cycle.fbx", "FBX object connections form a cycle"},
