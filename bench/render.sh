@@ -31,7 +31,6 @@ scene=$data/heavy_arm.yaml
 long=$data/heavy_arm_long.yaml
 frames=120
 size=1280x720
-encoder_threads=2  # cli::kEncoderThreads
 
 now() { date +%s.%N; }
 median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR + 1) / 2]; else printf "%.4f\n", (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
@@ -67,7 +66,7 @@ echo "Render only and end to end are timed in one bench_render_stages process, $
 echo "(medians; the ratio's range over the pairs in brackets). The whole process is \`articula render\`"
 echo "from start to exit (start-up included), median of $repeats."
 echo
-echo "| AA | render only (frames/s) | end to end (frames/s) | end to end / render only | encode only, $encoder_threads threads (frames/s) | encode, 1 thread (ms/frame) | whole process (frames/s) | PNG KiB | load |"
+echo "| AA | render only (frames/s) | end to end (frames/s) | end to end / render only | encode only, the CLI's threads (frames/s) | encode, 1 thread (ms/frame) | whole process (frames/s) | PNG KiB | load |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for aa in none msaa fxaa; do
   e2e=$(for _ in $(seq "$repeats"); do render_seconds "$scene" --frames "0-$((frames - 1))" --size "$size" --aa "$aa"; done | median)
@@ -76,7 +75,7 @@ for aa in none msaa fxaa; do
     line=$("$stages" stages "$scene" "$size" "$aa" "$frames" "$repeats" "$data")
     f() { echo "$line" | field "$1"; }
     ratio=$(awk -v r="$(f ratio)" -v a="$(f ratio_min)" -v b="$(f ratio_max)" 'BEGIN {printf "%.0f%% (%.0f-%.0f%%)", 100 * r, 100 * a, 100 * b}')
-    echo "| $aa | $(f render_fps) | $(f e2e_fps) | $ratio | $(f encode_fps) | $(f encode1_ms) | $process_fps | $(f png_kib) | $(load) |"
+    echo "| $aa | $(f render_fps) | $(f e2e_fps) | $ratio | $(f encode_fps) ($(f encoder_threads) threads) | $(f encode1_ms) | $process_fps | $(f png_kib) | $(load) |"
   else
     echo "| $aa | - | - | - | - | - | $process_fps | - | $(load) |"
   fi

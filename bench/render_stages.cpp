@@ -169,10 +169,10 @@ int stages(int argc, char** argv) {
 
   std::printf(
       "setup_s=%.3f first_frame_s=%.3f render_fps=%.2f e2e_fps=%.2f ratio=%.3f ratio_min=%.3f ratio_max=%.3f "
-      "encode_fps=%.2f encode1_ms=%.2f png_kib=%.0f\n",
+      "encoder_threads=%d encode_fps=%.2f encode1_ms=%.2f png_kib=%.0f\n",
       seconds(t0, t1), seconds(t1, t2), median(renderFps), median(e2eFps), median(ratios),
       *std::min_element(ratios.begin(), ratios.end()), *std::max_element(ratios.begin(), ratios.end()),
-      frames / encodeSeconds, oneThreadMs, static_cast<double>(bytes) / frames / 1024.0);
+      cli::kEncoderThreads, frames / encodeSeconds, oneThreadMs, static_cast<double>(bytes) / frames / 1024.0);
   return 0;
 }
 

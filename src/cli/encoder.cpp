@@ -54,9 +54,11 @@ namespace {
 
 // Encoding is background work: at a lower priority than the render thread and llvmpipe's
 // rasteriser threads, it fills the moments they leave a core idle instead of taking cores from
-// them (measured: end-to-end rose from 89-94% to 93-96% of render-only on 2 cores; see
-// docs/PERFORMANCE.md). Linux applies a nice value to one thread when given its thread id. A
-// failure (a sandbox that forbids it) only costs that gain, so it is ignored.
+// them. The gain measured on 2 cores is small (end to end 89-94% of render only at nice 0,
+// 93-96% at nice 10, one run each, within the spread of repeated pairs), and with two competing
+// busy loops the encoder still kept up (docs/PERFORMANCE.md): an encode is a tenth of a frame's
+// render. Linux applies a nice value to one thread when given its thread id. A failure (a
+// sandbox that forbids it) only costs that gain, so it is ignored.
 void lowerThisThreadsPriority() {
 #ifdef __linux__
   const auto tid = static_cast<id_t>(::syscall(SYS_gettid));

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <exception>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -256,6 +257,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
 
   StopSignals signals;
   int stopped = 0;
+  std::exception_ptr failure;
   {
     Encoder encoder(kEncoderThreads, kEncoderQueue, png, [&](int f) { progress.written(f, pattern.path(f)); });
     try {
@@ -263,13 +265,15 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
           scene, renderer, camera, todo, [&](int f) { return pattern.path(f); }, encoder, [] { return StopSignals::received(); });
       encoder.finish();
     } catch (...) {
-      progress.finish();
-      removeTemporaries(folder);
-      throw;
+      failure = std::current_exception();
     }
-    if (!stopped) stopped = StopSignals::received();
-  }
+    if (!failure && !stopped) stopped = StopSignals::received();
+  }  // the encoder's workers have stopped: no temporary is being written any more
   progress.finish();
+  if (failure) {
+    removeTemporaries(folder);
+    std::rethrow_exception(failure);
+  }
   if (stopped) {
     removeTemporaries(folder);
     err << "articula: stopped by signal " << stopped << "; frames written so far are complete, rerun with --skip-existing to finish\n";

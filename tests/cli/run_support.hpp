@@ -23,6 +23,7 @@ inline ShellResult capture(const std::string& command) {
   std::size_t n = 0;
   while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
+  if (status == -1) return r;  // the shell's status was lost
   if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);
   return r;
