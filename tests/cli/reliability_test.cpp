@@ -32,6 +32,7 @@
 #include "cli/run.hpp"
 #include "io/png.hpp"
 #include "run_support.hpp"
+#include "bad_corpus_cases.hpp"
 
 namespace articula::cli {
 namespace {
@@ -54,11 +55,7 @@ fs::path corpus() {
   return dir;
 }
 
-// Mesh-file errors are found when the render loads the meshes; this test is where their messages
-// are checked (the scene test only checks that their scene text loads).
-const std::set<std::string> kFoundWhenMeshesLoad = {
-    "mesh_empty_file",    "mesh_garbage_glb",    "mesh_nan_vertex", "mesh_no_triangles",
-    "mesh_truncated_stl", "mesh_zero_triangles", "mesh_collada_array_without_count"};
+using test::kFoundWhenMeshesLoad;  // bad_corpus_cases.hpp
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

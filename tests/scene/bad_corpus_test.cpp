@@ -19,17 +19,14 @@
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "bad_corpus_cases.hpp"
 
 namespace articula::scene {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Scenes whose text is valid: their error is in the mesh file, which the io module reads when a
-// render starts, so their message can only be checked through the executable (reliability_test).
-const std::set<std::string> kFoundWhenMeshesLoad = {
-    "mesh_empty_file",    "mesh_garbage_glb",    "mesh_nan_vertex", "mesh_no_triangles",
-    "mesh_truncated_stl", "mesh_zero_triangles", "mesh_collada_array_without_count"};
+using test::kFoundWhenMeshesLoad;  // bad_corpus_cases.hpp
 
 // Files about how errors combine: several errors, or too many of them.
 const std::set<std::string> kManyErrors = {"too_many_errors",
