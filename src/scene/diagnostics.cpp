@@ -4,9 +4,8 @@
 #include <sstream>
 
 namespace articula::scene {
-namespace {
 
-std::string_view lineOf(std::string_view text, int line) {
+std::string_view sourceLine(std::string_view text, int line) {
   std::size_t start = 0;
   for (int i = 1; i < line; ++i) {
     const std::size_t nl = text.find('\n', start);
@@ -19,6 +18,8 @@ std::string_view lineOf(std::string_view text, int line) {
   if (!result.empty() && result.back() == '\r') result.remove_suffix(1);
   return result;
 }
+
+namespace {
 
 bool isUtf8Continuation(char c) {
   return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
@@ -71,7 +72,7 @@ std::string formatDiagnostics(std::string_view fileName, std::string_view text,
     if (d.where.line > 0) out << ':' << d.where.line << ':' << d.where.column;
     out << ": error: " << printable(d.message, false) << '\n';
     if (d.where.line > 0) {
-      const std::string_view source = lineOf(text, d.where.line);
+      const std::string_view source = sourceLine(text, d.where.line);
       const std::size_t column =
           std::min(static_cast<std::size_t>(std::max(d.where.column, 1) - 1), source.size());
       std::size_t begin = 0, end = source.size();

@@ -27,6 +27,9 @@ struct Diagnostic {
 std::string formatDiagnostics(std::string_view fileName, std::string_view text,
                               const std::vector<Diagnostic>& diagnostics);
 
+// Line `line` (1-based) of text without its line ending ("\n" or "\r\n"); empty past the end.
+std::string_view sourceLine(std::string_view text, int line);
+
 // Thrown by the scene loader when the file has errors; what() is the formatted text.
 class SceneError : public std::runtime_error {
  public:

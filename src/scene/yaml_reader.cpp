@@ -172,17 +172,6 @@ std::optional<SourceLocation> unclosedBracket(std::string_view text, char open) 
   return stack.back().where;
 }
 
-std::string_view lineOfText(std::string_view text, int line) {
-  std::size_t start = 0;
-  for (int i = 1; i < line; ++i) {
-    const std::size_t nl = text.find('\n', start);
-    if (nl == std::string_view::npos) return {};
-    start = nl + 1;
-  }
-  const std::size_t end = std::min(text.find('\n', start), text.size());
-  return text.substr(start, end - start);
-}
-
 }  // namespace
 
 std::optional<YAML::Node> YamlReader::parse(std::string_view text) {
@@ -244,7 +233,7 @@ void YamlReader::syntaxError(std::string_view text, const YAML::Exception& e) {
                 "' is never closed by a '" + (sequence ? ']' : '}') + "'";
     }
   } else if (where.line > 0) {
-    const std::string_view line = lineOfText(text, where.line);
+    const std::string_view line = sourceLine(text, where.line);
     const std::size_t indent = line.find_first_not_of(" \t");
     if (line.substr(0, indent == std::string_view::npos ? line.size() : indent).find('\t') !=
         std::string_view::npos)
