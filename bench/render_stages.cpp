@@ -42,7 +42,7 @@ struct Setup {
   scene::Scene scene;
   cli::Stage stage;
   render::Renderer renderer;
-  render::Camera camera;
+  geometry::Camera camera;
 };
 
 Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, const std::string& allow) {
@@ -58,7 +58,7 @@ Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, 
   for (const geometry::Mesh& m : stage.meshes) renderer.addMesh(m);
   renderer.setInstances(stage.instances);
   renderer.setStageBounds(stage.bounds);
-  render::Camera camera = cli::cameraFor(sc, stage, w, h);
+  geometry::Camera camera = cli::cameraFor(sc, stage, w, h);
   return Setup{std::move(sc), std::move(stage), std::move(renderer), camera};
 }
 

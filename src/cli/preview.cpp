@@ -184,7 +184,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
     instance.X_LM = asset.X_LM;
     renderer.setInstances({instance});
     renderer.setStageBounds(asset.turnBounds);
-    const render::Camera camera = render::frameBounds(asset.turnBounds, 1.0);
+    const geometry::Camera camera = geometry::frameBounds(asset.turnBounds, 1.0);
     const Eigen::Isometry3d X_WL(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
     renderer.draw(std::span<const Eigen::Isometry3d>(&X_WL, 1), camera, image);
   };

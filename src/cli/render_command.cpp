@@ -214,7 +214,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     }
     renderer.setJointAxes(std::move(axes));
   }
-  const render::Camera camera = cameraFor(scene, stage, options.width, options.height);
+  const geometry::Camera camera = cameraFor(scene, stage, options.width, options.height);
 
   // The output folder is created only once everything that can fail on bad input (the scene,
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed

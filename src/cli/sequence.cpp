@@ -5,7 +5,7 @@
 namespace articula::cli {
 
 int renderSequence(const scene::Scene& scene, render::Renderer& renderer,
-                   const render::Camera& camera, const std::vector<int>& frames,
+                   const geometry::Camera& camera, const std::vector<int>& frames,
                    const std::function<std::filesystem::path(int)>& pathOf, Encoder& encoder,
                    const std::function<int()>& stop) {
   std::vector<double> q;

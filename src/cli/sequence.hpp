@@ -16,7 +16,7 @@ namespace articula::cli {
 // frame it asks stop(); a non-zero answer (a signal number) ends the loop and is returned, else 0.
 // Frames already queued are not waited for: call encoder.finish().
 int renderSequence(const scene::Scene& scene, render::Renderer& renderer,
-                   const render::Camera& camera, const std::vector<int>& frames,
+                   const geometry::Camera& camera, const std::vector<int>& frames,
                    const std::function<std::filesystem::path(int)>& pathOf, Encoder& encoder,
                    const std::function<int()>& stop);
 

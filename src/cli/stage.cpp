@@ -76,25 +76,17 @@ Stage buildStage(const scene::Scene& scene) {
   return stage;
 }
 
-render::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height) {
+geometry::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height) {
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
-  const scene::CameraSpec& c = scene.camera;
-  render::Camera camera;
-  if (c.automatic) {
-    camera = render::frameBounds(stage.bounds, aspect, c.fovYDegrees);
-  } else {
-    camera.position = c.position;
-    camera.target = c.target;
-    camera.up = c.up;
-    camera.fovYDegrees = c.fovYDegrees;
+  const geometry::Camera& c = scene.camera;
+  geometry::Camera camera = c;
+  if (scene.automaticCamera) {
+    camera = geometry::frameBounds(stage.bounds, aspect, c.fovYDegrees);
+    camera.projection = c.projection;
   }
-  if (c.orthographic) {
-    camera.projection = render::Camera::Projection::Orthographic;
-    camera.orthoHeight = c.orthoHeight;
-    if (c.automatic) {
-      const Eigen::Vector3d size = stage.bounds.size();
-      camera.orthoHeight = 1.15 * std::max(size.norm(), 1e-3);
-    }
+  if (c.projection == geometry::Camera::Projection::Orthographic && scene.automaticCamera) {
+    const Eigen::Vector3d size = stage.bounds.size();
+    camera.orthoHeight = 1.15 * std::max(size.norm(), 1e-3);
   }
   return camera;
 }

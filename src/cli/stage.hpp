@@ -23,6 +23,6 @@ Stage buildStage(const scene::Scene& scene);
 // The link poses at time t (the scene's animation sampled, then forward kinematics).
 void poseAt(const scene::Scene& scene, double t, std::vector<double>& q, std::vector<Eigen::Isometry3d>& X_WL);
 
-render::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height);
+geometry::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height);
 
 }  // namespace articula::cli

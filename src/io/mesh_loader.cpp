@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "image/color.hpp"
 #include "io/assimp_guard.hpp"
 
 namespace articula::io {
@@ -149,11 +150,6 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
 
 // ---- Colour -------------------------------------------------------------------------------------
 
-float srgbToLinear(float c) {
-  c = std::clamp(c, 0.0f, 1.0f);
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
 Eigen::Vector3f clamp01(const Eigen::Vector3f& c) {
   return c.cwiseMax(0.0f).cwiseMin(1.0f);
 }
@@ -162,7 +158,7 @@ Eigen::Vector3f clamp01(const Eigen::Vector3f& c) {
 std::optional<Eigen::Vector3f> decode(const Eigen::Vector3f& c, bool linear) {
   if (!c.allFinite()) return std::nullopt;
   if (linear) return clamp01(c);
-  return Eigen::Vector3f(srgbToLinear(c.x()), srgbToLinear(c.y()), srgbToLinear(c.z()));
+  return Eigen::Vector3f(image::srgbToLinear(c.x()), image::srgbToLinear(c.y()), image::srgbToLinear(c.z()));
 }
 
 bool isPlaceholder(const aiMaterial& material) {

@@ -17,9 +17,9 @@
 #include <string_view>
 #include <vector>
 
-namespace articula::kinematics {
+#include "kinematics/joint_type.hpp"
 
-enum class JointType { Fixed, Revolute, Prismatic };
+namespace articula::kinematics {
 
 struct JointLimits {
   double lower = 0.0;  // joint units: rad or m

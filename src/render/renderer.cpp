@@ -12,23 +12,15 @@
 #include "render/gl.hpp"
 #include "render/gl_objects.hpp"
 #include "render/osmesa_context.hpp"
+#include "image/color.hpp"
 #include "render/readback.hpp"
 #include "render/shaders.hpp"
 
 namespace articula::render {
 
-float srgbToLinear(float encoded) {
-  return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
-}
-
-float toneMap(float c) {  // as common.glsl
-  return c <= 0.8f ? c : 0.8f + 0.2f * (1.0f - std::exp(-(c - 0.8f) / 0.2f));
-}
-
-float linearToSrgb(float linear) {
-  linear = std::clamp(linear, 0.0f, 1.0f);
-  return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-}
+using image::linearToSrgb;
+using image::srgbToLinear;
+using image::toneMap;
 
 namespace {
 
@@ -543,7 +535,7 @@ struct Renderer::Impl {
     return world;
   }
 
-  FrameSetup setUpFrame(std::span<const Eigen::Isometry3d> X_WL, const Camera& camera) const {
+  FrameSetup setUpFrame(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera) const {
     FrameSetup f;
     geometry::Bounds s = stage ? *stage : posedBounds(X_WL);
     if (s.empty()) {
@@ -567,7 +559,7 @@ struct Renderer::Impl {
     const Eigen::Matrix4d view = viewMatrix(camera);
     f.cameraPosition = camera.position;
     f.viewDirection = -view.block<1, 3>(2, 0).transpose();
-    f.orthographic = camera.projection == Camera::Projection::Orthographic;
+    f.orthographic = camera.projection == geometry::Camera::Projection::Orthographic;
     double nearest = std::numeric_limits<double>::infinity(), farthest = -nearest;
     auto depthOf = [&](const Eigen::Vector3d& p) { return -(view * p.homogeneous()).z(); };
     for (const Eigen::Vector3d& c : corners(s)) {
@@ -904,7 +896,7 @@ struct Renderer::Impl {
     }
   }
 
-  void draw(std::span<const Eigen::Isometry3d> X_WL, const Camera& camera, image::Image& out) {
+  void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, image::Image& out) {
     if (maxLink >= static_cast<int>(X_WL.size()))
       throw std::invalid_argument("render: an instance is on link " + std::to_string(maxLink) +
                                   " but only " + std::to_string(X_WL.size()) +
@@ -971,13 +963,13 @@ geometry::Bounds Renderer::posedBounds(std::span<const Eigen::Isometry3d> X_WL) 
   return impl_->posedBounds(X_WL);
 }
 
-image::Image Renderer::draw(std::span<const Eigen::Isometry3d> X_WL, const Camera& camera) {
+image::Image Renderer::draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera) {
   image::Image out;
   impl_->draw(X_WL, camera, out);
   return out;
 }
 
-void Renderer::draw(std::span<const Eigen::Isometry3d> X_WL, const Camera& camera,
+void Renderer::draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera,
                     image::Image& out) {
   impl_->draw(X_WL, camera, out);
 }

@@ -9,7 +9,7 @@
 
 #include "geometry/mesh.hpp"
 #include "image/image.hpp"
-#include "render/camera.hpp"
+#include "geometry/camera.hpp"
 
 namespace articula::render {
 
@@ -91,12 +91,12 @@ class Renderer {
   // Renders one frame: X_WL[i] is link i's pose in the world. Returns settings().width x height
   // RGBA8, rows top-down, straight (not premultiplied) alpha, sRGB-encoded colour. The same input
   // always gives the same bytes. Throws std::invalid_argument if an instance's link has no pose.
-  image::Image draw(std::span<const Eigen::Isometry3d> X_WL, const Camera& camera);
+  image::Image draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera);
 
   // The same into `out`, reusing its storage when it already has the settings' size: a frame
   // loop that recycles its images allocates nothing per frame (fresh pages of a new 1280x720
   // image cost more than the read-back itself).
-  void draw(std::span<const Eigen::Isometry3d> X_WL, const Camera& camera, image::Image& out);
+  void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, image::Image& out);
 
  private:
   struct Impl;
@@ -105,11 +105,5 @@ class Renderer {
 
 // A pleasant palette of distinguishable, muted colours (linear RGB); cycles through 8 colours.
 Eigen::Vector3f paletteColor(int index);
-
-// sRGB transfer functions on one channel in [0, 1] (values outside are clamped on encoding).
-float srgbToLinear(float encoded);
-float linearToSrgb(float linear);
-// The renderer's tone curve on linear values: identity up to 0.8, then a soft shoulder towards 1.
-float toneMap(float linear);
 
 }  // namespace articula::render

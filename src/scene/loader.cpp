@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "image/color.hpp"
 #include "kinematics/dh.hpp"
 #include "kinematics/state_vector.hpp"
 #include "scene/scene.hpp"
@@ -976,9 +977,6 @@ void Loader::finishChannels(std::vector<RawChannel>& raw, const YAML::Node&) {
 
 std::optional<Eigen::Vector3f> Loader::readColor(const YAML::Node& node, const std::string& what) {
   // Colours are written as people pick them (sRGB display values); lighting works in linear RGB.
-  auto toLinear = [](double c) {
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-  };
   Eigen::Vector3d srgb;
   if (node.IsScalar() && !node.Scalar().empty() && node.Scalar()[0] == '#') {
     const std::string& s = node.Scalar();
@@ -996,8 +994,9 @@ std::optional<Eigen::Vector3f> Loader::readColor(const YAML::Node& node, const s
     }
     srgb = *v;
   }
-  return Eigen::Vector3f(static_cast<float>(toLinear(srgb[0])), static_cast<float>(toLinear(srgb[1])),
-                         static_cast<float>(toLinear(srgb[2])));
+  return Eigen::Vector3f(static_cast<float>(image::srgbToLinear(srgb[0])),
+                         static_cast<float>(image::srgbToLinear(srgb[1])),
+                         static_cast<float>(image::srgbToLinear(srgb[2])));
 }
 
 std::optional<std::filesystem::path> Loader::resolveMeshPath(const YAML::Node& node, const std::string& value) {
@@ -1173,16 +1172,17 @@ void Loader::readMeshes() {
 void Loader::readCamera(const YAML::Node& node) {
   if (node.IsScalar() && node.Scalar() == "auto") return;
   if (!r_.expectMap(node, "'camera'", {"position", "target", "up", "fov", "projection", "height"})) return;
-  CameraSpec& c = scene_.camera;
+  geometry::Camera& c = scene_.camera;
+  bool& automatic = scene_.automaticCamera;
   if (const auto p = YamlReader::child(node, "projection")) {
     const auto name = r_.string(*p, "'camera.projection'");
-    if (name == "orthographic") c.orthographic = true;
+    if (name == "orthographic") c.projection = geometry::Camera::Projection::Orthographic;
     else if (name && *name != "perspective")
       r_.error(*p, "unknown projection " + quote(*name) + " (use perspective or orthographic)");
   }
   const auto position = YamlReader::child(node, "position");
   if (position) {
-    c.automatic = false;
+    automatic = false;
     if (const auto v = r_.vector3(*position, "'camera.position'")) c.position = *v * units_.length;
   }
   if (const auto t = YamlReader::child(node, "target")) {
@@ -1206,9 +1206,9 @@ void Loader::readCamera(const YAML::Node& node) {
     if (v && *v <= 0) r_.error(*h, "'camera.height' must be positive");
     if (v) c.orthoHeight = *v * units_.length;
   }
-  if (!c.automatic && (c.position - c.target).norm() < 1e-9)
+  if (!automatic && (c.position - c.target).norm() < 1e-9)
     r_.error(*position, "'camera.position' and 'camera.target' coincide: the camera has no direction");
-  if (!c.automatic && (c.position - c.target).normalized().cross(c.up).norm() < 1e-6)
+  if (!automatic && (c.position - c.target).normalized().cross(c.up).norm() < 1e-6)
     r_.error(*position, "the camera looks along its 'up' vector: choose another up");
 }
 

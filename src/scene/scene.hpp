@@ -12,6 +12,7 @@
 #include "animation/channel.hpp"
 #include "animation/rotation_track.hpp"
 #include "animation/timing.hpp"
+#include "geometry/camera.hpp"
 #include "kinematics/figure.hpp"
 #include "scene/diagnostics.hpp"
 
@@ -32,16 +33,6 @@ struct MeshSpec {
   // link frame, in metres.
   Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();
   std::optional<Eigen::Vector3f> color;  // linear RGB (the file gives sRGB; converted at load)
-};
-
-struct CameraSpec {
-  bool automatic = true;  // frame the figure over the whole clip
-  bool orthographic = false;
-  Eigen::Vector3d position{3, -3, 2};
-  Eigen::Vector3d target{0, 0, 0.5};
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  double fovYDegrees = 40;
-  double orthoHeight = 2;  // m
 };
 
 // What a channel drives.
@@ -81,7 +72,10 @@ struct Scene {
   std::optional<animation::RotationTrack> rootRotation;  // all three angles keyed together
 
   std::vector<MeshSpec> meshes;
-  CameraSpec camera;
+  // The camera as the scene gives it. With automaticCamera, position, target and up are chosen
+  // per render to frame the figure over the whole clip; the projection and lens are kept.
+  geometry::Camera camera;
+  bool automaticCamera = true;
 
   int frameCount() const { return animation::frameCount(timing); }
   double frameTime(int frame) const { return animation::frameTime(timing, frame); }

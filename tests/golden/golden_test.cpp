@@ -37,7 +37,7 @@ struct Rig {
   scene::Scene scene;
   cli::Stage stage;
   render::Renderer renderer;
-  render::Camera camera;
+  geometry::Camera camera;
 
   explicit Rig(const std::string& name)
       : scene(scene::loadScene(fs::path(ARTICULA_SOURCE_DIR) / "scenes" / (name + ".yaml"),
@@ -148,7 +148,7 @@ TEST(GoldenTolerance, AOnePixelCameraShiftDiffers) {
   const image::Image base = rig.frame(0);
 
   // One pixel's worth in world units at the target's distance, along the image's x axis.
-  render::Camera shifted = rig.camera;
+  geometry::Camera shifted = rig.camera;
   const Eigen::Vector3d forward = (rig.camera.target - rig.camera.position).normalized();
   const Eigen::Vector3d right = forward.cross(rig.camera.up).normalized();
   const double distance = (rig.camera.target - rig.camera.position).norm();

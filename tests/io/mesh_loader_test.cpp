@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "image/color.hpp"
 
 namespace articula::io {
 namespace {
@@ -147,9 +148,7 @@ Eigen::Vector3d faceNormal(const MeshPart& part, std::size_t t) {
   return ::testing::AssertionSuccess();
 }
 
-float srgbToLinear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
+using image::srgbToLinear;
 
 void expectColor(const MeshPart& part, const Eigen::Vector3f& expected) {
   ASSERT_TRUE(part.color.has_value());

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "common/error.hpp"
+#include "image/color.hpp"
 #include "render/gl_objects.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/readback.hpp"
@@ -16,6 +17,8 @@
 
 namespace articula::render {
 namespace {
+
+using image::linearToSrgb;
 
 static_assert(!std::is_copy_constructible_v<Buffer> && !std::is_copy_assignable_v<Buffer>);
 static_assert(std::is_nothrow_move_constructible_v<Program> &&

@@ -36,7 +36,7 @@ Settings smallSettings() {
 struct BoxScene {
   std::vector<Eigen::Isometry3d> X_WL{Eigen::Isometry3d::Identity()};
   geometry::Bounds stage;
-  Camera camera;
+  geometry::Camera camera;
   BoxScene() {
     stage.extend(Eigen::Vector3d(-1, -1, 0));
     stage.extend(Eigen::Vector3d(1, 1, 0.8));
@@ -173,8 +173,8 @@ EdgeCounts countEdges(AntiAliasing aa, const std::string& name) {
   s.shadows = false;
   s.ground = false;
   Renderer r(s);
-  Camera camera;
-  camera.projection = Camera::Projection::Orthographic;
+  geometry::Camera camera;
+  camera.projection = geometry::Camera::Projection::Orthographic;
   camera.position = {5, 0, 0.4};
   camera.target = {0, 0, 0.4};
   camera.orthoHeight = 1.5;
@@ -270,7 +270,7 @@ TEST(Renderer, OrientationPlusXIsRightAndUpIsUp) {
   stage.extend(Eigen::Vector3d(-1, -1, 0));
   stage.extend(Eigen::Vector3d(1, 1, 2));
   r.setStageBounds(stage);
-  const Camera camera = frameBounds(stage, static_cast<double>(kWidth) / kHeight);
+  const geometry::Camera camera = frameBounds(stage, static_cast<double>(kWidth) / kHeight);
   const int sphere = r.addMesh(geometry::makeSphere(0.15));
   const std::vector<Eigen::Isometry3d> X_WL{Eigen::Isometry3d::Identity()};
   const image::Image empty = r.draw(X_WL, camera);
@@ -412,9 +412,9 @@ TEST(Renderer, RejectsInstancesOfUnknownMeshesAndMissingPoses) {
   onLink2.link = 2;
   r.setInstances({onLink2});
   const std::vector<Eigen::Isometry3d> two(2, Eigen::Isometry3d::Identity());
-  EXPECT_THROW(r.draw(two, Camera{}), std::invalid_argument);
+  EXPECT_THROW(r.draw(two, geometry::Camera{}), std::invalid_argument);
   const std::vector<Eigen::Isometry3d> three(3, Eigen::Isometry3d::Identity());
-  EXPECT_NO_THROW(r.draw(three, Camera{}));
+  EXPECT_NO_THROW(r.draw(three, geometry::Camera{}));
   EXPECT_THROW(Renderer(Settings{.width = 0}), std::invalid_argument);
 }
 

@@ -1,10 +1,10 @@
-#include "render/camera.hpp"
+#include "geometry/camera.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace articula::render {
+namespace articula::geometry {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180;
@@ -43,7 +43,7 @@ Eigen::Vector3d cameraRelativeLight(const Camera& camera, double azimuth, double
 
 }  // namespace
 
-Camera frameBounds(const geometry::Bounds& world, double aspect, double fovYDegrees) {
+Camera frameBounds(const Bounds& world, double aspect, double fovYDegrees) {
   Camera camera;
   camera.fovYDegrees = fovYDegrees;
   if (world.empty()) return camera;
@@ -121,4 +121,4 @@ Eigen::Vector3d fillLightDirection(const Camera& camera) {
   return cameraRelativeLight(camera, 60 * kDegree, 15 * kDegree);
 }
 
-}  // namespace articula::render
+}  // namespace articula::geometry

@@ -4,7 +4,7 @@
 
 #include "geometry/mesh.hpp"
 
-namespace articula::render {
+namespace articula::geometry {
 
 struct Camera {
   enum class Projection { Perspective, Orthographic } projection = Projection::Perspective;
@@ -21,7 +21,7 @@ struct Camera {
 // the nearest distance at which all eight corners of the bounds are in view with an 8% margin
 // (orthoHeight is set to match, should the caller switch to orthographic). aspect = width /
 // height. Empty bounds give the default Camera.
-Camera frameBounds(const geometry::Bounds& world, double aspect, double fovYDegrees = 40);
+Camera frameBounds(const Bounds& world, double aspect, double fovYDegrees = 40);
 
 // World-to-eye transform (OpenGL eye space: x right, y up, looking down -z). If `up` is parallel to
 // the view direction, +y (or +x when looking along y) stands in for it.
@@ -42,4 +42,4 @@ Eigen::Vector2d projectToImage(const Camera& camera, int width, int height,
 Eigen::Vector3d keyLightDirection(const Camera& camera);
 Eigen::Vector3d fillLightDirection(const Camera& camera);
 
-}  // namespace articula::render
+}  // namespace articula::geometry

@@ -1,12 +1,12 @@
 // The camera maths (no GL): view and projection conventions, the automatic framing, the lights.
-#include "render/camera.hpp"
+#include "geometry/camera.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-namespace articula::render {
+namespace articula::geometry {
 namespace {
 
 TEST(Camera, ViewMatrixLooksDownMinusZWithUpAsPlusY) {
@@ -95,4 +95,4 @@ TEST(Camera, KeyLightIsHighOverTheViewersLeftShoulderAndFillFromTheRight) {
 }
 
 }  // namespace
-}  // namespace articula::render
+}  // namespace articula::geometry
