@@ -5,7 +5,7 @@
 //     after one untimed first frame, REPEATS alternated pairs of
 //       render only: pose and Renderer::draw for frames 0..FRAMES-1 (cycling through the clip),
 //         as the CLI's loop does it without the encoder;
-//       end to end: the CLI's own loop (cli::renderSequence) and encoder, writing PNG files into
+//       end to end: the CLI's own loop (pipeline::renderSequence) and encoder, writing PNG files into
 //         ALLOW_DIR/bench-e2e (or the scene's folder), timed until the last file is in place;
 //     then encode only: io::encodePng to memory on the CLI's number of threads over FRAMES encodes
 //     of 8 of the rendered frames, and on 1 thread for the per-frame cost. Prints one line
@@ -24,10 +24,11 @@
 #include <thread>
 #include <vector>
 
-#include "cli/encoder.hpp"
-#include "cli/sequence.hpp"
-#include "cli/stage.hpp"
 #include "io/png.hpp"
+#include "pipeline/encoder.hpp"
+#include "pipeline/renderer_setup.hpp"
+#include "pipeline/sequence.hpp"
+#include "pipeline/stage.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
@@ -40,7 +41,7 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 struct Setup {
   scene::Scene scene;
-  cli::Stage stage;
+  pipeline::Stage stage;
   render::Renderer renderer;
   geometry::Camera camera;
 };
@@ -49,16 +50,13 @@ Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, 
   scene::LoadOptions load;
   if (!allow.empty()) load.allowedPaths.push_back(allow);
   scene::Scene sc = scene::loadScene(file, load);
-  cli::Stage stage = cli::buildStage(sc);
+  pipeline::Stage stage = pipeline::buildStage(sc);
   render::Settings settings;
   settings.width = w;
   settings.height = h;
   settings.aa = aa;
-  render::Renderer renderer(settings);
-  for (const geometry::Mesh& m : stage.meshes) renderer.addMesh(m);
-  renderer.setInstances(stage.instances);
-  renderer.setStageBounds(stage.bounds);
-  geometry::Camera camera = cli::cameraFor(sc, stage, w, h);
+  render::Renderer renderer = pipeline::makeRenderer(sc, stage, settings);
+  geometry::Camera camera = pipeline::cameraFor(sc, stage, w, h);
   return Setup{std::move(sc), std::move(stage), std::move(renderer), camera};
 }
 
@@ -97,7 +95,7 @@ int stages(int argc, char** argv) {
   image::Image frame;
 
   // The first frame alone: shader compilation and first-use costs.
-  cli::poseAt(s.scene, s.scene.frameTime(0), q, X_WL);
+  pipeline::poseAt(s.scene, s.scene.frameTime(0), q, X_WL);
   s.renderer.draw(X_WL, s.camera, frame);
   const auto t2 = Clock::now();
 
@@ -106,7 +104,7 @@ int stages(int argc, char** argv) {
   const auto renderOnly = [&] {
     const auto a = Clock::now();
     for (const int f : sequence) {
-      cli::poseAt(s.scene, s.scene.frameTime(f), q, X_WL);
+      pipeline::poseAt(s.scene, s.scene.frameTime(f), q, X_WL);
       s.renderer.draw(X_WL, s.camera, frame);
       if (kept.size() < 8 && f % std::max(1, std::min(frames, clip) / 8) == 0) kept.push_back(frame);
     }
@@ -121,8 +119,8 @@ int stages(int argc, char** argv) {
     std::filesystem::create_directories(folder);
     const auto a = Clock::now();
     {
-      cli::Encoder encoder(cli::kEncoderThreads, cli::kEncoderQueue, png, nullptr);
-      cli::renderSequence(
+      pipeline::Encoder encoder(pipeline::kEncoderThreads, pipeline::kEncoderQueue, png, nullptr);
+      pipeline::renderSequence(
           s.scene, s.renderer, s.camera, sequence,
           [&](int f) { return folder / ("frame_" + std::to_string(f) + ".png"); }, encoder, [] { return 0; });
       encoder.finish();
@@ -154,7 +152,7 @@ int stages(int argc, char** argv) {
   const auto e0 = Clock::now();
   {
     std::vector<std::jthread> workers;
-    for (int t = 0; t < cli::kEncoderThreads; ++t)
+    for (int t = 0; t < pipeline::kEncoderThreads; ++t)
       workers.emplace_back([&] {
         for (int i; (i = next.fetch_add(1)) < frames;)
           bytes += io::encodePng(kept[static_cast<std::size_t>(i) % kept.size()], png).size();
@@ -172,7 +170,7 @@ int stages(int argc, char** argv) {
       "encoder_threads=%d encode_fps=%.2f encode1_ms=%.2f png_kib=%.0f\n",
       seconds(t0, t1), seconds(t1, t2), median(renderFps), median(e2eFps), median(ratios),
       *std::min_element(ratios.begin(), ratios.end()), *std::max_element(ratios.begin(), ratios.end()),
-      cli::kEncoderThreads, frames / encodeSeconds, oneThreadMs, static_cast<double>(bytes) / frames / 1024.0);
+      pipeline::kEncoderThreads, frames / encodeSeconds, oneThreadMs, static_cast<double>(bytes) / frames / 1024.0);
   return 0;
 }
 
@@ -182,7 +180,7 @@ int pngTable(int argc, char** argv) {
   Setup s = makeSetup(argv[2], w, h, render::AntiAliasing::Msaa, argc > 4 ? argv[4] : "");
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;
-  cli::poseAt(s.scene, s.scene.frameTime(s.scene.frameCount() / 2), q, X_WL);
+  pipeline::poseAt(s.scene, s.scene.frameTime(s.scene.frameCount() / 2), q, X_WL);
   const image::Image frame = s.renderer.draw(X_WL, s.camera);
   struct Choice {
     int level;

@@ -1,5 +1,5 @@
-# One library per module; dependencies point one way (docs/architecture in ../shared/DESIGN.md):
-# cli -> render, io, scene, canvas -> kinematics, animation, geometry, image.
+# One library per module; dependencies point one way (docs/ARCHITECTURE.md):
+# cli -> pipeline -> render, io, scene; cli -> canvas; all -> kinematics, animation, geometry, image.
 include(articula_module.cmake)
 add_subdirectory(common)
 add_subdirectory(kinematics)
@@ -10,4 +10,5 @@ add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(canvas)
 add_subdirectory(render)
+add_subdirectory(pipeline)
 add_subdirectory(cli)

@@ -1,5 +1,4 @@
-articula_module(cli PUBLIC_DEPS articula::common PRIVATE_DEPS articula::scene articula::render articula::io
-                articula::canvas articula::image articula::kinematics articula::animation CLI11::CLI11 Threads::Threads)
+articula_module(cli PUBLIC_DEPS articula::common PRIVATE_DEPS articula::pipeline articula::canvas CLI11::CLI11 Threads::Threads)
 target_compile_definitions(articula_cli PRIVATE ARTICULA_VERSION="${PROJECT_VERSION}")
 
 # The thin executable: main() parses nothing itself, it hands argv to cli::run.

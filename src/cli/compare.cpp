@@ -1,3 +1,5 @@
+// `articula compare`: two PNG files held against the image thresholds; exit 1 when they differ,
+// with a difference image on request.
 #include <ostream>
 
 #include "cli/commands.hpp"

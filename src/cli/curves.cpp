@@ -6,7 +6,9 @@
 
 #include "canvas/chart.hpp"
 #include "cli/commands.hpp"
+#include "cli/run.hpp"
 #include "io/png.hpp"
+#include "kinematics/joint_type.hpp"
 #include "kinematics/state_vector.hpp"
 #include "scene/scene.hpp"
 
@@ -21,6 +23,23 @@ struct Unit {
 // Curves read in the units the scene file was written in.
 Unit angleUnit(const scene::Scene& s) { return {s.angleUnit, 1.0 / s.angleScale}; }
 Unit lengthUnit(const scene::Scene& s) { return {s.lengthUnit, 1.0 / s.lengthScale}; }
+
+// What the channel's value measures: a joint's variable kind comes from the joint traits table,
+// so a new joint type brings its unit along.
+bool measuresAngle(const scene::Scene& s, const scene::ChannelTarget& target) {
+  switch (target.kind) {
+    case scene::ChannelTarget::Kind::RootAngle: return true;
+    case scene::ChannelTarget::Kind::RootPosition: return false;
+    case scene::ChannelTarget::Kind::Joint: break;
+  }
+  const kinematics::JointType type = s.figure.joint(s.figure.linkOfJoint(target.index)).type;
+  switch (kinematics::jointTraits(type).variable) {
+    case kinematics::JointVariable::Angle: return true;
+    case kinematics::JointVariable::Length: return false;
+    case kinematics::JointVariable::None: break;  // a fixed joint has no channel (the loader refuses one)
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -38,10 +57,7 @@ int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream&
   for (const scene::AnimatedChannel& c : s.channels) {
     canvas::Series line;
     line.name = c.name;
-    bool isAngle = c.target.kind == scene::ChannelTarget::Kind::RootAngle;
-    if (c.target.kind == scene::ChannelTarget::Kind::Joint)
-      isAngle = s.figure.joint(s.figure.linkOfJoint(c.target.index)).type == kinematics::JointType::Revolute;
-    const Unit& unit = isAngle ? angle : length;
+    const Unit& unit = measuresAngle(s, c.target) ? angle : length;
     line.unit = unit.name;
     for (int i = 0; i < samples; ++i) {
       const double t = t0 + (t1 - t0) * i / (samples - 1);
@@ -85,7 +101,7 @@ int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream&
   io::PngOptions png;
   io::writePng(image, options.output, png);
   out << "articula: wrote " << options.output.string() << " (" << series.size() << " curves)\n";
-  return 0;
+  return kOk;
 }
 
 }  // namespace articula::cli

@@ -1,10 +1,14 @@
+// `articula pose`: the link poses and the end effector's state vector at one time, as JSON, from
+// the scene's animation or from joint values given on the command line.
 #include <charconv>
 #include <ostream>
 
 #include "cli/commands.hpp"
 #include "cli/json.hpp"
+#include "cli/run.hpp"
 #include "common/error.hpp"
 #include "kinematics/state_vector.hpp"
+#include "pipeline/stage.hpp"
 #include "scene/scene.hpp"
 
 namespace articula::cli {
@@ -41,13 +45,13 @@ int poseCommand(const PoseOptions& options, std::ostream& out) {
   if (!std::isfinite(options.time)) throw InputError("--time must be a finite number of seconds");
   const scene::Scene s = scene::loadScene(options.scene, {options.allowedPaths});
   const kinematics::Figure& figure = s.figure;
-  std::vector<double> q(static_cast<std::size_t>(figure.dof()));
-  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
-  s.sample(options.time, q, X_WR);
-  if (options.joints) q = parseJointValues(*options.joints, s);
-
-  std::vector<Eigen::Isometry3d> X_WL(static_cast<std::size_t>(figure.linkCount()), Eigen::Isometry3d::Identity());
-  kinematics::forwardKinematics(figure, X_WR, q, X_WL);
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  pipeline::poseAt(s, options.time, q, X_WL);
+  if (options.joints) {
+    q = parseJointValues(*options.joints, s);
+    pipeline::poseWithJoints(s, options.time, q, X_WL);
+  }
 
   out << "{\"time\": ";
   json::number(out, options.time);
@@ -82,7 +86,7 @@ int poseCommand(const PoseOptions& options, std::ostream& out) {
     json::number(out, state[i]);
   }
   out << "]}}\n";
-  return 0;
+  return kOk;
 }
 
 }  // namespace articula::cli

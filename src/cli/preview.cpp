@@ -2,12 +2,10 @@
 // triangle count and its size), or a turntable PNG sequence per file. One renderer for the whole
 // run (one OSMesa context per process); each view draws one asset on a dummy link rotated about z.
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <numbers>
 #include <ostream>
 #include <set>
 #include <string>
@@ -20,6 +18,7 @@
 #include "common/error.hpp"
 #include "io/mesh_loader.hpp"
 #include "io/png.hpp"
+#include "pipeline/turntable.hpp"
 #include "render/renderer.hpp"
 
 namespace articula::cli {
@@ -32,10 +31,7 @@ struct Asset {
   bool loaded = false;
   std::string error;            // assimp's (or the loader's) message when !loaded
   int mesh = -1;                // Renderer::addMesh index
-  std::size_t triangles = 0;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // bounding box, as loaded (metres)
-  Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();  // centres it on the z axis, standing on z = 0, ~1 m tall
-  geometry::Bounds turnBounds;  // bounds of the placed mesh under any rotation about z
+  pipeline::Turntable turntable;
 };
 
 // "0.12 x 0.08 x 0.30": the largest dimension with three significant digits, the others alike.
@@ -51,12 +47,10 @@ std::string formatSize(const Eigen::Vector3d& size) {
   return text;
 }
 
-// STL, OBJ and PLY have no units (sizes are as written); glTF, Collada and FBX are converted to
-// metres by the loader.
+// Sizes are in metres only for the formats the loader converts to metres; the others are as written.
 std::string unitSuffix(const fs::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return (ext == ".gltf" || ext == ".glb" || ext == ".dae" || ext == ".fbx") ? " m" : "";
+  const io::MeshFormat* format = io::meshFormatOf(file);
+  return format != nullptr && format->metres ? " m" : "";
 }
 
 std::string withThousands(std::size_t n) {
@@ -66,24 +60,6 @@ std::string withThousands(std::size_t n) {
     text += digits[i];
   }
   return text;
-}
-
-void place(Asset& asset, const geometry::Mesh& mesh) {
-  const geometry::Bounds b = geometry::bounds(mesh);
-  asset.triangles = mesh.triangleCount();
-  if (b.empty()) {
-    asset.turnBounds.extend(Eigen::Vector3d(-0.5, -0.5, 0));
-    asset.turnBounds.extend(Eigen::Vector3d(0.5, 0.5, 1));
-    return;
-  }
-  asset.size = b.size();
-  const double largest = asset.size.maxCoeff();
-  const double scale = largest > 0 ? 1.0 / largest : 1.0;
-  const Eigen::Vector3d c = b.center();
-  asset.X_LM = Eigen::Scaling(scale) * Eigen::Translation3d(-c.x(), -c.y(), -b.min.z());
-  const double r = 0.5 * scale * std::hypot(asset.size.x(), asset.size.y());
-  asset.turnBounds.extend(Eigen::Vector3d(-r, -r, 0));
-  asset.turnBounds.extend(Eigen::Vector3d(r, r, std::max(scale * asset.size.z(), 1e-3)));
 }
 
 // Words to lines no wider than width; a word wider than a line is broken between characters.
@@ -166,7 +142,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
     try {
       const geometry::Mesh mesh = io::loadMesh(file);
       asset.mesh = renderer.addMesh(mesh);
-      place(asset, mesh);
+      asset.turntable = pipeline::placeOnTurntable(mesh);
       asset.loaded = true;
     } catch (const InputError& e) {
       asset.error = e.what();
@@ -175,19 +151,6 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
     }
     assets.push_back(std::move(asset));
   }
-
-  // One asset on link 0, turned by `angle` about z; the camera frames every turn alike.
-  const auto view = [&](const Asset& asset, double angle, image::Image& image) {
-    render::Instance instance;
-    instance.mesh = asset.mesh;
-    instance.link = 0;
-    instance.X_LM = asset.X_LM;
-    renderer.setInstances({instance});
-    renderer.setStageBounds(asset.turnBounds);
-    const geometry::Camera camera = geometry::frameBounds(asset.turnBounds, 1.0);
-    const Eigen::Isometry3d X_WL(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
-    renderer.draw(std::span<const Eigen::Isometry3d>(&X_WL, 1), camera, image);
-  };
 
   std::vector<const Asset*> failed;
   for (const Asset& a : assets)
@@ -209,7 +172,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
       fs::create_directories(folder, ec);
       if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
       for (int f = 0; f < options.frames; ++f) {
-        view(asset, 2 * std::numbers::pi * f / options.frames, frame);
+        pipeline::drawTurntableView(renderer, asset.mesh, asset.turntable, f, options.frames, frame);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", f);
         io::writePng(frame, folder / name);
@@ -245,7 +208,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
       const std::string name = ellipsize(font, asset.file.filename().string(), nameSize, textW);
       if (asset.loaded) {
         for (int v = 0; v < options.views; ++v) {
-          view(asset, 2 * std::numbers::pi * v / options.views, image);
+          pipeline::drawTurntableView(renderer, asset.mesh, asset.turntable, v, options.views, image);
           blit(sheet, image, x0 + v * options.cellSize, y0);
         }
         for (int v = 1; v < options.views; ++v) {  // hairlines between the views
@@ -253,8 +216,9 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
           canvas::fillRect(sheet, {x, y0d, x + 1, y0d + options.cellSize}, canvas::rgb(0xffffff, 160));
         }
         font.draw(sheet, name, {textX, nameY}, {nameSize, kInk});
-        const std::string info = withThousands(asset.triangles) + (asset.triangles == 1 ? " triangle" : " triangles") +
-                                 "   \u00b7   " + formatSize(asset.size) + unitSuffix(asset.file);
+        const std::size_t triangles = asset.turntable.triangles;
+        const std::string info = withThousands(triangles) + (triangles == 1 ? " triangle" : " triangles") +
+                                 "   \u00b7   " + formatSize(asset.turntable.size) + unitSuffix(asset.file);
         font.draw(sheet, ellipsize(font, info, infoSize, textW), {textX, infoY}, {infoSize, kMuted});
       } else {
         canvas::fillRect(sheet, {x0d, y0d, x0d + cellW, y0d + options.cellSize}, kErrorBack);

@@ -15,20 +15,20 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "cli/encoder.hpp"
-#include "cli/frames.hpp"
 #include "cli/run.hpp"
-#include "cli/sequence.hpp"
-#include "cli/stage.hpp"
 #include "common/error.hpp"
 #include "io/png.hpp"
+#include "pipeline/encoder.hpp"
+#include "pipeline/frames.hpp"
+#include "pipeline/render_stamp.hpp"
+#include "pipeline/renderer_setup.hpp"
+#include "pipeline/sequence.hpp"
+#include "pipeline/stage.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
 namespace articula::cli {
 namespace {
-
-constexpr const char* kStampKeyword = "articula";
 
 volatile std::sig_atomic_t gStopSignal = 0;
 
@@ -127,94 +127,32 @@ void removeTemporaries(const std::filesystem::path& folder) {
   }
 }
 
-// FNV-1a, 64 bits: a fingerprint, not a defence against forgery.
-class Fingerprint {
- public:
-  void add(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) hash_ = (hash_ ^ bytes[i]) * 0x100000001b3ULL;
-  }
-  template <class T>
-  void add(const std::vector<T>& values) {
-    add(values.data(), values.size() * sizeof(T));
-  }
-  void add(const std::string& text) { add(text.data(), text.size()); }
-  void add(std::int64_t value) { add(&value, sizeof value); }
-  std::string hex() const {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash_));
-    return text;
-  }
-
- private:
-  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
-};
-
-// What every frame of this run is made from, besides its number: articula's version, the scene
-// file's text, the meshes as loaded, and the render and PNG settings. It goes into each PNG (tEXt
-// "articula") so that --skip-existing keeps a frame only if it would come out the same.
-std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
-                        const io::PngOptions& png) {
-  Fingerprint f;
-  f.add(scene.text);
-  for (const geometry::Mesh& mesh : stage.meshes)
-    for (const geometry::MeshPart& part : mesh.parts) {
-      f.add(part.positions);
-      f.add(part.normals);
-      f.add(part.indices);
-      f.add(part.color ? std::vector<float>{part.color->x(), part.color->y(), part.color->z()} : std::vector<float>{});
-    }
-  for (const std::int64_t v : {std::int64_t{settings.width}, std::int64_t{settings.height}, std::int64_t(settings.aa),
-                               std::int64_t{settings.transparentBackground}, std::int64_t{settings.showFrames},
-                               std::int64_t{settings.shadows}, std::int64_t{settings.ground},
-                               std::int64_t{settings.backFaceCulling}, std::int64_t{png.level}, std::int64_t(png.filter),
-                               std::int64_t{png.alpha}})
-    f.add(v);
-  return "articula " ARTICULA_VERSION " render " + f.hex();
-}
-
-// Whether the PNG at path is a frame this run would write as it is (see renderStamp).
-bool isCurrentFrame(const std::filesystem::path& path, const std::string& stamp) {
-  return io::readPngText(path, kStampKeyword) == stamp;
-}
-
 }  // namespace
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
   (void)out;
   const scene::Scene scene = scene::loadScene(options.scene, {options.allowedPaths});
-  const OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
+  const pipeline::OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
   const int frameCount = scene.frameCount();
   std::vector<int> frames =
-      options.frames ? parseFrameList(*options.frames, frameCount) : parseFrameList("0-" + std::to_string(frameCount - 1), frameCount);
-  std::optional<Shard> shard;
-  if (options.shard) shard = parseShard(*options.shard);
-  if (options.shardFromEnv) shard = shardFromEnvironment([](const char* n) -> const char* { return std::getenv(n); }, options.shardCount);
-  if (shard) frames = shardFrames(frames, *shard);
+      pipeline::parseFrameList(options.frames.value_or("0-" + std::to_string(frameCount - 1)), frameCount);
+  std::optional<pipeline::Shard> shard;
+  if (options.shard) shard = pipeline::parseShard(*options.shard);
+  if (options.shardFromEnv)
+    shard = pipeline::shardFromEnvironment([](const char* n) -> const char* { return std::getenv(n); },
+                                           options.shardCount);
+  if (shard) frames = pipeline::shardFrames(frames, *shard);
   const auto started = std::chrono::steady_clock::now();
 
-  const Stage stage = buildStage(scene);
+  const pipeline::Stage stage = pipeline::buildStage(scene);
   render::Settings settings;
   settings.width = options.width;
   settings.height = options.height;
   settings.aa = parseAa(options.aa);
   settings.transparentBackground = options.background == "transparent";
   settings.showFrames = options.showFrames;
-  render::Renderer renderer(settings);
-  for (const geometry::Mesh& m : stage.meshes) renderer.addMesh(m);
-  renderer.setInstances(stage.instances);
-  renderer.setStageBounds(stage.bounds);
-  if (options.showFrames) {
-    std::vector<render::JointAxis> axes;
-    for (int l = 0; l < scene.figure.linkCount(); ++l) {
-      if (scene.figure.jointIndex(l) < 0) continue;
-      const kinematics::JointPlacement& j = scene.figure.joint(l);
-      const Eigen::Isometry3d X_LJ = j.X_JL.inverse();  // the joint frame, seen from the link
-      axes.push_back({l, X_LJ.translation(), X_LJ.linear() * j.axis});
-    }
-    renderer.setJointAxes(std::move(axes));
-  }
-  const geometry::Camera camera = cameraFor(scene, stage, options.width, options.height);
+  render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
+  const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);
 
   // The output folder is created only once everything that can fail on bad input (the scene,
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
@@ -229,8 +167,8 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   io::PngOptions png;
   if (options.pngLevel >= 0) png.level = options.pngLevel;
   png.alpha = settings.transparentBackground;
-  const std::string stamp = renderStamp(scene, stage, settings, png);
-  png.text = {{kStampKeyword, stamp}};
+  const std::string stamp = pipeline::renderStamp(scene, stage, settings, png);
+  png.text = {{pipeline::kStampKeyword, stamp}};
 
   // --skip-existing keeps a frame only if it carries this run's stamp: a frame left by a render
   // of another version of the scene, its meshes or other settings is rendered again.
@@ -238,7 +176,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   std::size_t stale = 0;
   for (const int f : frames) {
     if (options.skipExisting && std::filesystem::exists(pattern.path(f))) {
-      if (isCurrentFrame(pattern.path(f), stamp)) continue;
+      if (pipeline::isCurrentFrame(pattern.path(f), stamp)) continue;
       ++stale;
     }
     todo.push_back(f);
@@ -259,9 +197,10 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   int stopped = 0;
   std::exception_ptr failure;
   {
-    Encoder encoder(kEncoderThreads, kEncoderQueue, png, [&](int f) { progress.written(f, pattern.path(f)); });
+    pipeline::Encoder encoder(pipeline::kEncoderThreads, pipeline::kEncoderQueue, png,
+                              [&](int f) { progress.written(f, pattern.path(f)); });
     try {
-      stopped = renderSequence(
+      stopped = pipeline::renderSequence(
           scene, renderer, camera, todo, [&](int f) { return pattern.path(f); }, encoder, [] { return StopSignals::received(); });
       encoder.finish();
     } catch (...) {
@@ -277,7 +216,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   if (stopped) {
     removeTemporaries(folder);
     err << "articula: stopped by signal " << stopped << "; frames written so far are complete, rerun with --skip-existing to finish\n";
-    return 128 + stopped;
+    return kInterrupted + stopped;
   }
   if (!options.quiet) {
     std::ostringstream summary;

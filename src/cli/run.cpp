@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/frames.hpp"
 #include "common/error.hpp"
+#include "io/mesh_loader.hpp"
+#include "pipeline/frames.hpp"
 #include "scene/diagnostics.hpp"
 
 namespace articula::cli {
@@ -76,7 +77,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
 
   PreviewOptions preview;
   CLI::App* previewCmd = app.add_subcommand("preview", "render a contact sheet (or turntables) of mesh files");
-  previewCmd->add_option("assets", preview.assets, "mesh files (.obj .stl .ply .gltf .glb .dae .fbx)");
+  previewCmd->add_option("assets", preview.assets, "mesh files (" + io::meshFormatList(" ") + ")");
   previewCmd->add_option("-o,--output", preview.output, "contact sheet PNG [preview.png]");
   previewCmd->add_option("--views", preview.views, "turntable views per file on the sheet [3]")->check(CLI::Range(1, 64));
   previewCmd->add_option("--cell-size", preview.cellSize, "pixels per square view [256]")->check(CLI::Range(32, 2048));
@@ -120,12 +121,12 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
 
   try {
     if (renderCmd->parsed()) {
-      parseSize(size, render.width, render.height);
+      pipeline::parseSize(size, render.width, render.height);
       return renderCommand(render, out, err);
     }
     if (poseCmd->parsed()) return poseCommand(pose, out);
     if (curvesCmd->parsed()) {
-      parseSize(curvesSize, curves.width, curves.height);
+      pipeline::parseSize(curvesSize, curves.width, curves.height);
       return curvesCommand(curves, out, err);
     }
     if (compareCmd->parsed()) return compareCommand(compare, out);
@@ -140,6 +141,9 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
     return kBadInput;
   } catch (const scene::SceneError& e) {
     err << e.what();
+    return kBadInput;
+  } catch (const FileError& e) {
+    err << e.path().string() << ": error: " << e.reason() << '\n';
     return kBadInput;
   } catch (const InputError& e) {
     err << "articula: error: " << e.what() << '\n';

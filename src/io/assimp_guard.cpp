@@ -21,8 +21,7 @@ namespace articula::io {
 namespace {
 
 [[noreturn]] void refuse(const std::filesystem::path& file, const std::string& reason) {
-  throw InputError(file.string() + ": " + reason +
-                   " (checked before assimp, which hangs or crashes on such files)");
+  fileError(file, reason + " (checked before assimp, which hangs or crashes on such files)");
 }
 
 // The whole file, or nothing if it cannot be read (loadMesh reports that itself).

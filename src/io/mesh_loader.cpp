@@ -39,9 +39,7 @@ namespace {
 using geometry::Mesh;
 using geometry::MeshPart;
 
-[[noreturn]] void fail(const std::filesystem::path& file, const std::string& reason) {
-  throw InputError(file.string() + ": " + reason);
-}
+[[noreturn]] void fail(const std::filesystem::path& file, const std::string& reason) { fileError(file, reason); }
 
 std::string lowerExtension(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
@@ -49,9 +47,6 @@ std::string lowerExtension(const std::filesystem::path& file) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
-
-constexpr const char* kFormats[] = {".obj", ".stl", ".ply", ".gltf", ".glb", ".dae", ".fbx"};
-constexpr const char* kFormatList = ".obj, .stl, .ply, .gltf, .glb, .dae, .fbx";
 
 // Which conventions apply: the importer's own name in the scene metadata, else the extension.
 enum class Format { Gltf, Collada, Fbx, Stl, Other };
@@ -498,14 +493,29 @@ void checkReadable(const std::filesystem::path& file) {
 
 }  // namespace
 
+const MeshFormat* meshFormatOf(const std::filesystem::path& file) {
+  const std::string ext = lowerExtension(file);
+  for (const MeshFormat& format : kMeshFormats)
+    if (format.extension == ext) return &format;
+  return nullptr;
+}
+
+std::string meshFormatList(std::string_view separator) {
+  std::string list;
+  for (const MeshFormat& format : kMeshFormats) {
+    if (!list.empty()) list += separator;
+    list += format.extension;
+  }
+  return list;
+}
+
 Mesh loadMesh(const std::filesystem::path& file) {
   checkReadable(file);
   // The formats whose conventions io knows and tests; assimp's other readers (about forty, some
   // barely maintained) stay out of reach of scene files.
-  const std::string ext = lowerExtension(file);
-  if (std::find(std::begin(kFormats), std::end(kFormats), ext) == std::end(kFormats))
+  if (meshFormatOf(file) == nullptr)
     fail(file, "unsupported mesh format '" + file.extension().string() +
-                   "' (supported: " + kFormatList + ")");
+                   "' (supported: " + meshFormatList(", ") + ")");
   refuseInputsThatBreakAssimp(file);
 
   Assimp::Importer importer;

@@ -2,8 +2,8 @@
 // Mesh files into plain CPU meshes, with assimp (5.2.5 on Debian 12). assimp stays inside
 // mesh_loader.cpp: no aiScene leaves it.
 //
-// Formats: .obj (+ .mtl), .stl (binary or ascii), .ply, .gltf, .glb, .dae, .fbx (binary or ascii),
-// chosen by extension (case-insensitive). Only these: their units, axes and colours are known and
+// Formats: those of kMeshFormats below (OBJ with its .mtl, binary or ascii STL and FBX), chosen
+// by extension (case-insensitive). Only these: their units, axes and colours are known and
 // tested, and assimp's forty other readers stay out of reach of scene files.
 //
 // What loadMesh returns, whatever the format:
@@ -56,10 +56,28 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <string>
+#include <string_view>
 
 #include "geometry/mesh.hpp"
 
 namespace articula::io {
+
+// A mesh file format loadMesh reads.
+struct MeshFormat {
+  std::string_view extension;  // lower case, with the dot
+  bool metres;                 // converted to metres on load (see above); else sizes are as written
+};
+
+// Every format loadMesh reads, in the order messages, help and docs list them.
+inline constexpr MeshFormat kMeshFormats[] = {{".obj", false}, {".stl", false}, {".ply", false}, {".gltf", true},
+                                              {".glb", true},  {".dae", true},  {".fbx", true}};
+
+// The format of file by its extension (case-insensitive), or nullptr if loadMesh does not read it.
+const MeshFormat* meshFormatOf(const std::filesystem::path& file);
+
+// The extensions of kMeshFormats joined by separator, e.g. ".obj, .stl, ..." for ", ".
+std::string meshFormatList(std::string_view separator);
 
 // Faces meeting at an angle larger than this keep separate normals where io generates them:
 // larger than a 12-sided cylinder's 30 deg between sides, smaller than a 45 deg chamfer.

@@ -196,7 +196,7 @@ std::filesystem::path temporaryName(const std::filesystem::path& path) {
 }
 
 [[noreturn]] void throwReadError(const std::filesystem::path& name, const std::string& reason) {
-  throw InputError(name.string() + ": " + reason);
+  fileError(name, reason);
 }
 
 std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {

@@ -21,12 +21,7 @@ enum class PngFilter { None, Sub, Up, Average, Paeth, Adaptive };
 
 struct PngOptions {
   // zlib level, 0 (store) to 9 (smallest). Default: level 1 with no row filter, chosen by
-  // measurement (docs/PERFORMANCE.md, "PNG level and filter"). On frames of the five example
-  // scenes and the benchmark arm at 1280x720 (and of ur5 and the arm at 1920x1080), None encodes
-  // 15-21% faster than Sub and its files are 7-11% smaller; Sub still beats Up, Paeth and adaptive. Level 1 takes a
-  // fifth of the CPU of libpng's default (level 6, adaptive) for files 1.2-1.3x its size. (Sub
-  // wins on noisy synthetic frames; rendered frames are smooth, and their flat runs compress best
-  // unfiltered.)
+  // measurement on rendered frames (docs/PERFORMANCE.md, "PNG level and filter").
   int level = 1;
   PngFilter filter = PngFilter::None;
   // true: 8-bit RGBA; false: 8-bit RGB, the alpha channel dropped (rendered frames are opaque).

@@ -1,5 +1,5 @@
 // Golden images: every example scene rendered in-process through the same path as
-// `articula render` (loadScene, buildStage, Renderer, cameraFor, poseAt) at 320x240 and compared
+// `articula render` (loadScene, buildStage, makeRenderer, cameraFor, poseAt) at 320x240 and compared
 // with tests/golden/<scene>_<frame>.png by image::compare with its default thresholds.
 // ARTICULA_UPDATE_GOLDENS=1 writes the goldens instead (see README.md in this folder).
 #include <gtest/gtest.h>
@@ -11,10 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/stage.hpp"
 #include "image/compare.hpp"
 #include "io/png.hpp"
 #include "kinematics/figure.hpp"
+#include "pipeline/renderer_setup.hpp"
+#include "pipeline/stage.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
@@ -35,20 +36,16 @@ fs::path outputDir() { return fs::path(ARTICULA_BINARY_DIR) / "golden"; }
 
 struct Rig {
   scene::Scene scene;
-  cli::Stage stage;
+  pipeline::Stage stage;
   render::Renderer renderer;
   geometry::Camera camera;
 
   explicit Rig(const std::string& name)
       : scene(scene::loadScene(fs::path(ARTICULA_SOURCE_DIR) / "scenes" / (name + ".yaml"),
                                {{fs::path(ARTICULA_SOURCE_DIR "/assets")}})),
-        stage(cli::buildStage(scene)),
-        renderer(settings()),
-        camera(cli::cameraFor(scene, stage, kWidth, kHeight)) {
-    for (const geometry::Mesh& m : stage.meshes) renderer.addMesh(m);
-    renderer.setInstances(stage.instances);
-    renderer.setStageBounds(stage.bounds);
-  }
+        stage(pipeline::buildStage(scene)),
+        renderer(pipeline::makeRenderer(scene, stage, settings())),
+        camera(pipeline::cameraFor(scene, stage, kWidth, kHeight)) {}
 
   static render::Settings settings() {
     render::Settings s;  // what `articula render --size 320x240` uses
@@ -60,7 +57,7 @@ struct Rig {
   image::Image frame(int f) {
     std::vector<double> q;
     std::vector<Eigen::Isometry3d> X_WL;
-    cli::poseAt(scene, scene.frameTime(f), q, X_WL);
+    pipeline::poseAt(scene, scene.frameTime(f), q, X_WL);
     return renderer.draw(X_WL, camera);
   }
 };
@@ -126,7 +123,7 @@ TEST(GoldenTolerance, OneDegreeOnTheUr5ShoulderLiftDiffers) {
   Rig rig("ur5");
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;
-  cli::poseAt(rig.scene, rig.scene.frameTime(0), q, X_WL);  // sizes q and X_WL
+  pipeline::poseAt(rig.scene, rig.scene.frameTime(0), q, X_WL);  // sizes q and X_WL
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
   rig.scene.sample(rig.scene.frameTime(0), q, X_WR);
   const image::Image base = rig.renderer.draw(X_WL, rig.camera);
@@ -157,7 +154,7 @@ TEST(GoldenTolerance, AOnePixelCameraShiftDiffers) {
   shifted.target += pixel * right;
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;
-  cli::poseAt(rig.scene, rig.scene.frameTime(0), q, X_WL);
+  pipeline::poseAt(rig.scene, rig.scene.frameTime(0), q, X_WL);
   const image::Image moved = rig.renderer.draw(X_WL, shifted);
 
   const image::CompareResult r = image::compare(base, moved);

@@ -1,6 +1,6 @@
 // The PNG encoder behind `articula render`: frames written whole and in place, a worker's error
 // rethrown on the render thread, storage recycled, and the workers below the caller's priority.
-#include "cli/encoder.hpp"
+#include "pipeline/encoder.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -17,7 +17,7 @@
 #include "common/error.hpp"
 #include "io/png.hpp"
 
-namespace articula::cli {
+namespace articula::pipeline {
 namespace {
 
 namespace fs = std::filesystem;
@@ -114,4 +114,4 @@ TEST_F(EncoderTest, WorkersRunTenNiceLevelsBelowTheCaller) {
 }
 
 }  // namespace
-}  // namespace articula::cli
+}  // namespace articula::pipeline

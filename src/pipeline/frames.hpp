@@ -1,11 +1,12 @@
 #pragma once
-// Parsing the render command's frame selections and output patterns. Pure functions; errors are
-// articula::InputError with a message that names the bad value.
+// Which frames a render makes and where they go: frame lists, output patterns, shards of a list
+// and the image size, each read from the text a user gives (the CLI passes its arguments here).
+// Pure functions; errors are articula::InputError with a message that names the bad value.
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace articula::cli {
+namespace articula::pipeline {
 
 // "A-B" (inclusive), "A-BxS" (every S-th from A), "N", and comma lists of these, e.g. "0-10,20,30-40x5".
 // Frames are returned sorted and without duplicates; each must be < frameCount.
@@ -43,4 +44,4 @@ std::vector<int> shardFrames(const std::vector<int>& frames, const Shard& shard)
 constexpr int kMaxImageSide = 8192;
 void parseSize(std::string_view spec, int& width, int& height);
 
-}  // namespace articula::cli
+}  // namespace articula::pipeline

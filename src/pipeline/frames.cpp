@@ -1,11 +1,11 @@
-#include "cli/frames.hpp"
+#include "pipeline/frames.hpp"
 
 #include <algorithm>
 #include <charconv>
 
 #include "common/error.hpp"
 
-namespace articula::cli {
+namespace articula::pipeline {
 namespace {
 
 bool parseInt(std::string_view s, long long& out) {
@@ -153,4 +153,4 @@ void parseSize(std::string_view spec, int& width, int& height) {
   height = static_cast<int>(h);
 }
 
-}  // namespace articula::cli
+}  // namespace articula::pipeline

@@ -6,11 +6,11 @@
 #include <functional>
 #include <vector>
 
-#include "cli/encoder.hpp"
+#include "pipeline/encoder.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
-namespace articula::cli {
+namespace articula::pipeline {
 
 // Renders `frames` in order into the encoder, which writes frame f to pathOf(f). Before each
 // frame it asks stop(); a non-zero answer (a signal number) ends the loop and is returned, else 0.
@@ -20,4 +20,4 @@ int renderSequence(const scene::Scene& scene, render::Renderer& renderer,
                    const std::function<std::filesystem::path(int)>& pathOf, Encoder& encoder,
                    const std::function<int()>& stop);
 
-}  // namespace articula::cli
+}  // namespace articula::pipeline

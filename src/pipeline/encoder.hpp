@@ -13,10 +13,9 @@
 #include "image/image.hpp"
 #include "io/png.hpp"
 
-namespace articula::cli {
+namespace articula::pipeline {
 
-// What `articula render` uses (docs/PERFORMANCE.md): two workers keep up with any frame llvmpipe
-// renders on 2 cores, and a queue of 3 lets a slow encode overlap the next frames.
+// What `articula render` uses; docs/PERFORMANCE.md gives the measurements behind both numbers.
 inline constexpr int kEncoderThreads = 2;
 inline constexpr std::size_t kEncoderQueue = 3;
 
@@ -59,4 +58,4 @@ class Encoder {
   std::vector<std::thread> workers_;
 };
 
-}  // namespace articula::cli
+}  // namespace articula::pipeline

@@ -1,4 +1,4 @@
-#include "cli/encoder.hpp"
+#include "pipeline/encoder.hpp"
 
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 
-namespace articula::cli {
+namespace articula::pipeline {
 
 Encoder::Encoder(int threads, std::size_t capacity, io::PngOptions options, std::function<void(int)> onWritten)
     : options_(std::move(options)), onWritten_(std::move(onWritten)), capacity_(capacity) {
@@ -102,4 +102,4 @@ void Encoder::work() {
   }
 }
 
-}  // namespace articula::cli
+}  // namespace articula::pipeline

@@ -3,13 +3,14 @@
 // generated), one renderer instance per mesh entry, and the world bounds of the figure over the
 // whole clip (for the automatic camera, the ground and the shadow, so neither jitters between
 // frames nor depends on which frames are rendered).
+#include <span>
 #include <vector>
 
 #include "geometry/mesh.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
-namespace articula::cli {
+namespace articula::pipeline {
 
 struct Stage {
   std::vector<geometry::Mesh> meshes;
@@ -20,9 +21,15 @@ struct Stage {
 // Throws scene::SceneError, located at the mesh entry, when a mesh file fails to load.
 Stage buildStage(const scene::Scene& scene);
 
-// The link poses at time t (the scene's animation sampled, then forward kinematics).
+// The link poses at time t (the scene's animation sampled, then forward kinematics). q receives
+// the joint variables (radians, metres); both vectors are resized.
 void poseAt(const scene::Scene& scene, double t, std::vector<double>& q, std::vector<Eigen::Isometry3d>& X_WL);
+
+// The link poses for the joint variables q (one per joint, radians, metres) instead of the
+// animation's, with the root where the animation has it at time t. X_WL is resized.
+void poseWithJoints(const scene::Scene& scene, double t, std::span<const double> q,
+                    std::vector<Eigen::Isometry3d>& X_WL);
 
 geometry::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height);
 
-}  // namespace articula::cli
+}  // namespace articula::pipeline

@@ -1,8 +1,8 @@
-#include "cli/sequence.hpp"
+#include "pipeline/sequence.hpp"
 
-#include "cli/stage.hpp"
+#include "pipeline/stage.hpp"
 
-namespace articula::cli {
+namespace articula::pipeline {
 
 int renderSequence(const scene::Scene& scene, render::Renderer& renderer,
                    const geometry::Camera& camera, const std::vector<int>& frames,
@@ -20,4 +20,4 @@ int renderSequence(const scene::Scene& scene, render::Renderer& renderer,
   return 0;
 }
 
-}  // namespace articula::cli
+}  // namespace articula::pipeline

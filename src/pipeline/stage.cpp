@@ -1,16 +1,25 @@
-#include "cli/stage.hpp"
+#include "pipeline/stage.hpp"
 
 #include "common/error.hpp"
 #include "io/mesh_loader.hpp"
 #include "kinematics/figure.hpp"
 
-namespace articula::cli {
+namespace articula::pipeline {
 
 void poseAt(const scene::Scene& scene, double t, std::vector<double>& q, std::vector<Eigen::Isometry3d>& X_WL) {
   q.resize(static_cast<std::size_t>(scene.figure.dof()));
   X_WL.resize(static_cast<std::size_t>(scene.figure.linkCount()), Eigen::Isometry3d::Identity());
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
   scene.sample(t, q, X_WR);
+  kinematics::forwardKinematics(scene.figure, X_WR, q, X_WL);
+}
+
+void poseWithJoints(const scene::Scene& scene, double t, std::span<const double> q,
+                    std::vector<Eigen::Isometry3d>& X_WL) {
+  std::vector<double> animated(static_cast<std::size_t>(scene.figure.dof()));
+  X_WL.resize(static_cast<std::size_t>(scene.figure.linkCount()), Eigen::Isometry3d::Identity());
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  scene.sample(t, animated, X_WR);
   kinematics::forwardKinematics(scene.figure, X_WR, q, X_WL);
 }
 
@@ -91,4 +100,4 @@ geometry::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int wi
   return camera;
 }
 
-}  // namespace articula::cli
+}  // namespace articula::pipeline
