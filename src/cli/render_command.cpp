@@ -7,7 +7,6 @@
 #include <csignal>
 #include <exception>
 #include <cstdlib>
-#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <mutex>

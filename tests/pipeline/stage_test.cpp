@@ -1,0 +1,67 @@
+// The stage and what comes of it without a GL context: the poses the frame loop draws, the
+// bounds over the clip, and the stamp that tells a resumed render which frames are current.
+#include "pipeline/stage.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "pipeline/render_stamp.hpp"
+
+namespace articula::pipeline {
+namespace {
+
+const std::filesystem::path kScene =
+    std::filesystem::path(ARTICULA_SOURCE_DIR) / "tests" / "data" / "scenes" / "reliability_arm.yaml";
+
+TEST(Stage, BoundsCoverEveryPosedMeshOfTheClip) {
+  const scene::Scene scene = scene::loadScene(kScene);
+  const Stage stage = buildStage(scene);
+  ASSERT_EQ(stage.instances.size(), 3u);
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  for (int f = 0; f < scene.frameCount(); ++f) {
+    poseAt(scene, scene.frameTime(f), q, X_WL);
+    for (const Eigen::Isometry3d& X : X_WL) {
+      const Eigen::Vector3d p_W = X.translation();
+      EXPECT_TRUE((p_W.array() >= stage.bounds.min.array()).all() && (p_W.array() <= stage.bounds.max.array()).all())
+          << "frame " << f << ": " << p_W.transpose();
+    }
+  }
+}
+
+TEST(Stage, PoseWithJointsKeepsTheAnimatedRootAndTakesTheGivenJoints) {
+  const scene::Scene scene = scene::loadScene(kScene);
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> animated, given;
+  poseAt(scene, 1.0, q, animated);
+  poseWithJoints(scene, 1.0, q, given);  // the animation's own values: the same poses
+  ASSERT_EQ(given.size(), animated.size());
+  for (std::size_t l = 0; l < given.size(); ++l) EXPECT_TRUE(given[l].isApprox(animated[l])) << l;
+  const std::vector<double> zero(q.size(), 0.0);
+  poseWithJoints(scene, 1.0, zero, given);
+  EXPECT_FALSE(animated[2].linear().isIdentity(1e-9));  // at 1 s the shoulder has turned 90 degrees
+  EXPECT_TRUE(given[2].linear().isIdentity(1e-12));
+  EXPECT_TRUE(given[2].translation().isApprox(Eigen::Vector3d(0, 0, 0.5))) << given[2].translation().transpose();
+}
+
+TEST(RenderStamp, IsEqualForEqualInputsAndChangesWithTheSettings) {
+  const scene::Scene scene = scene::loadScene(kScene);
+  const Stage stage = buildStage(scene);
+  const render::Settings settings;
+  const io::PngOptions png;
+  const std::string stamp = renderStamp(scene, stage, settings, png);
+  EXPECT_EQ(stamp.rfind("articula ", 0), 0u) << stamp;
+  EXPECT_EQ(renderStamp(scene, stage, settings, png), stamp);
+  render::Settings wider = settings;
+  wider.width += 1;
+  EXPECT_NE(renderStamp(scene, stage, wider, png), stamp);
+  io::PngOptions level = png;
+  level.level = 6;
+  EXPECT_NE(renderStamp(scene, stage, settings, level), stamp);
+}
+
+}  // namespace
+}  // namespace articula::pipeline
