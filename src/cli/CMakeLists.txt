@@ -1,4 +1,6 @@
-articula_module(cli PUBLIC_DEPS articula::common PRIVATE_DEPS articula::pipeline articula::canvas CLI11::CLI11 Threads::Threads)
+# cli reads argv and prints; everything it runs comes from the pipeline (and canvas for curves).
+articula_module(cli PUBLIC_DEPS articula::common
+                PRIVATE_DEPS articula::pipeline articula::canvas CLI11::CLI11 Threads::Threads)
 target_compile_definitions(articula_cli PRIVATE ARTICULA_VERSION="${PROJECT_VERSION}")
 
 # The thin executable: main() parses nothing itself, it hands argv to cli::run.
