@@ -9,7 +9,7 @@
 #include "cli/run.hpp"
 #include "io/png.hpp"
 #include "kinematics/joint_type.hpp"
-#include "kinematics/state_vector.hpp"
+#include "pipeline/readings.hpp"
 #include "scene/scene.hpp"
 
 namespace articula::cli {
@@ -79,12 +79,8 @@ int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream&
       line.unit = angle.name;
       for (int i = 0; i < samples; ++i) {
         const double t = t0 + (t1 - t0) * i / (samples - 1);
-        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-        X.linear() = s.rootRotation->sample(t).toRotationMatrix();
-        const kinematics::StateVector sv = kinematics::stateVector(X);
-        const double v[] = {sv.psi_x, sv.theta_y, sv.phi_z};
         line.t.push_back(t);
-        line.v.push_back(v[a] * angle.perInternal);
+        line.v.push_back(pipeline::rootAnglesAt(s, t)[a] * angle.perInternal);
       }
       series.push_back(std::move(line));
     }

@@ -8,6 +8,7 @@
 #include "cli/run.hpp"
 #include "common/error.hpp"
 #include "kinematics/state_vector.hpp"
+#include "pipeline/readings.hpp"
 #include "pipeline/stage.hpp"
 #include "scene/scene.hpp"
 
@@ -73,7 +74,7 @@ int poseCommand(const PoseOptions& options, std::ostream& out) {
     json::matrix(out, X_WL[static_cast<std::size_t>(l)]);
     out << '}';
   }
-  const Eigen::Isometry3d X_WE = X_WL[static_cast<std::size_t>(s.endEffectorLink)] * s.X_LT;
+  const Eigen::Isometry3d X_WE = pipeline::endEffectorPose(s, X_WL);
   const kinematics::StateVector sv = kinematics::stateVector(X_WE);
   out << "],\n \"end_effector\": {\"link\": ";
   json::string(out, figure.name(s.endEffectorLink));

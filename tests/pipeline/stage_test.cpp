@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/readings.hpp"
 #include "pipeline/render_stamp.hpp"
 
 namespace articula::pipeline {
@@ -45,6 +46,11 @@ TEST(Stage, PoseWithJointsKeepsTheAnimatedRootAndTakesTheGivenJoints) {
   EXPECT_FALSE(animated[2].linear().isIdentity(1e-9));  // at 1 s the shoulder has turned 90 degrees
   EXPECT_TRUE(given[2].linear().isIdentity(1e-12));
   EXPECT_TRUE(given[2].translation().isApprox(Eigen::Vector3d(0, 0, 0.5))) << given[2].translation().transpose();
+}
+
+// (The end effector's pose is checked against the UR5's published flange by tests/cli.)
+TEST(Readings, ARootWithoutARotationTrackHasNoAngles) {
+  EXPECT_TRUE(rootAnglesAt(scene::loadScene(kScene), 0.5).isZero());
 }
 
 TEST(RenderStamp, IsEqualForEqualInputsAndChangesWithTheSettings) {
