@@ -1,5 +1,7 @@
 include(GoogleTest)
 
+add_subdirectory(support)
+
 # articula_test(MODULE [LIBS targets...] [LABELS more...]): one test executable per folder
 # tests/MODULE/, built from its .cpp files, every test labelled MODULE (so `ctest -L MODULE` runs
 # that module alone) and LABELS (`gl`: the tests that need an OSMesa context).
@@ -14,6 +16,7 @@ function(articula_test module)
   add_executable(test_${module} ${sources})
   target_link_libraries(test_${module} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main articula::warnings)
   target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${module} PRIVATE articula::test_support)
   target_compile_definitions(test_${module} PRIVATE
     ARTICULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARTICULA_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(module STREQUAL "cli")  # end-to-end tests run the real executable
@@ -32,6 +35,7 @@ function(articula_test module)
 endfunction()
 
 articula_test(kinematics LIBS articula::kinematics)
+target_link_libraries(test_kinematics PRIVATE articula::counting_allocator)  # allocation_test.cpp
 articula_test(animation LIBS articula::animation)
 articula_test(geometry LIBS articula::geometry)
 articula_test(image LIBS articula::image)

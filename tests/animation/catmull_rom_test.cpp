@@ -6,17 +6,12 @@
 #include <vector>
 
 #include "animation/channel.hpp"
+#include "support/hermite.hpp"
 
 namespace articula::animation {
 namespace {
 
-// v(t) on [t0, t1] from the four Hermite basis polynomials in the unit parameter.
-double hermiteBasis(double t0, double t1, double v0, double v1, double m0, double m1, double t) {
-  const double h = t1 - t0, s = (t - t0) / h, s2 = s * s, s3 = s2 * s;
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
-               h11 = s3 - s2;
-  return h00 * v0 + h10 * h * m0 + h01 * v1 + h11 * h * m1;
-}
+using test::hermiteBasis;
 
 TEST(CatmullRom, HandComputedMidpoint) {
   // Tangents 1, 0, -1; at t = 0.5: h10 = 1/8, h01 = 1/2 => 1/8 + 1/2.

@@ -7,15 +7,12 @@
 #include <vector>
 
 #include "animation/channel.hpp"
+#include "support/hermite.hpp"
 
 namespace articula::animation {
 namespace {
 
-double hermiteBasis(double t0, double t1, double v0, double v1, double m0, double m1, double t) {
-  const double h = t1 - t0, s = (t - t0) / h, s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * v0 + (s3 - 2 * s2 + s) * h * m0 + (-2 * s3 + 3 * s2) * v1 +
-         (s3 - s2) * h * m1;
-}
+using test::hermiteBasis;
 
 std::vector<Key> keysAt(const std::vector<double>& t, const std::vector<double>& v) {
   std::vector<Key> keys;

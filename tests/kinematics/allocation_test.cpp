@@ -1,121 +1,16 @@
 // forwardKinematics allocates nothing: every global operator new and delete of this test binary is
-// replaced by a counting version (malloc/free underneath, so AddressSanitizer still sees them), and
-// the count over many calls must be zero.
+// replaced by a counting version (support/counting_allocator.hpp), and the count over many calls
+// must be zero.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "kinematics/figure.hpp"
-#include "robots.hpp"
-
-namespace {
-
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-
-void* allocate(std::size_t size, std::size_t alignment) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  if (size == 0) size = 1;
-  void* memory = nullptr;
-  if (alignment <= alignof(std::max_align_t)) {
-    memory = std::malloc(size);
-  } else {
-    // aligned_alloc wants a size that is a multiple of the alignment.
-    memory = std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
-  }
-  return memory;
-}
-
-void* allocateOrThrow(std::size_t size, std::size_t alignment) {
-  void* memory = allocate(size, alignment);
-  if (memory == nullptr) throw std::bad_alloc();
-  return memory;
-}
-
-}  // namespace
-
-// GCC 12 at -O1 and above, once it inlines these replacements into their callers, reports the
-// free() in operator delete as mismatched with operator new; both are this file's malloc/free.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t size) {
-  return allocateOrThrow(size, 0);
-}
-void* operator new[](std::size_t size) {
-  return allocateOrThrow(size, 0);
-}
-void* operator new(std::size_t size, std::align_val_t a) {
-  return allocateOrThrow(size, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t size, std::align_val_t a) {
-  return allocateOrThrow(size, static_cast<std::size_t>(a));
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  return allocate(size, 0);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  return allocate(size, 0);
-}
-void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return allocate(size, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return allocate(size, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-
-#pragma GCC diagnostic pop
+#include "support/counting_allocator.hpp"
+#include "support/robots.hpp"
 
 namespace articula::kinematics::test {
 namespace {
 
-// Counts the allocations made while `work` runs.
-template <typename Work>
-long allocationsDuring(Work&& work) {
-  allocations = 0;
-  counting = true;
-  work();
-  counting = false;
-  return allocations.load();
-}
+using namespace articula::test;  // the helpers of tests/support/
 
 TEST(Allocation, TheCounterSeesAnAllocation) {
   // Guards the guard: a direct call of operator new cannot be elided the way a new-expression can.

@@ -20,13 +20,15 @@
 #include <array>
 #include <random>
 
-#include "eigen_compare.hpp"
 #include "kinematics/dh.hpp"
 #include "kinematics/figure.hpp"
-#include "robots.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/robots.hpp"
 
 namespace articula::kinematics::test {
 namespace {
+
+using namespace articula::test;  // the helpers of tests/support/
 
 constexpr double kTolerance = 1e-12;
 

@@ -1,13 +1,15 @@
 // One DH row or paired joint at a time: the converted canonical joint reproduces the convention's
-// matrix, written out entry by entry (robots.hpp), for both joint types and with an offset.
+// matrix, written out entry by entry (support/robots.hpp), for both joint types and with an offset.
 #include <gtest/gtest.h>
 
-#include "eigen_compare.hpp"
 #include "kinematics/dh.hpp"
-#include "robots.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/robots.hpp"
 
 namespace articula::kinematics::test {
 namespace {
+
+using namespace articula::test;  // the helpers of tests/support/
 
 constexpr double kTolerance = 1e-12;
 const DhRow kRow{0.35, deg(-70), 0.12, deg(25)};

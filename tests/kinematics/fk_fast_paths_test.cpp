@@ -12,12 +12,15 @@
 #include <numbers>
 #include <random>
 
-#include "eigen_compare.hpp"
 #include "kinematics/dh.hpp"
 #include "kinematics/figure.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/random_figures.hpp"
 
 namespace articula::kinematics::test {
 namespace {
+
+using namespace articula::test;  // the helpers of tests/support/
 
 constexpr double kTolerance = 1e-12;
 
@@ -35,20 +38,17 @@ Eigen::Matrix3d exactAxisRotation(int k, double angle) {
   return R;
 }
 
-class Generator {
+// Trees with joints mostly revolute (1 in 8 fixed, 1 in 8 prismatic), so that long figures need
+// several blocks of sines and cosines, branching back to any earlier link 1 time in 5.
+class Generator : public RandomFigureGenerator {
  public:
-  explicit Generator(std::uint64_t seed) : random_(seed) {}
-
-  double uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(random_);
-  }
-  int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(random_); }
+  explicit Generator(std::uint64_t seed) : RandomFigureGenerator(seed, {8, 5}) {}
 
   Eigen::Vector3d randomVector() { return {uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)}; }
 
   // Identity, translation, exact rotation about x, y or z (with and without a translation),
   // general.
-  Eigen::Isometry3d placement() {
+  Eigen::Isometry3d placement() override {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     switch (pick(6)) {
       case 0:
@@ -71,7 +71,7 @@ class Generator {
     return X;
   }
 
-  Eigen::Vector3d axis() {
+  Eigen::Vector3d axis() override {
     switch (pick(5)) {
       case 0:
         return Eigen::Vector3d::Unit(pick(3));
@@ -84,55 +84,12 @@ class Generator {
     }
   }
 
-  // Mostly revolute joints, so that long figures need several blocks of sines and cosines.
-  std::vector<LinkSpec> specs(int links) {
-    std::vector<LinkSpec> specs;
-    JointPlacement mount;
-    mount.X_PJ = placement();
-    specs.push_back({"root", -1, mount, std::nullopt});
-    for (int i = 1; i < links; ++i) {
-      JointPlacement joint;
-      const int kind = pick(8);
-      joint.type = kind == 0 ? JointType::Fixed
-                   : kind == 1 ? JointType::Prismatic
-                               : JointType::Revolute;
-      joint.X_PJ = placement();
-      joint.axis = axis();
-      joint.offset = uniform(-1, 1);
-      joint.X_JL = placement();
-      const int parent = pick(5) == 0 ? pick(i) : i - 1;
-      specs.push_back({"link" + std::to_string(i), parent, joint, std::nullopt});
-    }
-    return specs;
-  }
-
-  std::vector<double> configuration(const Figure& figure) {
-    std::vector<double> q;
-    for (int j = 0; j < figure.dof(); ++j) q.push_back(uniform(-4, 4));
-    return q;
-  }
-
   Eigen::Isometry3d rigid() {
     Eigen::Isometry3d X{Eigen::Translation3d(randomVector())};
     X.rotate(Eigen::AngleAxisd(uniform(-3.2, 3.2), randomVector().normalized()));
     return X;
   }
-
- private:
-  std::mt19937_64 random_;
 };
-
-std::vector<Eigen::Isometry3d> referenceFk(const Figure& figure, const Eigen::Isometry3d& X_WR,
-                                           const std::vector<double>& q) {
-  std::vector<Eigen::Isometry3d> X_WL;
-  for (int i = 0; i < figure.linkCount(); ++i) {
-    const int j = figure.jointIndex(i);
-    const double qi = j < 0 ? 0.0 : q[static_cast<size_t>(j)];
-    const Eigen::Isometry3d& X_WP = i == 0 ? X_WR : X_WL[static_cast<size_t>(figure.parent(i))];
-    X_WL.push_back(X_WP * linkPlacement(figure.joint(i), qi));
-  }
-  return X_WL;
-}
 
 int revoluteCount(const Figure& figure) {
   int count = 0;

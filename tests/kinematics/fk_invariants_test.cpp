@@ -5,17 +5,22 @@
 
 #include <random>
 
-#include "eigen_compare.hpp"
 #include "kinematics/figure.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/random_figures.hpp"
 
 namespace articula::kinematics::test {
 namespace {
 
+using namespace articula::test;  // the helpers of tests/support/
+
 constexpr double kTolerance = 1e-12;
 
-class RandomFigures {
+// Trees with 1 joint in 4 fixed and 1 in 4 prismatic, mostly chains, branching back to any
+// earlier link 1 time in 4.
+class RandomFigures : public RandomFigureGenerator {
  public:
-  explicit RandomFigures(std::uint64_t seed) : random_(seed) {}
+  explicit RandomFigures(std::uint64_t seed) : RandomFigureGenerator(seed, {4, 4}) {}
 
   Eigen::Vector3d unitVector() {
     Eigen::Vector3d v;
@@ -34,7 +39,7 @@ class RandomFigures {
   }
 
   // Every shape the loop special-cases: identity, pure translation, general.
-  Eigen::Isometry3d placement() {
+  Eigen::Isometry3d placement() override {
     switch (pick(3)) {
       case 0:
         return Eigen::Isometry3d::Identity();
@@ -47,7 +52,7 @@ class RandomFigures {
 
   // Coordinate axes take their own path through the constructor, the rest (one of them a hair
   // off x) are rewritten about z.
-  Eigen::Vector3d axis() {
+  Eigen::Vector3d axis() override {
     switch (pick(6)) {
       case 0:
         return Eigen::Vector3d::UnitZ();
@@ -64,56 +69,11 @@ class RandomFigures {
     }
   }
 
-  Figure tree(int links) {
-    std::vector<LinkSpec> specs;
-    JointPlacement mount;
-    mount.X_PJ = placement();
-    specs.push_back({"root", -1, mount, std::nullopt});
-    for (int i = 1; i < links; ++i) {
-      JointPlacement joint;
-      const int kind = pick(4);
-      joint.type = kind == 0   ? JointType::Fixed
-                   : kind == 1 ? JointType::Prismatic
-                               : JointType::Revolute;
-      joint.X_PJ = placement();
-      joint.axis = axis();
-      joint.offset = uniform(-1, 1);
-      joint.X_JL = placement();
-      // Mostly chains, sometimes a branch back to any earlier link.
-      const int parent = pick(4) == 0 ? pick(i) : i - 1;
-      specs.push_back({"link" + std::to_string(i), parent, joint, std::nullopt});
-    }
-    return Figure(std::move(specs));
-  }
-
-  std::vector<double> configuration(const Figure& figure) {
-    std::vector<double> q;
-    for (int j = 0; j < figure.dof(); ++j) q.push_back(uniform(-4, 4));
-    return q;
-  }
-
-  double uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(random_);
-  }
-  int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(random_); }
+  Figure tree(int links) { return Figure(specs(links)); }
 
  private:
-  std::mt19937_64 random_;
   std::normal_distribution<double> gaussian_;
 };
-
-// The definition, one Isometry3d product at a time.
-std::vector<Eigen::Isometry3d> referenceFk(const Figure& figure, const Eigen::Isometry3d& X_WR,
-                                           const std::vector<double>& q) {
-  std::vector<Eigen::Isometry3d> X_WL;
-  for (int i = 0; i < figure.linkCount(); ++i) {
-    const int j = figure.jointIndex(i);
-    const double qi = j < 0 ? 0.0 : q[static_cast<size_t>(j)];
-    const Eigen::Isometry3d& X_WP = i == 0 ? X_WR : X_WL[static_cast<size_t>(figure.parent(i))];
-    X_WL.push_back(X_WP * linkPlacement(figure.joint(i), qi));
-  }
-  return X_WL;
-}
 
 TEST(FkInvariants, SeededRandomTreesMatchTheDefinitionAndStayRigid) {
   RandomFigures random(1234);

@@ -3,13 +3,15 @@
 
 #include <cmath>
 
-#include "eigen_compare.hpp"
 #include "kinematics/dh.hpp"
 #include "kinematics/figure.hpp"
-#include "robots.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/robots.hpp"
 
 namespace articula::kinematics::test {
 namespace {
+
+using namespace articula::test;  // the helpers of tests/support/
 
 constexpr double kTolerance = 1e-12;
 

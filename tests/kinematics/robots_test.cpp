@@ -1,15 +1,17 @@
-// Real robots of robots.md: published known poses, and forward kinematics against an independent
-// product of explicit DH matrices (robots.hpp) at fixed and seeded random configurations.
+// The published robots (support/robots.hpp): their known poses, and forward kinematics against an
+// independent product of explicit DH matrices at fixed and seeded random configurations.
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "eigen_compare.hpp"
 #include "kinematics/figure.hpp"
-#include "robots.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/robots.hpp"
 
 namespace articula::kinematics::test {
 namespace {
+
+using namespace articula::test;  // the helpers of tests/support/
 
 constexpr double kTolerance = 1e-12;
 
@@ -31,7 +33,7 @@ TEST(Puma560, ZeroPoseMatchesThePublishedOne) {
   //   0T3 = Rx(-90) * [I | (a2, 0, d3)]         = [Rx(-90) | (a2, d3, 0)]
   //   3T6 = Rx(-90) Tx(a3) Tz(d4) Rx(90) Rx(-90) = [Rx(-90) | (a3, d4, 0)]
   //   0T6 = [Rx(-180) | (a2 + a3, d3, -d4)],
-  // which is the pose robots.md states (the forearm points down, along -z).
+  // which is the published known pose (the forearm points down, along -z).
   const Figure figure = figureFromTable(puma560(), Convention::Modified);
   const auto X_WL = solve(figure, std::vector<double>(6, 0.0));
   Eigen::Matrix3d R;

@@ -6,12 +6,14 @@
 #include <numbers>
 #include <random>
 
-#include "eigen_compare.hpp"
 #include "kinematics/state_vector.hpp"
-#include "robots.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/robots.hpp"
 
 namespace articula::kinematics::test {
 namespace {
+
+using namespace articula::test;  // the helpers of tests/support/
 
 constexpr double kTolerance = 1e-12;
 constexpr double kPi = std::numbers::pi;

@@ -1,7 +1,8 @@
 #pragma once
-// The three robots of ../shared/reference/robots.md, built through the Figure API (reading scene
-// files is the scene module's job), and an independent DH reference: each convention's 4x4 matrix
-// written out entry by entry from its formula, multiplied as plain Eigen::Matrix4d.
+// Three real robots' published DH tables, shared by the tests and the benchmarks, built through
+// the Figure API (reading scene files is the scene module's job), and an independent DH
+// reference: each convention's 4x4 matrix written out entry by entry from its formula, multiplied
+// as plain Eigen::Matrix4d. Lengths in metres, angles in radians.
 #include <Eigen/Geometry>
 #include <array>
 #include <numbers>
@@ -11,7 +12,7 @@
 #include "kinematics/dh.hpp"
 #include "kinematics/figure.hpp"
 
-namespace articula::kinematics::test {
+namespace articula::test {
 
 constexpr double deg(double degrees) {
   return degrees * std::numbers::pi / 180.0;
@@ -24,7 +25,7 @@ struct TableRow {
   double alpha;
   double d;
   double theta;
-  JointType type;
+  kinematics::JointType type;
 };
 
 // Craig's (i-1)T_i = Rx(alpha) Tx(a) Tz(d) Rz(theta), the matrix on the lecture's slide.
@@ -59,8 +60,8 @@ inline Eigen::Matrix4d referenceEndPose(const std::vector<TableRow>& table, Conv
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   for (size_t i = 0; i < table.size(); ++i) {
     const TableRow& r = table[i];
-    const double d = r.type == JointType::Prismatic ? r.d + q[i] : r.d;
-    const double theta = r.type == JointType::Revolute ? r.theta + q[i] : r.theta;
+    const double d = r.type == kinematics::JointType::Prismatic ? r.d + q[i] : r.d;
+    const double theta = r.type == kinematics::JointType::Revolute ? r.theta + q[i] : r.theta;
     T = T * (convention == Convention::Modified ? modifiedDhMatrix(r.a, r.alpha, d, theta)
                                                 : standardDhMatrix(r.a, r.alpha, d, theta));
   }
@@ -69,26 +70,30 @@ inline Eigen::Matrix4d referenceEndPose(const std::vector<TableRow>& table, Conv
 
 // A serial figure: a fixed base link "base" (frame 0) and one link per row ("link1".."linkN",
 // frame i of the convention).
-inline Figure figureFromTable(const std::vector<TableRow>& table, Convention convention) {
-  std::vector<LinkSpec> specs;
-  specs.push_back(LinkSpec{"base", -1, JointPlacement{}, std::nullopt});
+inline kinematics::Figure figureFromTable(const std::vector<TableRow>& table,
+                                          Convention convention) {
+  std::vector<kinematics::LinkSpec> specs;
+  specs.push_back(kinematics::LinkSpec{"base", -1, kinematics::JointPlacement{}, std::nullopt});
   for (size_t i = 0; i < table.size(); ++i) {
     const TableRow& r = table[i];
-    const DhRow row{r.a, r.alpha, r.d, r.theta};
-    LinkSpec spec;
+    const kinematics::DhRow row{r.a, r.alpha, r.d, r.theta};
+    kinematics::LinkSpec spec;
     spec.name = "link" + std::to_string(i + 1);
     spec.parent = static_cast<int>(i);
-    spec.joint =
-        convention == Convention::Modified ? modifiedDh(row, r.type) : standardDh(row, r.type);
+    spec.joint = convention == Convention::Modified ? kinematics::modifiedDh(row, r.type)
+                                                    : kinematics::standardDh(row, r.type);
     specs.push_back(std::move(spec));
   }
-  return Figure(std::move(specs));
+  return kinematics::Figure(std::move(specs));
 }
 
-// Unimation PUMA 560, Craig's modified table: row i = (a_{i-1}, alpha_{i-1}, d_i, theta_i).
+// Unimation PUMA 560, the modified table of J. J. Craig, "Introduction to Robotics: Mechanics and
+// Control": row i = (a_{i-1}, alpha_{i-1}, d_i, theta_i). The joint ranges are Unimation's, as
+// Corke's Robotics Toolbox uses them (its zero pose differs from Craig's): sampling ranges, not
+// exact stops.
 constexpr double kPumaA2 = 0.4318, kPumaA3 = 0.02032, kPumaD3 = 0.14909, kPumaD4 = 0.43307;
 inline std::vector<TableRow> puma560() {
-  const JointType R = JointType::Revolute;
+  const kinematics::JointType R = kinematics::JointType::Revolute;
   return {{0.0, deg(0), 0.0, 0.0, R},         {0.0, deg(-90), 0.0, 0.0, R},
           {kPumaA2, deg(0), kPumaD3, 0.0, R}, {kPumaA3, deg(-90), kPumaD4, 0.0, R},
           {0.0, deg(90), 0.0, 0.0, R},        {0.0, deg(-90), 0.0, 0.0, R}};
@@ -96,25 +101,28 @@ inline std::vector<TableRow> puma560() {
 inline const std::array<std::array<double, 2>, 6> kPumaRangesDeg{
     {{-160, 160}, {-45, 225}, {-225, 45}, {-110, 170}, {-100, 100}, {-266, 266}}};
 
-// Universal Robots UR5 (CB3), standard table: row i = (a_i, alpha_i, d_i, theta_i).
+// Universal Robots UR5 (CB3), the standard table of Universal Robots' "DH Parameters for
+// calculations of kinematics and dynamics" (the same numbers as ros-industrial's ur_kinematics):
+// row i = (a_i, alpha_i, d_i, theta_i).
 constexpr double kUr5D1 = 0.089159, kUr5A2 = -0.425, kUr5A3 = -0.39225, kUr5D4 = 0.10915,
                  kUr5D5 = 0.09465, kUr5D6 = 0.0823;
 inline std::vector<TableRow> ur5() {
-  const JointType R = JointType::Revolute;
+  const kinematics::JointType R = kinematics::JointType::Revolute;
   return {{0.0, deg(90), kUr5D1, 0.0, R},  {kUr5A2, 0.0, 0.0, 0.0, R},
           {kUr5A3, 0.0, 0.0, 0.0, R},      {0.0, deg(90), kUr5D4, 0.0, R},
           {0.0, deg(-90), kUr5D5, 0.0, R}, {0.0, 0.0, kUr5D6, 0.0, R}};
 }
 
-// Stanford arm (RRPRRR), standard table; joint 3 is prismatic with theta_3 = -90 deg constant.
+// Stanford arm (RRPRRR), the standard table of R. Paul, Stanford AIM-177 (1972), Fig. 2.3, as
+// Corke's Robotics Toolbox models it; joint 3 is prismatic with theta_3 = -90 deg constant.
 inline std::vector<TableRow> stanfordArm() {
-  const JointType R = JointType::Revolute;
+  const kinematics::JointType R = kinematics::JointType::Revolute;
   return {{0.0, deg(-90), 0.412, 0.0, R},
           {0.0, deg(90), 0.154, 0.0, R},
-          {0.0203, 0.0, 0.0, deg(-90), JointType::Prismatic},
+          {0.0203, 0.0, 0.0, deg(-90), kinematics::JointType::Prismatic},
           {0.0, deg(-90), 0.0, 0.0, R},
           {0.0, deg(90), 0.0, 0.0, R},
           {0.0, 0.0, 0.263, 0.0, R}};
 }
 
-}  // namespace articula::kinematics::test
+}  // namespace articula::test

@@ -1,6 +1,6 @@
 #pragma once
 // Matrix comparison for GoogleTest: on failure it prints both matrices, the worst entry and the
-// tolerance, so a failing kinematics test says where and by how much it is off.
+// tolerance, so a failing test says where and by how much a matrix or pose is off.
 //   EXPECT_TRUE(matricesNear(actual, expected, 1e-12));
 //   EXPECT_TRUE(posesNear(X_WL[6], X_WE_expected, 1e-12));
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <iomanip>
 #include <sstream>
 
-namespace articula::kinematics::test {
+namespace articula::test {
 
 template <typename A, typename B>
 ::testing::AssertionResult matricesNear(const Eigen::MatrixBase<A>& actual,
@@ -50,4 +50,4 @@ inline ::testing::AssertionResult posesNear(const Eigen::Isometry3d& actual,
   return matricesNear(actual.matrix(), expected.matrix(), tolerance);
 }
 
-}  // namespace articula::kinematics::test
+}  // namespace articula::test
