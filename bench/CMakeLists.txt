@@ -8,9 +8,16 @@ function(articula_bench name)
   endif()
 endfunction()
 
+# The published robot tables and the counting allocator are the tests' (tests/support/); a build
+# without tests still needs them here.
+if(NOT TARGET articula::test_support)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_BINARY_DIR}/tests/support)
+endif()
+
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)
-  articula_bench(kinematics LIBS articula::kinematics ${orocos_kdl_LIBRARIES})
+  articula_bench(kinematics LIBS articula::kinematics articula::test_support
+                 articula::counting_allocator ${orocos_kdl_LIBRARIES})
   if(TARGET bench_kinematics)
     target_include_directories(bench_kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   endif()

@@ -4,14 +4,14 @@
 // call and its all-segments call.
 //
 // Every iteration nudges one joint value so that nothing can be hoisted out of the loop, and the
-// "allocs" counter reports heap allocations per call, counted by a replaced global operator new
-// (a relaxed atomic increment, negligible next to the work measured).
+// "allocs" counter reports heap allocations per call, counted by the tests' replaced global
+// operator new (support/counting_allocator.hpp: a relaxed atomic increment, negligible next to the
+// work measured).
 //
 // Run: bench_kinematics --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,95 +19,46 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
-#include <new>
-#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "kinematics/dh.hpp"
 #include "kinematics/figure.hpp"
-
-// ---- allocation counting -------------------------------------------------------------------
-namespace {
-std::atomic<long> allocationCount{0};
-void* countedAllocation(std::size_t size) {
-  allocationCount.fetch_add(1, std::memory_order_relaxed);
-  void* memory = std::malloc(size == 0 ? 1 : size);
-  if (memory == nullptr) throw std::bad_alloc();
-  return memory;
-}
-}  // namespace
-void* operator new(std::size_t size) {
-  return countedAllocation(size);
-}
-void* operator new[](std::size_t size) {
-  return countedAllocation(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "support/counting_allocator.hpp"
+#include "support/robots.hpp"
 
 namespace {
 
 using namespace articula::kinematics;
 
-constexpr double deg(double degrees) {
-  return degrees * std::numbers::pi / 180.0;
-}
+using articula::test::allocationCount;
+using articula::test::Convention;
+using articula::test::deg;
+using articula::test::figureFromTable;
+using articula::test::TableRow;
 
-// A standard DH row (a_i, alpha_i, d_i, theta_i) of a revolute joint.
-struct Row {
-  double a, alpha, d, theta;
-};
-
-// Universal Robots UR5 (../shared/reference/robots.md).
-const std::vector<Row> kUr5{{0.0, deg(90), 0.089159, 0.0}, {-0.425, 0.0, 0.0, 0.0},
-                            {-0.39225, 0.0, 0.0, 0.0},     {0.0, deg(90), 0.10915, 0.0},
-                            {0.0, deg(-90), 0.09465, 0.0}, {0.0, 0.0, 0.0823, 0.0}};
+// Universal Robots UR5 and PUMA 560 (standard and modified DH), as the tests have them.
+const std::vector<TableRow> kUr5 = articula::test::ur5();
+const std::vector<TableRow> kPuma = articula::test::puma560();
 
 // A KUKA LBR iiwa 14-like 7-joint arm, standard DH.
-const std::vector<Row> kIiwa7{{0.0, deg(-90), 0.36, 0.0}, {0.0, deg(90), 0.0, 0.0},
-                              {0.0, deg(90), 0.42, 0.0},  {0.0, deg(-90), 0.0, 0.0},
-                              {0.0, deg(-90), 0.4, 0.0},  {0.0, deg(90), 0.0, 0.0},
-                              {0.0, 0.0, 0.126, 0.0}};
-
-// PUMA 560, Craig's modified table (a_{i-1}, alpha_{i-1}, d_i, theta_i).
-const std::vector<Row> kPuma{{0.0, 0.0, 0.0, 0.0},        {0.0, deg(-90), 0.0, 0.0},
-                             {0.4318, 0.0, 0.14909, 0.0}, {0.02032, deg(-90), 0.43307, 0.0},
-                             {0.0, deg(90), 0.0, 0.0},    {0.0, deg(-90), 0.0, 0.0}};
+const std::vector<TableRow> kIiwa7{
+    {0.0, deg(-90), 0.36, 0.0, JointType::Revolute}, {0.0, deg(90), 0.0, 0.0, JointType::Revolute},
+    {0.0, deg(90), 0.42, 0.0, JointType::Revolute},  {0.0, deg(-90), 0.0, 0.0, JointType::Revolute},
+    {0.0, deg(-90), 0.4, 0.0, JointType::Revolute},  {0.0, deg(90), 0.0, 0.0, JointType::Revolute},
+    {0.0, 0.0, 0.126, 0.0, JointType::Revolute}};
 
 // A long chain with general rows (every placement a full rigid transform), seeded.
-std::vector<Row> longChain(int joints) {
+std::vector<TableRow> longChain(int joints) {
   std::mt19937_64 random(1000);
   std::uniform_real_distribution<double> length(-0.1, 0.1), angle(-3.0, 3.0);
-  std::vector<Row> rows;
+  std::vector<TableRow> rows;
   for (int i = 0; i < joints; ++i) {
     const std::array<double, 4> r{length(random), angle(random), length(random), angle(random)};
-    rows.push_back({r[0], r[1], r[2], r[3]});
+    rows.push_back({r[0], r[1], r[2], r[3], JointType::Revolute});
   }
   return rows;
-}
-
-Figure dhFigure(const std::vector<Row>& rows, bool modified) {
-  std::vector<LinkSpec> specs{{"base", -1, {}, std::nullopt}};
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const DhRow row{rows[i].a, rows[i].alpha, rows[i].d, rows[i].theta};
-    specs.push_back(
-        {"link" + std::to_string(i + 1), static_cast<int>(i),
-         modified ? modifiedDh(row, JointType::Revolute) : standardDh(row, JointType::Revolute),
-         std::nullopt});
-  }
-  return Figure(std::move(specs));
 }
 
 // 60 links: pelvis, 3 spine, neck and head, two arms of 20 (clavicle, shoulder x/y/z, elbow,
@@ -161,9 +112,9 @@ Figure humanoid() {
   return Figure(std::move(specs));
 }
 
-KDL::Chain kdlChain(const std::vector<Row>& rows) {
+KDL::Chain kdlChain(const std::vector<TableRow>& rows) {
   KDL::Chain chain;
-  for (const Row& r : rows) {
+  for (const TableRow& r : rows) {
     chain.addSegment(
         KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(r.a, r.alpha, r.d, r.theta)));
   }
@@ -190,8 +141,8 @@ struct Nudge {
 };
 
 void reportAllocations(benchmark::State& state, long before) {
-  state.counters["allocs"] = benchmark::Counter(double(allocationCount.load() - before),
-                                                benchmark::Counter::kAvgIterations);
+  state.counters["allocs"] =
+      benchmark::Counter(double(allocationCount() - before), benchmark::Counter::kAvgIterations);
 }
 
 void articulaFk(benchmark::State& state, const Figure& figure) {
@@ -200,7 +151,7 @@ void articulaFk(benchmark::State& state, const Figure& figure) {
                                       Eigen::Isometry3d::Identity());
   const Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
   Nudge nudge;
-  const long before = allocationCount.load();
+  const long before = allocationCount();
   for (auto _ : state) {
     nudge.apply(q.data(), q.size());
     benchmark::DoNotOptimize(q.data());
@@ -219,7 +170,7 @@ void kdlEndPose(benchmark::State& state, const KDL::Chain& chain) {
   for (unsigned j = 0; j < chain.getNrOfJoints(); ++j) q(j) = start[j];
   KDL::Frame X_WE;
   Nudge nudge;
-  const long before = allocationCount.load();
+  const long before = allocationCount();
   for (auto _ : state) {
     nudge.apply(q.data.data(), chain.getNrOfJoints());
     benchmark::DoNotOptimize(q.data.data());
@@ -237,7 +188,7 @@ void kdlAllPoses(benchmark::State& state, const KDL::Chain& chain) {
   for (unsigned j = 0; j < chain.getNrOfJoints(); ++j) q(j) = start[j];
   std::vector<KDL::Frame> X_WL(chain.getNrOfSegments());
   Nudge nudge;
-  const long before = allocationCount.load();
+  const long before = allocationCount();
   for (auto _ : state) {
     nudge.apply(q.data.data(), chain.getNrOfJoints());
     benchmark::DoNotOptimize(q.data.data());
@@ -249,8 +200,8 @@ void kdlAllPoses(benchmark::State& state, const KDL::Chain& chain) {
 }
 
 // The comparison is only fair if both compute the same thing: check the end poses agree.
-void checkSameMechanism(const std::vector<Row>& rows, const char* name) {
-  const Figure figure = dhFigure(rows, false);
+void checkSameMechanism(const std::vector<TableRow>& rows, const char* name) {
+  const Figure figure = figureFromTable(rows, Convention::Standard);
   const KDL::Chain chain = kdlChain(rows);
   const std::vector<double> q = startConfiguration(figure.dof());
   std::vector<Eigen::Isometry3d> X_WL(static_cast<size_t>(figure.linkCount()));
@@ -272,19 +223,19 @@ void checkSameMechanism(const std::vector<Row>& rows, const char* name) {
 }
 
 const Figure& ur5Figure() {
-  static const Figure f = dhFigure(kUr5, false);
+  static const Figure f = figureFromTable(kUr5, Convention::Standard);
   return f;
 }
 const Figure& pumaFigure() {
-  static const Figure f = dhFigure(kPuma, true);
+  static const Figure f = figureFromTable(kPuma, Convention::Modified);
   return f;
 }
 const Figure& iiwaFigure() {
-  static const Figure f = dhFigure(kIiwa7, false);
+  static const Figure f = figureFromTable(kIiwa7, Convention::Standard);
   return f;
 }
 const Figure& chainFigure() {
-  static const Figure f = dhFigure(longChain(999), false);
+  static const Figure f = figureFromTable(longChain(999), Convention::Standard);
   return f;
 }
 const Figure& humanoidFigure() {
