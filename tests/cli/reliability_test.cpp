@@ -32,17 +32,21 @@
 #include "cli/run.hpp"
 #include "io/png.hpp"
 #include "run_support.hpp"
-#include "bad_corpus_cases.hpp"
+#include "support/bad_corpus.hpp"
 
 namespace articula::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path source() {
-  static const fs::path dir = fs::canonical(ARTICULA_SOURCE_DIR);
-  return dir;
-}
+using test::corpus;
+using test::kFoundWhenMeshesLoad;
+using test::namesWithExtension;
+using test::readText;
+using test::replaceAll;
+using test::source;
+using test::updating;
+
 // A valid scene of the test's own (built-in shapes, frames 0-60), so that the examples in scenes/
 // can change without changing these tests.
 fs::path arm() {
@@ -50,26 +54,6 @@ fs::path arm() {
       fs::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/reliability_arm.yaml");
   return file;
 }
-fs::path corpus() {
-  static const fs::path dir = fs::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/bad");
-  return dir;
-}
-
-using test::kFoundWhenMeshesLoad;  // bad_corpus_cases.hpp
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
-  if (from.empty()) return text;
-  for (std::size_t at = text.find(from); at != std::string::npos;
-       at = text.find(from, at + to.size()))
-    text.replace(at, from.size(), to);
-  return text;
-}
-
 // A fresh, empty folder in the build tree.
 fs::path freshDir(const std::string& name) { return test::freshDir("reliability_test", name); }
 
@@ -80,19 +64,6 @@ std::vector<std::string> listing(const fs::path& dir) {
     names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
-}
-
-std::vector<std::string> namesWithExtension(const std::string& ext) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(corpus()))
-    if (e.path().extension() == ext) names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-bool updating() {
-  const char* v = std::getenv("ARTICULA_UPDATE_EXPECTED");
-  return v != nullptr && std::string(v) == "1";
 }
 
 struct Outcome {
@@ -147,7 +118,7 @@ std::string expectedFor(const std::string& name) {
 // ---- The bad corpus through the command line ---------------------------------------------------
 
 // One test per kind for the whole corpus (one process under CTest); each failure names its file.
-TEST(BadCorpus, EveryBadSceneExitsTwoWithItsMessageAndWritesNothing) {
+TEST(BadCorpusEndToEnd, EveryBadSceneExitsTwoWithItsMessageAndWritesNothing) {
   for (const std::string& name : namesWithExtension(".yaml")) {
     SCOPED_TRACE("scene: " + (corpus() / (name + ".yaml")).string());
     const fs::path out = freshDir("scene_" + name);
@@ -167,7 +138,7 @@ TEST(BadCorpus, EveryBadSceneExitsTwoWithItsMessageAndWritesNothing) {
 
 // NAME.args: one command line (after "articula"), words separated by spaces, with <source>,
 // <corpus> and <out> (an empty folder that must stay empty) for the paths.
-TEST(BadCorpus, EveryBadCommandLineExitsTwoWithItsMessageAndWritesNothing) {
+TEST(BadCorpusEndToEnd, EveryBadCommandLineExitsTwoWithItsMessageAndWritesNothing) {
   for (const std::string& name : namesWithExtension(".args")) {
     SCOPED_TRACE("command line: " + (corpus() / (name + ".args")).string());
     const fs::path out = freshDir("args_" + name);

@@ -19,55 +19,23 @@
 #include <vector>
 
 #include "scene/scene.hpp"
-#include "bad_corpus_cases.hpp"
+#include "support/bad_corpus.hpp"
 
 namespace articula::scene {
 namespace {
 
 namespace fs = std::filesystem;
 
-using test::kFoundWhenMeshesLoad;  // bad_corpus_cases.hpp
+using test::corpus;
+using test::kFoundWhenMeshesLoad;
+using test::readText;
+using test::replaceAll;
+using test::source;
+using test::updating;
 
 // Files about how errors combine: several errors, or too many of them.
 const std::set<std::string> kManyErrors = {"too_many_errors",
                                            "joint_keyed_twice_after_a_failed_channel"};
-
-fs::path corpus() {
-  // Canonical, because the loader reports mesh paths and folders canonically.
-  static const fs::path dir = fs::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/bad");
-  return dir;
-}
-
-fs::path source() {
-  static const fs::path dir = fs::canonical(ARTICULA_SOURCE_DIR);
-  return dir;
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos;
-       at = text.find(from, at + to.size()))
-    text.replace(at, from.size(), to);
-  return text;
-}
-
-// The scenes' names (NAME of NAME.yaml), sorted.
-std::vector<std::string> sceneNames() {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(corpus()))
-    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-bool updating() {
-  const char* v = std::getenv("ARTICULA_UPDATE_EXPECTED");
-  return v != nullptr && std::string(v) == "1";
-}
 
 TEST(BadCorpus, EveryFileHasItsExpectationAndNothingElseIsThere) {
   std::set<std::string> scenes, expectations, cliCases;
@@ -107,7 +75,7 @@ TEST(BadCorpus, EveryFileHasItsExpectationAndNothingElseIsThere) {
 // One test for the whole corpus (one process under CTest, however many files there are); each
 // failure names its file.
 TEST(BadCorpus, EveryScenesMessageIsExactlyTheExpectedOne) {
-  const std::vector<std::string> names = sceneNames();
+  const std::vector<std::string> names = test::namesWithExtension(".yaml");
   for (const std::string& name : names) {
     SCOPED_TRACE("scene: " + (corpus() / (name + ".yaml")).string());
     const fs::path expectedFile = corpus() / (name + ".expected");
