@@ -1,1 +1,1 @@
-articula_module(image)
+articula_module(image PUBLIC_DEPS Eigen3::Eigen)

@@ -1,6 +1,7 @@
 #include "image/color.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace articula::image {
@@ -22,6 +23,22 @@ float linearToSrgb(float linear) {
 
 float toneMap(float linear) {
   return linear <= 0.8f ? linear : 0.8f + 0.2f * (1.0f - std::exp(-(linear - 0.8f) / 0.2f));
+}
+
+Eigen::Vector3f linearFromSrgb8(int red, int green, int blue) {
+  return {srgbToLinear(static_cast<float>(red) / 255.0f),
+          srgbToLinear(static_cast<float>(green) / 255.0f),
+          srgbToLinear(static_cast<float>(blue) / 255.0f)};
+}
+
+Eigen::Vector3f paletteColor(int index) {
+  // Muted, mutually distinguishable hues that stay readable under light and shadow.
+  static const std::array<Eigen::Vector3f, 8> palette = {
+      linearFromSrgb8(76, 120, 168),  linearFromSrgb8(238, 133, 44), linearFromSrgb8(84, 162, 75),
+      linearFromSrgb8(214, 84, 82),   linearFromSrgb8(94, 176, 172), linearFromSrgb8(226, 190, 60),
+      linearFromSrgb8(168, 115, 160), linearFromSrgb8(157, 117, 93)};
+  const int n = static_cast<int>(palette.size());
+  return palette[static_cast<std::size_t>(((index % n) + n) % n)];
 }
 
 }  // namespace articula::image

@@ -1,7 +1,9 @@
 #pragma once
 // Colour's one home: the sRGB transfer functions (IEC 61966-2-1) between the display-referred
 // values people write and files store (sRGB) and the linear light that lighting works in, and the
-// renderer's tone curve. Used by the renderer, the mesh loader and the scene reader alike.
+// renderer's tone curve, and the palette of link colours. Used by the renderer, the mesh loader
+// and the scene reader alike.
+#include <Eigen/Core>
 
 namespace articula::image {
 
@@ -15,5 +17,12 @@ float linearToSrgb(float linear);
 // The renderer's tone curve on linear values (the same as shaders/common.glsl): the identity up
 // to 0.8, then a soft shoulder towards 1.
 float toneMap(float linear);
+
+// An 8-bit sRGB colour (each channel 0..255) as linear RGB in [0, 1].
+Eigen::Vector3f linearFromSrgb8(int red, int green, int blue);
+
+// A pleasant palette of distinguishable, muted colours (linear RGB); cycles through 8 colours, so
+// any index, negative too, has one.
+Eigen::Vector3f paletteColor(int index);
 
 }  // namespace articula::image

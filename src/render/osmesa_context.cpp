@@ -5,6 +5,7 @@
 #include <GL/osmesa.h>
 
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -110,6 +111,10 @@ void OsmesaContext::makeCurrent() {
     throw EnvironmentError("OSMesa: OSMesaMakeCurrent failed for a " + std::to_string(width_) +
                            "x" + std::to_string(height_) + " RGBA8 buffer");
   }
+}
+
+std::unique_ptr<GlContext> createGlContext() {
+  return std::make_unique<OsmesaContext>();
 }
 
 }  // namespace articula::render

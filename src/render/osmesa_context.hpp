@@ -1,9 +1,11 @@
 #pragma once
-// The one place that knows about OSMesa. Mesa has deprecated OSMesa; an EGL surfaceless context on
-// llvmpipe is the likely replacement, and only this class would change.
+// The one place that knows about OSMesa, behind GlContext. Mesa has deprecated OSMesa; an EGL
+// surfaceless context on llvmpipe is the likely replacement, another implementation of GlContext.
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "render/gl_context.hpp"
 
 struct osmesa_context;  // OSMesa's opaque context (GL/osmesa.h: OSMesaContext)
 
@@ -16,22 +18,23 @@ namespace articula::render {
 // The constructor creates the context and makes it current on the calling thread; it throws
 // EnvironmentError ("OSMesa: ...", naming what was asked for) if that fails. Declare it before
 // any GL object so that it outlives them all. Not copyable, not movable (GL objects refer to it).
-class OsmesaContext {
+// createGlContext() returns one.
+class OsmesaContext final : public GlContext {
  public:
   explicit OsmesaContext(int width = 8, int height = 8);
-  ~OsmesaContext();
+  ~OsmesaContext() override;
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
   // Makes this context current on the calling thread (a no-op if it already is). Throws
   // EnvironmentError if OSMesa refuses.
-  void makeCurrent();
-  bool isCurrent() const;
+  void makeCurrent() override;
+  bool isCurrent() const override;
 
-  const std::string& glRenderer() const {
+  const std::string& glRenderer() const override {
     return renderer_;
   }  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  const std::string& glVersion() const {
+  const std::string& glVersion() const override {
     return version_;
   }  // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/mesh.hpp"
+#include "image/color.hpp"
 #include "image/image.hpp"
 #include "geometry/camera.hpp"
 
@@ -49,15 +50,16 @@ struct JointAxis {
   Eigen::Vector3d axis_L = Eigen::Vector3d::UnitZ();  // direction in the link frame, any length > 0
 };
 
-// The renderer: one OSMesa context, meshes uploaded once, then one draw() per frame in which only
-// transforms change. Single-threaded: use it from one thread (the one that created it).
+// The renderer: one GL context (render/gl_context.hpp), meshes uploaded once, then one draw() per
+// frame in which only transforms change. Single-threaded: use it from one thread (the one that
+// created it).
 //
 // The look: linear-space lighting (a warm key light with the shadow, a cool fill, a sky/ground
 // hemisphere term, Blinn-Phong specular with Fresnel), sRGB output, a light-grey vertical gradient
 // background, a ground plane with a grid that fades out with distance.
 class Renderer {
  public:
-  // Creates the OSMesa context and every GL resource for the settings' size and anti-aliasing.
+  // Creates the GL context and every GL resource for the settings' size and anti-aliasing.
   // Throws EnvironmentError ("OSMesa: ..." or "GL: ...") if that fails.
   explicit Renderer(const Settings& settings);
   ~Renderer();
@@ -103,7 +105,7 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-// A pleasant palette of distinguishable, muted colours (linear RGB); cycles through 8 colours.
-Eigen::Vector3f paletteColor(int index);
+// The link colours (image/color.hpp), where the renderer's callers and Instance::color find them.
+using image::paletteColor;
 
 }  // namespace articula::render

@@ -1,0 +1,150 @@
+#include "render/targets.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace articula::render {
+namespace {
+
+constexpr int kMsaaSamples = 4;
+
+Renderbuffer makeRenderbuffer(GLenum format, int width, int height, int samples) {
+  Renderbuffer rb = Renderbuffer::create();
+  glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
+  if (samples > 1)
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  else
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  return rb;
+}
+
+}  // namespace
+
+int ShadowMap::sizeFor(const Settings& settings) {
+  const int longest = std::max(settings.width, settings.height);
+  return !settings.shadows ? 1 : longest >= 1600 ? 2048 : 1024;
+}
+
+ShadowMap::ShadowMap(int size) : size_(size) {
+  texture_ = Texture::create();
+  glBindTexture(GL_TEXTURE_2D, texture_.id());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size_, size_, 0, GL_DEPTH_COMPONENT,
+               GL_UNSIGNED_INT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+  const float border[4] = {1, 1, 1, 1};  // outside the light's frustum: lit
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  framebuffer_ = Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, texture_.id(), 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  checkFramebuffer(GL_FRAMEBUFFER, "shadow map");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
+    : width_(width), height_(height), antiAliasing_(antiAliasing) {
+  const int w = width, h = height;
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  if (w > maxSize || h > maxSize)
+    throw EnvironmentError("GL: " + std::to_string(w) + "x" + std::to_string(h) +
+                           " is larger than the largest render target, " +
+                           std::to_string(maxSize));
+  // The output: single-sample RGBA8, read back once per frame.
+  outputColor_ = makeRenderbuffer(GL_RGBA8, w, h, 1);
+  outputFbo_ = Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, outputFbo_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            outputColor_.id());
+  switch (antiAliasing) {
+    case AntiAliasing::None:  // drawn into directly
+      outputDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                outputDepth_.id());
+      checkFramebuffer(GL_FRAMEBUFFER, "output");
+      break;
+    case AntiAliasing::Msaa: {
+      checkFramebuffer(GL_FRAMEBUFFER, "output");
+      GLint maxSamples = 0;
+      glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+      const int samples = std::min(kMsaaSamples, static_cast<int>(maxSamples));
+      msaaColor_ = makeRenderbuffer(GL_RGBA8, w, h, samples);
+      msaaDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, samples);
+      msaaFbo_ = Framebuffer::create();
+      glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                msaaColor_.id());
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                msaaDepth_.id());
+      checkFramebuffer(GL_FRAMEBUFFER, "multisampled scene");
+      break;
+    }
+    case AntiAliasing::Fxaa:
+      checkFramebuffer(GL_FRAMEBUFFER, "output");
+      sceneColor_ = Texture::create();
+      glBindTexture(GL_TEXTURE_2D, sceneColor_.id());
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      sceneDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
+      sceneFbo_ = Framebuffer::create();
+      glBindFramebuffer(GL_FRAMEBUFFER, sceneFbo_.id());
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                             sceneColor_.id(), 0);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                sceneDepth_.id());
+      checkFramebuffer(GL_FRAMEBUFFER, "scene");
+      break;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+GLuint RenderTargets::scene() const {
+  switch (antiAliasing_) {
+    case AntiAliasing::None:
+      return outputFbo_.id();
+    case AntiAliasing::Msaa:
+      return msaaFbo_.id();
+    case AntiAliasing::Fxaa:
+      return sceneFbo_.id();
+  }
+  return outputFbo_.id();  // not reached: the switch covers every value
+}
+
+void RenderTargets::resolve(const FxaaProgram& fxaa, GLuint emptyVao) const {
+  switch (antiAliasing_) {
+    case AntiAliasing::None:
+      break;
+    case AntiAliasing::Msaa:
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, outputFbo_.id());
+      glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                        GL_NEAREST);
+      break;
+    case AntiAliasing::Fxaa:
+      glBindFramebuffer(GL_FRAMEBUFFER, outputFbo_.id());
+      glViewport(0, 0, width_, height_);
+      fxaa.use();
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, sceneColor_.id());
+      glBindVertexArray(emptyVao);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glBindVertexArray(0);
+      break;
+  }
+}
+
+}  // namespace articula::render

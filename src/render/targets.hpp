@@ -1,0 +1,58 @@
+#pragma once
+// Where the passes draw: the key light's shadow map, the scene target for the chosen
+// anti-aliasing (4x multisampled renderbuffers, a texture for FXAA, or the output itself), the
+// single-sample output that is read back, and the resolve from the one into the other.
+#include "render/gl.hpp"
+#include "render/gl_objects.hpp"
+#include "render/programs.hpp"
+#include "render/renderer.hpp"
+
+namespace articula::render {
+
+// A square depth texture sampled with depth comparison (outside it: lit), and its framebuffer.
+class ShadowMap {
+ public:
+  ShadowMap() = default;
+  // Throws EnvironmentError ("GL: framebuffer 'shadow map' is incomplete ...").
+  explicit ShadowMap(int size);
+
+  // Big enough that a shadow texel stays under about one output pixel for a figure filling the
+  // view, modest enough that the depth pass stays cheap; 1 when shadows are off (the sampler
+  // still needs a complete texture).
+  static int sizeFor(const Settings& settings);
+
+  int size() const { return size_; }
+  GLuint texture() const { return texture_.id(); }
+  GLuint framebuffer() const { return framebuffer_.id(); }
+
+ private:
+  Texture texture_;
+  Framebuffer framebuffer_;
+  int size_ = 1;
+};
+
+// The colour targets of one width x height image.
+class RenderTargets {
+ public:
+  RenderTargets() = default;
+  // Throws EnvironmentError ("GL: WxH is larger than the largest render target, N", or
+  // "GL: framebuffer '...' is incomplete ...").
+  RenderTargets(int width, int height, AntiAliasing antiAliasing);
+
+  // The framebuffer the scene is drawn into (with depth).
+  GLuint scene() const;
+  // Makes the output hold the final image: a multisample blit, or the FXAA pass drawn with
+  // `fxaa` over `emptyVao` (the full-screen triangle makes its vertices from gl_VertexID).
+  void resolve(const FxaaProgram& fxaa, GLuint emptyVao) const;
+  // The single-sample RGBA8 framebuffer that holds the final image.
+  GLuint output() const { return outputFbo_.id(); }
+
+ private:
+  int width_ = 0, height_ = 0;
+  AntiAliasing antiAliasing_ = AntiAliasing::None;
+  Renderbuffer msaaColor_, msaaDepth_, outputColor_, outputDepth_, sceneDepth_;
+  Texture sceneColor_;
+  Framebuffer msaaFbo_, sceneFbo_, outputFbo_;
+};
+
+}  // namespace articula::render
