@@ -96,8 +96,7 @@ FrameSetup setUpFrame(const Bounds& stage, const Camera& camera, const FrameOpti
   Eigen::Vector3d xl = Eigen::Vector3d::UnitZ().cross(zl);
   xl = xl.norm() > 1e-6 ? xl.normalized() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d yl = zl.cross(xl);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
-                  hi = -lo;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const Eigen::Vector3d& c : corners(s)) {
     const Eigen::Vector3d l(xl.dot(c), yl.dot(c),
                             -zl.dot(c));  // x, y across the light, depth along it
@@ -153,9 +152,7 @@ FrameSetup setUpFrame(const Bounds& stage, const Camera& camera, const FrameOpti
   f.footprintB = (fhi.y() - flo.y()) * b3;
 
   // The bare ground: flat, matte, facing +z (see ground.frag).
-  const auto nl = [](const Eigen::Vector3d& l) {
-    return static_cast<float>(std::max(0.0, l.z()));
-  };
+  const auto nl = [](const Eigen::Vector3d& l) { return static_cast<float>(std::max(0.0, l.z())); };
   const GroundLighting& light = options.lighting;
   const Eigen::Vector3f shadowed = light.skyAmbient + nl(f.fillDirection) * light.fillRadiance;
   const Eigen::Vector3f lit = shadowed + nl(f.keyDirection) * light.keyRadiance;

@@ -28,9 +28,9 @@ struct GroundLighting {
 };
 
 struct FrameOptions {
-  double aspect = 1;       // width / height of the image
-  bool ground = true;      // a ground is drawn, so near and far must enclose it too
-  int shadowMapSize = 1;   // texels along a side of the key light's square shadow map
+  double aspect = 1;      // width / height of the image
+  bool ground = true;     // a ground is drawn, so near and far must enclose it too
+  int shadowMapSize = 1;  // texels along a side of the key light's square shadow map
   GroundLighting lighting;
 };
 
@@ -46,7 +46,7 @@ struct FrameSetup {
   Eigen::Vector3d keyDirection = Eigen::Vector3d::UnitZ(), fillDirection = Eigen::Vector3d::UnitZ();
   Eigen::Matrix4d shadowTexture = Eigen::Matrix4d::Identity();  // world -> [0,1]^3
   Eigen::Matrix4d shadowClip = Eigen::Matrix4d::Identity();     // world -> light clip space
-  double shadowNormalOffset = 0;  // metres, 1.5 shadow-map texels
+  double shadowNormalOffset = 0;                                // metres, 1.5 shadow-map texels
   // Final sRGB colours of the ground (see ground.frag).
   Eigen::Vector3f groundLit = Eigen::Vector3f::Zero(), groundShadowed = Eigen::Vector3f::Zero(),
                   lineLit = Eigen::Vector3f::Zero(), lineShadowed = Eigen::Vector3f::Zero();

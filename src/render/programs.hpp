@@ -22,8 +22,8 @@ class ShaderProgram {
   ShaderProgram() = default;
   // Compiles "#version", `defines`, common.glsl, (lighting.glsl if `lit`,) then each stage's file.
   // Throws EnvironmentError ("GL: cannot compile shader ..." / "GL: cannot link program ...").
-  ShaderProgram(std::string_view name, std::string_view vertex, std::string_view fragment,
-                bool lit, std::string_view defines);
+  ShaderProgram(std::string_view name, std::string_view vertex, std::string_view fragment, bool lit,
+                std::string_view defines);
   GLuint id() const { return program_.id(); }
   GLint location(const char* uniform) const;
 

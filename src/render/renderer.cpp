@@ -41,7 +41,9 @@ struct Look {
                                                linearFromSrgb8(35, 90, 240)};
   Eigen::Vector3f jointAxisColor = linearFromSrgb8(255, 200, 20);
 
-  LightRadiances radiances() const { return {keyRadiance, fillRadiance, skyAmbient, groundAmbient}; }
+  LightRadiances radiances() const {
+    return {keyRadiance, fillRadiance, skyAmbient, groundAmbient};
+  }
   geometry::GroundLighting groundLighting() const {
     return {keyRadiance, fillRadiance, skyAmbient, groundAlbedo, gridLineAlbedo};
   }
@@ -114,7 +116,8 @@ struct Renderer::Impl {
 
   ~Impl() {
     try {
-      context->makeCurrent();  // GL objects are deleted in this context, not in whichever is current
+      // GL objects are deleted in this context, not in whichever is current.
+      context->makeCurrent();
     } catch (...) {
     }
   }

@@ -58,8 +58,7 @@ RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (w > maxSize || h > maxSize)
     throw EnvironmentError("GL: " + std::to_string(w) + "x" + std::to_string(h) +
-                           " is larger than the largest render target, " +
-                           std::to_string(maxSize));
+                           " is larger than the largest render target, " + std::to_string(maxSize));
   // The output: single-sample RGBA8, read back once per frame.
   outputColor_ = makeRenderbuffer(GL_RGBA8, w, h, 1);
   outputFbo_ = Framebuffer::create();
@@ -102,8 +101,8 @@ RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
       sceneDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
       sceneFbo_ = Framebuffer::create();
       glBindFramebuffer(GL_FRAMEBUFFER, sceneFbo_.id());
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                             sceneColor_.id(), 0);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, sceneColor_.id(),
+                             0);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                                 sceneDepth_.id());
       checkFramebuffer(GL_FRAMEBUFFER, "scene");

@@ -124,7 +124,8 @@ TEST(FrameSetup, LightSpaceFrustumContainsEveryPosedCorner) {
   X_WB.rotate(Eigen::AngleAxisd(1.1, Eigen::Vector3d(1, 2, 0.5).normalized()));
   Bounds stage = transformedBounds(box, X_WA);
   stage.extend(transformedBounds(box, X_WB));
-  for (const Camera& camera : {frameBounds(stage, kAspect), orthographic(frameBounds(stage, kAspect))}) {
+  for (const Camera& camera :
+       {frameBounds(stage, kAspect), orthographic(frameBounds(stage, kAspect))}) {
     const FrameSetup f = setUpFrame(stage, camera, options());
     for (const Eigen::Affine3d& X_WM : {X_WA, X_WB}) {
       for (const Eigen::Vector3d& c_M : corners(box)) {
