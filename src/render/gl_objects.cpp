@@ -52,6 +52,13 @@ void Program::destroy(GLuint id) {
 
 namespace {
 
+// A GL enum as the hexadecimal that the GL headers and documents use, e.g. "0x0502".
+std::string hex(GLenum value) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%04x", value);
+  return text;
+}
+
 template <class GetIv, class GetLog>
 std::string infoLog(GLuint id, GetIv getIv, GetLog getLog) {
   GLint length = 0;
@@ -108,11 +115,15 @@ Program linkProgram(std::initializer_list<const Shader*> shaders, std::string_vi
 void checkFramebuffer(GLenum target, std::string_view name) {
   const GLenum status = glCheckFramebufferStatus(target);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    char hex[16];
-    std::snprintf(hex, sizeof hex, "0x%04x", status);
     throw EnvironmentError("GL: framebuffer '" + std::string(name) + "' is incomplete (status " +
-                           hex + ")");
+                           hex(status) + ")");
   }
+}
+
+void checkGlError(std::string_view during) {
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR)
+    throw EnvironmentError("GL: error " + hex(error) + " while " + std::string(during));
 }
 
 }  // namespace articula::render

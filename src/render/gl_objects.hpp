@@ -96,4 +96,7 @@ Program linkProgram(std::initializer_list<const Shader*> shaders, std::string_vi
 // 'NAME' is incomplete (status 0x...)") if it is not.
 void checkFramebuffer(GLenum target, std::string_view name);
 
+// Throws EnvironmentError("GL: error 0x... while DURING") if glGetError reports an error.
+void checkGlError(std::string_view during);
+
 }  // namespace articula::render

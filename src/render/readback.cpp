@@ -26,4 +26,14 @@ void readPixelsTopDown(image::Image& out) {
   }
 }
 
+void unpremultiplyAlpha(image::Image& image) {
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    const unsigned alpha = image.rgba[i + 3];
+    if (alpha == 0 || alpha == 255) continue;
+    for (std::size_t c = 0; c < 3; ++c)
+      image.rgba[i + c] = static_cast<std::uint8_t>(
+          std::min(255u, (image.rgba[i + c] * 255u + alpha / 2) / alpha));
+  }
+}
+
 }  // namespace articula::render

@@ -13,4 +13,8 @@ image::Image readPixelsTopDown(int width, int height);
 // The same into an existing image of out.width x out.height (its storage is reused).
 void readPixelsTopDown(image::Image& out);
 
+// Turns premultiplied alpha (what blending over a transparent clear and the resolve leave) into
+// straight alpha, rounding to nearest; fully transparent and fully opaque pixels stay as they are.
+void unpremultiplyAlpha(image::Image& image);
+
 }  // namespace articula::render

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
-#include "common/error.hpp"
 #include "geometry/frame_setup.hpp"
 #include "image/color.hpp"
 #include "render/gl.hpp"
@@ -48,12 +46,6 @@ struct Look {
     return {keyRadiance, fillRadiance, skyAmbient, groundAlbedo, gridLineAlbedo};
   }
 };
-
-std::string hex(GLenum value) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%04x", value);
-  return text;
-}
 
 // The texture unit that the lit programs sample the shadow map from (FXAA's scene uses 0).
 constexpr int kShadowMapUnit = 1;
@@ -108,10 +100,7 @@ struct Renderer::Impl {
     emptyVao = VertexArray::create();
     shadowMap = ShadowMap(ShadowMap::sizeFor(settings));
     targets = RenderTargets(settings.width, settings.height, settings.aa);
-    const GLenum error = glGetError();
-    if (error != GL_NO_ERROR)
-      throw EnvironmentError("GL: error " + hex(error) +
-                             " while creating the renderer's resources");
+    checkGlError("creating the renderer's resources");
   }
 
   ~Impl() {
@@ -386,15 +375,7 @@ struct Renderer::Impl {
       out = image::Image(settings.width, settings.height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, targets.output());
     readPixelsTopDown(out);
-    if (settings.transparentBackground) {  // premultiplied (blending, resolve) -> straight alpha
-      for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
-        const unsigned alpha = out.rgba[i + 3];
-        if (alpha == 0 || alpha == 255) continue;
-        for (std::size_t c = 0; c < 3; ++c)
-          out.rgba[i + c] = static_cast<std::uint8_t>(
-              std::min(255u, (out.rgba[i + c] * 255u + alpha / 2) / alpha));
-      }
-    }
+    if (settings.transparentBackground) unpremultiplyAlpha(out);
   }
 
   void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, image::Image& out) {
@@ -411,9 +392,7 @@ struct Renderer::Impl {
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glUseProgram(0);
-    const GLenum error = glGetError();
-    if (error != GL_NO_ERROR)
-      throw EnvironmentError("GL: error " + hex(error) + " while drawing a frame");
+    checkGlError("drawing a frame");
   }
 };
 
