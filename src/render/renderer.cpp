@@ -34,9 +34,8 @@ struct Look {
   Eigen::Vector3f backgroundTop = Eigen::Vector3f(0.945f, 0.948f, 0.952f);
   Eigen::Vector3f backgroundBottom = Eigen::Vector3f(0.855f, 0.858f, 0.865f);
   Eigen::Vector3f gridLineAlbedo = Eigen::Vector3f::Constant(0.30f);
-  std::array<Eigen::Vector3f, 3> axisColors = {linearFromSrgb8(235, 45, 35),
-                                               linearFromSrgb8(40, 190, 50),
-                                               linearFromSrgb8(35, 90, 240)};
+  std::array<Eigen::Vector3f, 3> axisColors = {
+      linearFromSrgb8(235, 45, 35), linearFromSrgb8(40, 190, 50), linearFromSrgb8(35, 90, 240)};
   Eigen::Vector3f jointAxisColor = linearFromSrgb8(255, 200, 20);
 
   LightRadiances radiances() const {
@@ -47,7 +46,7 @@ struct Look {
   }
 };
 
-// The texture unit that the lit programs sample the shadow map from (FXAA's scene uses 0).
+// The texture unit from which the lit programs sample the shadow map (not kSceneTextureUnit).
 constexpr int kShadowMapUnit = 1;
 
 // One glDrawElements: a mesh part on a link, everything but the link pose resolved in advance.
@@ -120,9 +119,10 @@ struct Renderer::Impl {
     if (settings.showFrames) axesProgram = MeshProgram("axes", MeshProgram::Shading::Unlit);
     if (settings.shadows) shadowProgram = ShadowProgram("shadow");
     if (settings.ground) {
-      groundProgram = GroundProgram("ground", false, settings.transparentBackground);
+      groundProgram = GroundProgram("ground", /*shadows=*/false, settings.transparentBackground);
       if (settings.shadows)
-        groundShadowProgram = GroundProgram("ground shadow", true, settings.transparentBackground);
+        groundShadowProgram =
+            GroundProgram("ground shadow", /*shadows=*/true, settings.transparentBackground);
     }
     if (!settings.transparentBackground) backgroundProgram = BackgroundProgram("background");
     if (settings.aa == AntiAliasing::Fxaa) fxaaProgram = FxaaProgram("fxaa");
@@ -149,7 +149,7 @@ struct Renderer::Impl {
     }
     if (fxaaProgram) {
       fxaaProgram.use();
-      fxaaProgram.setScene(0, settings.width, settings.height);
+      fxaaProgram.setScene(kSceneTextureUnit, settings.width, settings.height);
     }
     glUseProgram(0);
   }
@@ -299,9 +299,8 @@ struct Renderer::Impl {
     }
   }
 
-  void drawGround(const GroundProgram& program, const FrameSetup& f,
-                  const Eigen::Vector3d& corner, const Eigen::Vector3d& edgeA,
-                  const Eigen::Vector3d& edgeB) const {
+  void drawGround(const GroundProgram& program, const FrameSetup& f, const Eigen::Vector3d& corner,
+                  const Eigen::Vector3d& edgeA, const Eigen::Vector3d& edgeB) const {
     program.use();
     program.setFrame(f, shadowMap.size());
     program.setRectangle(corner, edgeA, edgeB);
@@ -315,7 +314,7 @@ struct Renderer::Impl {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glActiveTexture(GL_TEXTURE1);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kShadowMapUnit));
     glBindTexture(GL_TEXTURE_2D, shadowMap.texture());
 
     if (settings.backFaceCulling) glEnable(GL_CULL_FACE);  // a third less time with 4x MSAA
@@ -326,8 +325,9 @@ struct Renderer::Impl {
     GLuint boundVao = 0;
     for (const DrawItem& item : items) {
       const Eigen::Isometry3d& X_WL_i = X_WL[static_cast<std::size_t>(item.link)];
-      drawMeshItem(meshProgram, boundVao, X_WL_i.matrix() * item.X_LM, X_WL_i.linear() * item.normal_LM,
-                   item.color, item.mirrored, item.vao, item.count, item.offsetBytes);
+      drawMeshItem(meshProgram, boundVao, X_WL_i.matrix() * item.X_LM,
+                   X_WL_i.linear() * item.normal_LM, item.color, item.mirrored, item.vao,
+                   item.count, item.offsetBytes);
     }
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);

@@ -137,7 +137,7 @@ void RenderTargets::resolve(const FxaaProgram& fxaa, GLuint emptyVao) const {
       glBindFramebuffer(GL_FRAMEBUFFER, outputFbo_.id());
       glViewport(0, 0, width_, height_);
       fxaa.use();
-      glActiveTexture(GL_TEXTURE0);
+      glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kSceneTextureUnit));
       glBindTexture(GL_TEXTURE_2D, sceneColor_.id());
       glBindVertexArray(emptyVao);
       glDrawArrays(GL_TRIANGLES, 0, 3);

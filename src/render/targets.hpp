@@ -9,6 +9,9 @@
 
 namespace articula::render {
 
+// The texture unit from which the FXAA resolve samples the scene.
+constexpr int kSceneTextureUnit = 0;
+
 // A square depth texture sampled with depth comparison (outside it: lit), and its framebuffer.
 class ShadowMap {
  public:
