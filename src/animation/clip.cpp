@@ -55,4 +55,12 @@ void Clip::sample(double t, std::span<double> out, std::span<std::size_t> hints)
   }
 }
 
+void Clip::sampleRange(double t, int firstTarget, std::span<double> out) const {
+  for (const Track& track : tracks_) {
+    const int index = track.target - firstTarget;
+    if (index >= 0 && static_cast<std::size_t>(index) < out.size())
+      out[static_cast<std::size_t>(index)] = track.channel.sample(t);
+  }
+}
+
 }  // namespace articula::animation

@@ -34,6 +34,10 @@ class Clip {
   // tracks().size(), zero-initialised for a start), owned by the caller so that several threads
   // can sample one clip.
   void sample(double t, std::span<double> out, std::span<std::size_t> hints) const;
+  // A window of the targets: out[target - firstTarget] = channel.sample(t) for every track whose
+  // target lies in [firstTarget, firstTarget + out.size()); other entries are left alone. Lets a
+  // caller keep groups of targets (joint variables, a root placement) in separate buffers.
+  void sampleRange(double t, int firstTarget, std::span<double> out) const;
 
  private:
   std::vector<Track> tracks_;

@@ -35,7 +35,9 @@ int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream&
   const int samples = std::clamp(static_cast<int>(std::ceil((t1 - t0) * s.timing.fps * 4)) + 1, 200, 20000);
 
   std::vector<canvas::Series> series;
-  for (const scene::AnimatedChannel& c : s.channels) {
+  for (std::size_t track = 0; track < s.channels.size(); ++track) {
+    const scene::AnimatedChannel& c = s.channels[track];
+    const animation::Channel& channel = s.clip.tracks()[track].channel;
     canvas::Series line;
     line.name = c.name;
     bool isAngle = c.target.kind == scene::ChannelTarget::Kind::RootAngle;
@@ -46,12 +48,12 @@ int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream&
     for (int i = 0; i < samples; ++i) {
       const double t = t0 + (t1 - t0) * i / (samples - 1);
       line.t.push_back(t);
-      line.v.push_back(c.channel.sample(t) * unit.perInternal);
+      line.v.push_back(channel.sample(t) * unit.perInternal);
     }
-    for (const animation::Key& k : c.channel.spec().keys) {
+    for (const animation::Key& k : channel.spec().keys) {
       line.keyT.push_back(k.t);
-      line.keyV.push_back(std::clamp(k.v, c.channel.spec().clamp ? c.channel.spec().clamp->first : k.v,
-                                     c.channel.spec().clamp ? c.channel.spec().clamp->second : k.v) * unit.perInternal);
+      line.keyV.push_back(std::clamp(k.v, channel.spec().clamp ? channel.spec().clamp->first : k.v,
+                                     channel.spec().clamp ? channel.spec().clamp->second : k.v) * unit.perInternal);
     }
     series.push_back(std::move(line));
   }

@@ -151,12 +151,12 @@ class Fingerprint {
 };
 
 // What every frame of this run is made from, besides its number: articula's version, the scene
-// file's text, the meshes as loaded, and the render and PNG settings. It goes into each PNG (tEXt
+// file's text (its fingerprint), the meshes as loaded, and the render and PNG settings. It goes into each PNG (tEXt
 // "articula") so that --skip-existing keeps a frame only if it would come out the same.
 std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
                         const io::PngOptions& png) {
   Fingerprint f;
-  f.add(scene.text);
+  f.add(static_cast<std::int64_t>(scene.textFingerprint));
   for (const geometry::Mesh& mesh : stage.meshes)
     for (const geometry::MeshPart& part : mesh.parts) {
       f.add(part.positions);

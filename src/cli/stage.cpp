@@ -31,7 +31,7 @@ Stage buildStage(const scene::Scene& scene) {
           stage.meshes.push_back(cache.load(spec.file));
         } catch (const InputError& e) {
           std::vector<scene::Diagnostic> d{{spec.where, std::string("cannot load mesh: ") + e.what(), {}}};
-          throw scene::SceneError(scene::formatDiagnostics(scene.file.string(), scene.text, d), d);
+          throw scene::SceneError(std::move(d));
         }
         index = static_cast<int>(stage.meshes.size()) - 1;
         fileMesh.emplace(spec.file, index);

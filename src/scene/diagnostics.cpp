@@ -1,6 +1,8 @@
 #include "scene/diagnostics.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <map>
 #include <sstream>
 
 namespace articula::scene {
@@ -59,20 +61,44 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+// The text of a file named by a diagnostic, nullopt when it cannot be read.
+std::optional<std::string> readSource(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  std::string result = text.str();
+  // The loader skips a UTF-8 byte order mark, so its columns count from after it.
+  if (result.compare(0, 3, "\xEF\xBB\xBF") == 0) result.erase(0, 3);
+  return result;
+}
+
 }  // namespace
 
-std::string formatDiagnostics(std::string_view fileName, std::string_view text,
-                              const std::vector<Diagnostic>& diagnostics) {
+std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics,
+                              std::optional<SourceText> inMemory) {
   // Longer source lines (a scene written as one line of JSON) are shown as a window around the
   // column, so that each error stays a few lines long.
   constexpr std::size_t kMaxShown = 120;
+  std::map<std::string, std::optional<std::string>> read;  // each other file read once
+  auto textOf = [&](const std::string& file) -> std::optional<std::string_view> {
+    if (inMemory && inMemory->file == file) return inMemory->text;
+    auto it = read.find(file);
+    if (it == read.end()) it = read.emplace(file, readSource(file)).first;
+    if (!it->second) return std::nullopt;
+    return std::string_view(*it->second);
+  };
   std::ostringstream out;
   for (const Diagnostic& d : diagnostics) {
+    const std::string& fileName = d.where.file;
     out << fileName;
     if (d.where.line > 0) out << ':' << d.where.line << ':' << d.where.column;
     out << ": error: " << printable(d.message, false) << '\n';
-    if (d.where.line > 0) {
-      const std::string_view source = sourceLine(text, d.where.line);
+    const std::optional<std::string_view> text =
+        d.where.line > 0 ? textOf(fileName) : std::nullopt;
+    if (text) {
+      const std::string_view source = sourceLine(*text, d.where.line);
       const std::size_t column =
           std::min(static_cast<std::size_t>(std::max(d.where.column, 1) - 1), source.size());
       std::size_t begin = 0, end = source.size();
@@ -110,19 +136,38 @@ std::string formatDiagnostics(std::string_view fileName, std::string_view text,
   return out.str();
 }
 
-std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+std::string closestMatch(std::string_view word, std::span<const std::string_view> candidates) {
   std::string best;
   std::size_t bestDistance = std::string::npos;
-  for (const std::string& c : candidates) {
+  for (const std::string_view c : candidates) {
     const std::size_t d = editDistance(word, c);
     if (d < bestDistance) {
       bestDistance = d;
-      best = c;
+      best = std::string(c);
     }
   }
   // A typo changes a few letters; beyond a third of the word it is another word.
   const std::size_t limit = std::max<std::size_t>(1, (word.size() + 2) / 3);
   return bestDistance <= limit ? best : std::string{};
+}
+
+std::string didYouMean(std::string_view word, std::span<const std::string_view> candidates) {
+  const std::string match = closestMatch(word, candidates);
+  return match.empty() ? std::string{} : " (did you mean '" + match + "'?)";
+}
+
+std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::vector<std::string_view> views(candidates.begin(), candidates.end());
+  return didYouMean(word, views);
+}
+
+std::string nameList(std::span<const std::string_view> names, std::string_view beforeLast) {
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) list += i + 1 == names.size() ? beforeLast : ", ";
+    list += names[i];
+  }
+  return list;
 }
 
 }  // namespace articula::scene

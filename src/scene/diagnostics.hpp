@@ -4,6 +4,10 @@
 //      12 |     parent: forarm
 //         |             ^
 // Every error of one load is collected, then the load stops with a SceneError holding them all.
+// Each diagnostic names its own file, so that errors found later in other modules (a mesh that
+// fails to load) and by other readers print in the same form.
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -12,8 +16,9 @@
 namespace articula::scene {
 
 struct SourceLocation {
-  int line = 0;    // 1-based; 0 when unknown (the whole file)
-  int column = 0;  // 1-based
+  std::string file;  // as the user named it
+  int line = 0;      // 1-based; 0 when unknown (the whole file)
+  int column = 0;    // 1-based
 };
 
 struct Diagnostic {
@@ -22,10 +27,19 @@ struct Diagnostic {
   std::vector<std::string> notes;  // printed as "note: ..." lines after the caret
 };
 
-// Formats diagnostics against the file's text: "file:line:col: error: message", the source line
-// and a caret under the column, then the notes.
-std::string formatDiagnostics(std::string_view fileName, std::string_view text,
-                              const std::vector<Diagnostic>& diagnostics);
+// A file's text already in memory (the scene being parsed), so that its lines need not be read
+// again, and cannot have changed on disk since.
+struct SourceText {
+  std::string_view file;  // as in SourceLocation::file
+  std::string_view text;
+};
+
+// Formats diagnostics, each against its own file: "file:line:col: error: message", the source
+// line and a caret under the column, then the notes ("file: note: ..."). The source line comes
+// from `inMemory` when the diagnostic is in that file, else from the file on disk; a file that
+// cannot be read gets the first line only.
+std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics,
+                              std::optional<SourceText> inMemory = std::nullopt);
 
 // Line `line` (1-based) of text without its line ending ("\n" or "\r\n"); empty past the end.
 std::string_view sourceLine(std::string_view text, int line);
@@ -35,6 +49,9 @@ class SceneError : public std::runtime_error {
  public:
   SceneError(std::string formatted, std::vector<Diagnostic> diagnostics)
       : std::runtime_error(std::move(formatted)), diagnostics_(std::move(diagnostics)) {}
+  // Formatted with formatDiagnostics, source lines read from disk.
+  explicit SceneError(std::vector<Diagnostic> diagnostics)
+      : SceneError(formatDiagnostics(diagnostics), diagnostics) {}
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 
  private:
@@ -42,7 +59,15 @@ class SceneError : public std::runtime_error {
 };
 
 // The candidate closest to word by edit distance, when it is close enough to be a likely typo;
-// empty otherwise. For "did you mean ...?" notes.
-std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates);
+// empty otherwise.
+std::string closestMatch(std::string_view word, std::span<const std::string_view> candidates);
+
+// " (did you mean 'candidate'?)" for the closestMatch, empty when there is none: the one wording
+// of every suggestion a message makes.
+std::string didYouMean(std::string_view word, std::span<const std::string_view> candidates);
+std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);
+
+// "a, b or c": a closed set of names as messages list it (beforeLast ", ": "a, b, c").
+std::string nameList(std::span<const std::string_view> names, std::string_view beforeLast = " or ");
 
 }  // namespace articula::scene

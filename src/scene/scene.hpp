@@ -3,13 +3,16 @@
 // Pure data once loaded: sampling a frame is a pure function of the scene and the time.
 // Units inside: metres and radians (the loader converts the file's units).
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "animation/channel.hpp"
+#include "animation/clip.hpp"
 #include "animation/rotation_track.hpp"
 #include "animation/timing.hpp"
 #include "geometry/camera.hpp"
@@ -35,6 +38,15 @@ struct MeshSpec {
   std::optional<Eigen::Vector3f> color;  // linear RGB (the file gives sRGB; converted at load)
 };
 
+// The built-in shapes as a mesh's 'shape' names them.
+struct ShapeName {
+  std::string_view name;
+  MeshSpec::Kind kind;
+};
+inline constexpr std::array kShapes = {
+    ShapeName{"box", MeshSpec::Kind::Box}, ShapeName{"cylinder", MeshSpec::Kind::Cylinder},
+    ShapeName{"sphere", MeshSpec::Kind::Sphere}, ShapeName{"capsule", MeshSpec::Kind::Capsule}};
+
 // What a channel drives.
 struct ChannelTarget {
   enum class Kind { Joint, RootPosition, RootAngle };
@@ -42,16 +54,31 @@ struct ChannelTarget {
   int index = 0;  // joint variable index; or 0..2 for x, y, z / psi_x, theta_y, phi_z
 };
 
+// The root's six coordinates as a channel's 'root' names them (after "root." in keyframes).
+struct RootComponentName {
+  std::string_view name;
+  ChannelTarget target;
+};
+inline constexpr std::array kRootComponents = {
+    RootComponentName{"position.x", {ChannelTarget::Kind::RootPosition, 0}},
+    RootComponentName{"position.y", {ChannelTarget::Kind::RootPosition, 1}},
+    RootComponentName{"position.z", {ChannelTarget::Kind::RootPosition, 2}},
+    RootComponentName{"rotation.psi_x", {ChannelTarget::Kind::RootAngle, 0}},
+    RootComponentName{"rotation.theta_y", {ChannelTarget::Kind::RootAngle, 1}},
+    RootComponentName{"rotation.phi_z", {ChannelTarget::Kind::RootAngle, 2}}};
+
+// What one track of the scene's clip drives, and how the scene names it.
 struct AnimatedChannel {
   ChannelTarget target;
   std::string name;  // as the scene names it: the joint's link name, or "root.position.x"
-  animation::Channel channel;
 };
 
 struct Scene {
   std::filesystem::path file;  // as given
-  std::string text;            // the file's text, for diagnostics found after loading (mesh files)
   std::string name;            // the file's stem, for default output folders
+  // FNV-1a (64 bits) of the file's text: tells one version of the scene from another (the render
+  // stamp), without keeping the text.
+  std::uint64_t textFingerprint = 0;
 
   kinematics::Figure figure;
   Eigen::Vector3d rootPosition = Eigen::Vector3d::Zero();  // root placement in the world
@@ -68,6 +95,9 @@ struct Scene {
   std::vector<double> jointUnitScale;
 
   animation::Timing timing;
+  // The scalar channels. The clip's targets number joint variables first, then the root's six
+  // coordinates (clipTarget()); channels[i] says what clip.tracks()[i] drives.
+  animation::Clip clip;
   std::vector<AnimatedChannel> channels;
   std::optional<animation::RotationTrack> rootRotation;  // all three angles keyed together
 
@@ -76,6 +106,10 @@ struct Scene {
   // per render to frame the figure over the whole clip; the projection and lens are kept.
   geometry::Camera camera;
   bool automaticCamera = true;
+
+  // The clip's target number for a channel target: a joint variable's index, or figure.dof() +
+  // 0..2 for the root position's x, y, z, + 3..5 for its angles psi_x, theta_y, phi_z.
+  int clipTarget(const ChannelTarget& target) const;
 
   int frameCount() const { return animation::frameCount(timing); }
   double frameTime(int frame) const { return animation::frameTime(timing, frame); }

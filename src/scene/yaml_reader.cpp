@@ -14,14 +14,20 @@
 namespace articula::scene::detail {
 namespace {
 
-SourceLocation locationOf(const YAML::Mark& mark) {
+// A line and column (1-based; 0 for none), before the reader gives it its file.
+struct TextPosition {
+  int line = 0;
+  int column = 0;
+};
+
+TextPosition positionOf(const YAML::Mark& mark) {
   if (mark.is_null()) return {};
   return {mark.line + 1, mark.column + 1};
 }
 
 // Where the parse stops, for the checks yaml-cpp does not make.
 struct StructureError {
-  SourceLocation where;
+  TextPosition where;
   std::string message;
   std::vector<std::string> notes;
 };
@@ -58,7 +64,7 @@ class StructureCheck final : public YAML::EventHandler {
   // here bounds its stack; yaml-cpp 0.7's own limit is 2000 levels, reported as "bad file".
   void enter(const YAML::Mark& mark) {
     if (++depth_ > kMaxYamlDepth)
-      throw StructureError{locationOf(mark),
+      throw StructureError{positionOf(mark),
                            "YAML nesting deeper than " + std::to_string(kMaxYamlDepth) + " levels",
                            {"a scene needs fewer than 10 levels of lists and mappings"}};
   }
@@ -86,13 +92,13 @@ class StructureCheck final : public YAML::EventHandler {
         }
       }
     }
-    const SourceLocation where = lineAndColumn(i);
+    const TextPosition where = lineAndColumn(i);
     throw StructureError{
         where, std::string("YAML syntax error: this string has no closing ") + quote, {}};
   }
 
-  SourceLocation lineAndColumn(std::size_t offset) const {
-    SourceLocation where{1, 1};
+  TextPosition lineAndColumn(std::size_t offset) const {
+    TextPosition where{1, 1};
     for (std::size_t k = 0; k < offset && k < text_.size(); ++k) {
       if (text_[k] == '\n') {
         ++where.line;
@@ -110,13 +116,13 @@ class StructureCheck final : public YAML::EventHandler {
 
 // The innermost '[' or '{' that is never closed, by a scan that knows YAML's quotes and comments
 // well enough for scene files; nullopt when it finds none of kind `open`.
-std::optional<SourceLocation> unclosedBracket(std::string_view text, char open) {
+std::optional<TextPosition> unclosedBracket(std::string_view text, char open) {
   struct Open {
     char c;
-    SourceLocation where;
+    TextPosition where;
   };
   std::vector<Open> stack;
-  SourceLocation at{1, 1};
+  TextPosition at{1, 1};
   char previous = '\n';  // the last character that was not a space
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -179,7 +185,7 @@ std::optional<YAML::Node> YamlReader::parse(std::string_view text) {
   // bytes every message quotes; and a NUL byte means a binary file.
   if (text.size() >= 2 &&
       ((text[0] == '\xff' && text[1] == '\xfe') || (text[0] == '\xfe' && text[1] == '\xff'))) {
-    error(SourceLocation{}, "the file is UTF-16 or UTF-32 text: save the scene as UTF-8");
+    error(wholeFile(), "the file is UTF-16 or UTF-32 text: save the scene as UTF-8");
     return std::nullopt;
   }
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
@@ -187,7 +193,7 @@ std::optional<YAML::Node> YamlReader::parse(std::string_view text) {
     const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
     const std::size_t lineStart =
         before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
-    error(SourceLocation{line, static_cast<int>(nul - lineStart) + 1},
+    error(at(line, static_cast<int>(nul - lineStart) + 1),
           "the file holds a NUL byte: a scene is UTF-8 text (is this a binary file?)");
     return std::nullopt;
   }
@@ -198,14 +204,15 @@ std::optional<YAML::Node> YamlReader::parse(std::string_view text) {
     int documents = 0;
     while (parser.HandleNextDocument(check)) {
       if (++documents == 2) {
-        error(locationOf(check.documentStart),
+        const TextPosition start = positionOf(check.documentStart);
+        error(at(start.line, start.column),
               "a second YAML document starts here: a scene file holds one document",
               {"remove the '---' line, or split the file into one scene per file"});
         return std::nullopt;
       }
     }
   } catch (const StructureError& e) {
-    error(e.where, e.message, e.notes);
+    error(at(e.where.line, e.where.column), e.message, e.notes);
     return std::nullopt;
   } catch (const YAML::Exception& e) {
     syntaxError(text, e);
@@ -220,7 +227,7 @@ std::optional<YAML::Node> YamlReader::parse(std::string_view text) {
 }
 
 void YamlReader::syntaxError(std::string_view text, const YAML::Exception& e) {
-  SourceLocation where = locationOf(e.mark);
+  TextPosition where = positionOf(e.mark);
   std::string message = "YAML syntax error: " + e.msg;
   std::vector<std::string> notes;
   const bool sequence = e.msg == YAML::ErrorMsg::END_OF_SEQ_FLOW;
@@ -243,13 +250,12 @@ void YamlReader::syntaxError(std::string_view text, const YAML::Exception& e) {
           "this line is indented differently from the entries above it: "
           "the entries of one mapping or list start in the same column");
   }
-  error(where, std::move(message), std::move(notes));
+  error(at(where.line, where.column), std::move(message), std::move(notes));
 }
 
 SourceLocation YamlReader::at(const YAML::Node& node) const {
-  const YAML::Mark mark = node.Mark();
-  if (mark.is_null()) return {};
-  return {mark.line + 1, mark.column + 1};
+  const TextPosition where = positionOf(node.Mark());
+  return at(where.line, where.column);
 }
 
 void YamlReader::error(const YAML::Node& node, std::string message, std::vector<std::string> notes) {
@@ -259,11 +265,15 @@ void YamlReader::error(const YAML::Node& node, std::string message, std::vector<
 void YamlReader::error(SourceLocation where, std::string message, std::vector<std::string> notes) {
   diagnostics_.push_back({where, std::move(message), std::move(notes)});
   if (diagnostics_.size() == kMaxErrors) {
-    diagnostics_.push_back({SourceLocation{},
+    diagnostics_.push_back({wholeFile(),
                             "too many errors (" + std::to_string(kMaxErrors) + "), stopping here",
                             {}});
     throw TooManyErrors{};
   }
+}
+
+void YamlReader::report(std::vector<Diagnostic> found) {
+  for (Diagnostic& d : found) error(std::move(d.where), std::move(d.message), std::move(d.notes));
 }
 
 std::string describe(const YAML::Node& node) {
@@ -283,7 +293,7 @@ bool YamlReader::expectMap(const YAML::Node& node, std::string_view what,
     error(node, std::string(what) + " must be a mapping, not " + describe(node));
     return false;
   }
-  std::vector<std::string> names(allowed.begin(), allowed.end());
+  const std::vector<std::string_view> names(allowed.begin(), allowed.end());
   std::set<std::string> seen;
   bool ok = true;
   for (const auto& entry : node) {
@@ -300,10 +310,7 @@ bool YamlReader::expectMap(const YAML::Node& node, std::string_view what,
       continue;
     }
     if (std::find(names.begin(), names.end(), name) == names.end()) {
-      std::string message = "unknown key '" + name + "' in " + std::string(what);
-      const std::string suggestion = closestMatch(name, names);
-      if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
-      error(key, std::move(message));
+      error(key, "unknown key '" + name + "' in " + std::string(what) + didYouMean(name, names));
       ok = false;
     }
   }
@@ -401,6 +408,26 @@ std::optional<Eigen::Vector3d> YamlReader::vector3(const YAML::Node& node, std::
   const std::optional<std::vector<double>> v = numbers(node, 3, what);
   if (!v) return std::nullopt;
   return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<std::size_t> YamlReader::oneOf(const YAML::Node& node, const Choice& choice,
+                                             std::span<const std::string_view> names) {
+  const std::optional<std::string> name = string(node, choice.label);
+  if (!name) return std::nullopt;
+  return choose(node, *name, names,
+                "unknown " + std::string(choice.what) + " '" + *name + "'" + choice.context, choice.use);
+}
+
+std::optional<std::size_t> YamlReader::choose(const YAML::Node& node, std::string_view name,
+                                              std::span<const std::string_view> names,
+                                              std::string unknown, std::string_view use) {
+  const auto found = std::find(names.begin(), names.end(), name);
+  if (found != names.end()) return static_cast<std::size_t>(found - names.begin());
+  std::string suggestion = didYouMean(name, names);
+  if (suggestion.empty())
+    suggestion = " (" + (use.empty() ? "use " + nameList(names) : std::string(use)) + ")";
+  error(node, std::move(unknown) + suggestion);
+  return std::nullopt;
 }
 
 }  // namespace articula::scene::detail

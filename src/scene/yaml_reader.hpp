@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,10 +24,21 @@ inline constexpr int kMaxYamlDepth = 64;
 // seconds): chained placements, interpolated curves and their extrapolation then stay finite.
 inline constexpr double kMaxMagnitude = 1e9;
 
+// How a closed set of names is spoken of in oneOf()'s messages.
+struct Choice {
+  std::string_view what{};   // the kind of name: "unknown WHAT 'x'"
+  std::string label{};       // the value in messages about its type: "'units.length'"
+  std::string context{};     // after the name: " in the joint of link 'arm'"
+  std::string_view use{};    // the advice when no name is close, instead of "use a, b or c"
+};
+
 class YamlReader {
  public:
   // Thrown by error() when it records the kMaxErrors-th error (with a last "too many errors").
   struct TooManyErrors {};
+
+  // file: the name every location carries, as the user gave it.
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
 
   // Parses text as one YAML document (a null node when the text holds none). Records an error
   // and returns nullopt for a YAML syntax error (located; an unclosed bracket is reported where
@@ -35,8 +47,12 @@ class YamlReader {
   std::optional<YAML::Node> parse(std::string_view text);
 
   SourceLocation at(const YAML::Node& node) const;
+  SourceLocation at(int line, int column) const { return {file_, line, column}; }
+  SourceLocation wholeFile() const { return {file_, 0, 0}; }
   void error(const YAML::Node& node, std::string message, std::vector<std::string> notes = {});
   void error(SourceLocation where, std::string message, std::vector<std::string> notes = {});
+  // Records diagnostics found by code that knows no YAML (the link tree), in their order.
+  void report(std::vector<Diagnostic> found);
   bool failed() const { return !diagnostics_.empty(); }
   std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
 
@@ -59,9 +75,21 @@ class YamlReader {
   // A sequence of exactly n finite numbers.
   std::optional<std::vector<double>> numbers(const YAML::Node& node, std::size_t n, std::string_view what);
 
+  // The index in `names` of the string node holds. Records "LABEL must be a string" for any
+  // other node, and "unknown WHAT 'x'CONTEXT" for a string not in `names`, followed by the likely
+  // typo's correction, " (did you mean 'y'?)", or else " (use a, b or c)" (or choice.use).
+  std::optional<std::size_t> oneOf(const YAML::Node& node, const Choice& choice,
+                                   std::span<const std::string_view> names);
+  // The same for a name already read (perhaps a part of node's string): records `unknown` and the
+  // same suggestion at node when name is not in `names`.
+  std::optional<std::size_t> choose(const YAML::Node& node, std::string_view name,
+                                    std::span<const std::string_view> names, std::string unknown,
+                                    std::string_view use = {});
+
  private:
   void syntaxError(std::string_view text, const YAML::Exception& e);
 
+  std::string file_;
   std::vector<Diagnostic> diagnostics_;
 };
 

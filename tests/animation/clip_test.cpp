@@ -27,6 +27,16 @@ TEST(Clip, WritesEachTargetAndLeavesTheRest) {
   EXPECT_EQ(out, (std::vector<double>{-7.0, 4.0, -7.0, 0.5}));
 }
 
+TEST(Clip, SamplesAWindowOfTargetsIntoItsOwnBuffer) {
+  const Clip clip = twoTracks();
+  std::vector<double> window(2, -7.0);  // targets 2 and 3
+  clip.sampleRange(0.5, 2, window);
+  EXPECT_EQ(window, (std::vector<double>{-7.0, 0.5}));
+  std::vector<double> first(2, -7.0);  // targets 0 and 1
+  clip.sampleRange(0.5, 0, first);
+  EXPECT_EQ(first, (std::vector<double>{-7.0, 4.0}));
+}
+
 TEST(Clip, HintedSamplingAgrees) {
   const Clip clip = twoTracks();
   std::vector<std::size_t> hints(clip.tracks().size(), 0);

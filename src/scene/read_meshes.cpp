@@ -1,0 +1,261 @@
+// The meshes and camera section: colours, mesh files confined to the allowed folders, built-in
+// shapes and their placement on links, and the camera.
+#include <cmath>
+#include <numbers>
+
+#include "image/color.hpp"
+#include "scene/names.hpp"
+#include "scene/reader_context.hpp"
+
+namespace articula::scene::detail {
+namespace {
+
+constexpr auto kShapeNames = namesOf(kShapes);
+
+class MeshReader : SectionReader {
+ public:
+  explicit MeshReader(ReaderContext& context) : SectionReader(context) {}
+
+  void readMeshes();
+  void readCamera(const YAML::Node& node);
+
+ private:
+  void readMesh(const YAML::Node& node, int link, const std::string& what);
+  std::optional<std::filesystem::path> resolveMeshPath(const YAML::Node& node, const std::string& value);
+  std::optional<Eigen::Vector3f> readColor(const YAML::Node& node, const std::string& what);
+};
+
+std::optional<Eigen::Vector3f> MeshReader::readColor(const YAML::Node& node, const std::string& what) {
+  // Colours are written as people pick them (sRGB display values); lighting works in linear RGB.
+  Eigen::Vector3d srgb;
+  if (node.IsScalar() && !node.Scalar().empty() && node.Scalar()[0] == '#') {
+    const std::string& s = node.Scalar();
+    if (s.size() != 7 || s.find_first_not_of("0123456789abcdefABCDEF", 1) != std::string::npos) {
+      yaml_.error(node, what + " must be '#rrggbb' or [r, g, b] in 0..1, not " + quote(s));
+      return std::nullopt;
+    }
+    for (int c = 0; c < 3; ++c) srgb[c] = std::stoi(s.substr(static_cast<std::size_t>(1 + 2 * c), 2), nullptr, 16) / 255.0;
+  } else {
+    const auto v = yaml_.vector3(node, what + " [r, g, b]");
+    if (!v) return std::nullopt;
+    if ((v->array() < 0).any() || (v->array() > 1).any()) {
+      yaml_.error(node, what + " components must lie in 0..1");
+      return std::nullopt;
+    }
+    srgb = *v;
+  }
+  return Eigen::Vector3f(static_cast<float>(image::srgbToLinear(srgb[0])),
+                         static_cast<float>(image::srgbToLinear(srgb[1])),
+                         static_cast<float>(image::srgbToLinear(srgb[2])));
+}
+
+std::optional<std::filesystem::path> MeshReader::resolveMeshPath(const YAML::Node& node, const std::string& value) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::absolute(context_.file).parent_path();
+  const fs::path given(value);
+  const fs::path resolved = fs::weakly_canonical(given.is_absolute() ? given : folder / given);
+  auto inside = [](const fs::path& p, const fs::path& root) {
+    const fs::path r = fs::weakly_canonical(root);
+    auto pi = p.begin();
+    for (auto ri = r.begin(); ri != r.end(); ++ri, ++pi) {
+      if (ri->empty()) continue;  // trailing separator
+      if (pi == p.end() || *pi != *ri) return false;
+    }
+    return true;
+  };
+  bool allowed = inside(resolved, folder);
+  for (const fs::path& extra : context_.options.allowedPaths) allowed = allowed || inside(resolved, fs::absolute(extra));
+  if (!allowed) {
+    yaml_.error(node, "mesh file " + quote(value) + " is outside the scene's folder " + quote(folder.string()),
+             {"scenes may read files only under their own folder; to allow another, pass --allow-path " +
+              resolved.parent_path().string()});
+    return std::nullopt;
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(resolved, ec)) {
+    yaml_.error(node, "mesh file " + quote(value) + (fs::exists(resolved, ec) ? " is not a regular file" : " does not exist") +
+                       " (looked for " + resolved.string() + ")");
+    return std::nullopt;
+  }
+  return resolved;
+}
+
+void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& what) {
+  if (!yaml_.expectMap(node, what, {"file", "shape", "size", "radius", "length", "from", "to", "origin", "rpy", "axes", "scale", "color"}))
+    return;
+  MeshSpec mesh;
+  mesh.link = link;
+  mesh.where = yaml_.at(node);
+  const auto file = YamlReader::child(node, "file");
+  const auto shape = YamlReader::child(node, "shape");
+  if (file && shape) {
+    yaml_.error(*shape, what + " gives both a 'file' and a 'shape': give one");
+    return;
+  }
+  if (!file && !shape) {
+    yaml_.error(node, what + " needs a 'file' or a built-in 'shape' (" + nameList(kShapeNames, ", ") + ")");
+    return;
+  }
+  auto positive = [&](const char* key, double& out) {
+    if (const auto n = YamlReader::child(node, key)) {
+      const auto v = yaml_.number(*n, what + " " + key);
+      if (v && *v <= 0) yaml_.error(*n, what + " " + key + " must be positive");
+      if (v) out = *v * units_.length;
+    }
+  };
+  if (file) {
+    const auto path = yaml_.string(*file, what + " file");
+    if (!path) return;
+    const auto resolved = resolveMeshPath(*file, *path);
+    if (!resolved) return;
+    mesh.kind = MeshSpec::Kind::File;
+    mesh.file = *resolved;
+    mesh.where = yaml_.at(*file);
+  } else {
+    const auto index = yaml_.oneOf(*shape, {.what = "shape", .label = what + " shape"}, kShapeNames);
+    if (!index) return;
+    mesh.kind = kShapes[*index].kind;
+    if (const auto size = YamlReader::child(node, "size")) {
+      const auto v = yaml_.vector3(*size, what + " size");
+      if (v && (v->array() <= 0).any()) yaml_.error(*size, what + " size must be positive");
+      if (v) mesh.size = *v * units_.length;
+    }
+    positive("radius", mesh.radius);
+    positive("length", mesh.length);
+  }
+  // A cylinder or capsule may be given by its end points instead of a placement: the natural way
+  // to draw a link between two joints of a DH table.
+  const auto from = YamlReader::child(node, "from");
+  const auto to = YamlReader::child(node, "to");
+  if (from || to) {
+    const bool lengthwise = mesh.kind == MeshSpec::Kind::Cylinder || mesh.kind == MeshSpec::Kind::Capsule;
+    if (!lengthwise || !from || !to) {
+      yaml_.error(from ? *from : *to, what + ": 'from' and 'to' go together, on a cylinder or a capsule");
+      return;
+    }
+    for (const char* key : {"origin", "rpy", "axes", "length"})
+      if (const auto n = YamlReader::child(node, key)) {
+        yaml_.error(*n, what + " gives 'from' and 'to', which already place it: '" + key + "' is not needed");
+        return;
+      }
+    const auto a = yaml_.vector3(*from, what + " from");
+    const auto b = yaml_.vector3(*to, what + " to");
+    if (!a || !b) return;
+    const Eigen::Vector3d d = (*b - *a) * units_.length;
+    if (d.norm() < 1e-12) {
+      yaml_.error(*to, what + ": 'from' and 'to' are the same point");
+      return;
+    }
+    mesh.length = d.norm();  // a capsule's from/to are the centres of its round ends
+    mesh.X_LM = Eigen::Affine3d::Identity();
+    mesh.X_LM.translation() = 0.5 * (*a + *b) * units_.length;
+    mesh.X_LM.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+    if (const auto c = YamlReader::child(node, "color")) {
+      mesh.color = readColor(*c, what + " color");
+      if (!mesh.color) return;
+    }
+    if (const auto sc = YamlReader::child(node, "scale")) {
+      yaml_.error(*sc, what + ": 'scale' applies to mesh files");
+      return;
+    }
+    scene_.meshes.push_back(std::move(mesh));
+    return;
+  }
+  YAML::Node frame;
+  for (const char* key : {"origin", "rpy", "axes"})
+    if (const auto n = YamlReader::child(node, key)) frame[key] = *n;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (frame.size() > 0) {
+    // Reuse the frame reader on the placement keys of the mesh entry.
+    const auto placed = readFrame(context_, frame, what);
+    if (!placed) return;
+    X = *placed;
+  }
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  if (const auto s = YamlReader::child(node, "scale")) {
+    if (s->IsSequence()) {
+      const auto v = yaml_.vector3(*s, what + " scale");
+      if (!v) return;
+      scale = *v;
+    } else {
+      const auto v = yaml_.number(*s, what + " scale");
+      if (!v) return;
+      scale = Eigen::Vector3d::Constant(*v);
+    }
+    if ((scale.array() <= 0).any()) {
+      yaml_.error(*s, what + " scale must be positive");
+      return;
+    }
+  }
+  // File coordinates are in the scene's length unit, times scale.
+  if (mesh.kind == MeshSpec::Kind::File) scale *= units_.length;
+  mesh.X_LM = Eigen::Affine3d(X.matrix());
+  mesh.X_LM.linear() = mesh.X_LM.linear() * scale.asDiagonal();
+  if (const auto c = YamlReader::child(node, "color")) {
+    mesh.color = readColor(*c, what + " color");
+    if (!mesh.color) return;
+  }
+  scene_.meshes.push_back(std::move(mesh));
+}
+
+void MeshReader::readMeshes() {
+  for (std::size_t d = 0; d < context_.links.size(); ++d) {
+    const LinkNodes& l = context_.links[d];
+    if (!l.meshesNode) continue;
+    const std::string what = "the meshes of link " + quote(l.name);
+    if (!yaml_.expectSequence(*l.meshesNode, what)) continue;
+    for (std::size_t m = 0; m < l.meshesNode->size(); ++m)
+      readMesh((*l.meshesNode)[m], context_.tree.figureIndex[d], "mesh " + std::to_string(m + 1) + " of link " + quote(l.name));
+  }
+}
+
+void MeshReader::readCamera(const YAML::Node& node) {
+  if (node.IsScalar() && node.Scalar() == "auto") return;
+  if (!yaml_.expectMap(node, "'camera'", {"position", "target", "up", "fov", "projection", "height"})) return;
+  geometry::Camera& c = scene_.camera;
+  bool& automatic = scene_.automaticCamera;
+  if (const auto p = YamlReader::child(node, "projection")) {
+    constexpr auto kNames = namesOf(kProjections);
+    if (const auto index = yaml_.oneOf(*p, {.what = "projection", .label = "'camera.projection'"}, kNames))
+      c.projection = kProjections[*index].projection;
+  }
+  const auto position = YamlReader::child(node, "position");
+  if (position) {
+    automatic = false;
+    if (const auto v = yaml_.vector3(*position, "'camera.position'")) c.position = *v * units_.length;
+  }
+  if (const auto t = YamlReader::child(node, "target")) {
+    if (const auto v = yaml_.vector3(*t, "'camera.target'")) c.target = *v * units_.length;
+    if (!position) yaml_.error(*t, "'camera.target' needs a 'camera.position' too (or leave both out for the automatic camera)");
+  }
+  if (const auto u = YamlReader::child(node, "up")) {
+    if (const auto v = yaml_.vector3(*u, "'camera.up'")) {
+      if (v->norm() == 0) yaml_.error(*u, "'camera.up' must not be zero");
+      else c.up = v->normalized();
+    }
+  }
+  if (const auto f = YamlReader::child(node, "fov")) {
+    const auto v = yaml_.number(*f, "'camera.fov'");
+    const double deg = v.value_or(40) * units_.angle * 180.0 / std::numbers::pi;
+    if (v && (deg <= 1 || deg >= 170)) yaml_.error(*f, "'camera.fov' must lie between 1 and 170 degrees");
+    c.fovYDegrees = deg;
+  }
+  if (const auto h = YamlReader::child(node, "height")) {
+    const auto v = yaml_.number(*h, "'camera.height'");
+    if (v && *v <= 0) yaml_.error(*h, "'camera.height' must be positive");
+    if (v) c.orthoHeight = *v * units_.length;
+  }
+  if (!automatic && (c.position - c.target).norm() < 1e-9)
+    yaml_.error(*position, "'camera.position' and 'camera.target' coincide: the camera has no direction");
+  if (!automatic && (c.position - c.target).normalized().cross(c.up).norm() < 1e-6)
+    yaml_.error(*position, "the camera looks along its 'up' vector: choose another up");
+}
+
+
+}  // namespace
+
+void readMeshes(ReaderContext& context) { MeshReader(context).readMeshes(); }
+
+void readCamera(ReaderContext& context, const YAML::Node& camera) { MeshReader(context).readCamera(camera); }
+
+}  // namespace articula::scene::detail
