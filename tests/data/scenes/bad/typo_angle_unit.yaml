@@ -1,0 +1,5 @@
+articula: 1
+units: {angle: rads}
+figure:
+  links:
+    - name: base

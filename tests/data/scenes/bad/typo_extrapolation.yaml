@@ -1,0 +1,10 @@
+articula: 1
+figure:
+  links:
+    - name: base
+    - name: shoulder
+      joint: {type: revolute, axis: [0, 0, 1]}
+animation:
+  extrapolation: pingpong
+  channels:
+    - {joint: shoulder, keys: [[0, 0], [1, 45]]}

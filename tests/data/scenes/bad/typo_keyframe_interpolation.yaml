@@ -1,0 +1,10 @@
+articula: 1
+figure:
+  links:
+    - name: base
+    - name: shoulder
+      joint: {type: revolute, axis: [0, 0, 1]}
+animation:
+  keyframes:
+    - {t: 0, pose: {shoulder: 0}, interpolation: stepp}
+    - {t: 1, pose: {shoulder: 45}}

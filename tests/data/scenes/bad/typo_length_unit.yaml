@@ -1,0 +1,5 @@
+articula: 1
+units: {length: mn}
+figure:
+  links:
+    - name: base
