@@ -6,7 +6,9 @@
 namespace articula::scene {
 namespace {
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+std::string quote(const std::string& s) {
+  return "'" + s + "'";
+}
 
 }  // namespace
 
@@ -90,10 +92,10 @@ std::optional<LinkTree> LinkTreeBuilder::build(std::vector<Diagnostic>& diagnost
       std::string chain;
       for (const int c : cycle) chain += links_[static_cast<std::size_t>(c)].name + " -> ";
       chain += r.name;
-      diagnostics.push_back({r.parentWhere,
-                             "link " + quote(r.name) +
-                                 " is part of a cycle of parents: a figure must be a tree",
-                             {"the cycle, each link followed by its parent: " + chain}});
+      diagnostics.push_back(
+          {r.parentWhere,
+           "link " + quote(r.name) + " is part of a cycle of parents: a figure must be a tree",
+           {"the cycle, each link followed by its parent: " + chain}});
       return std::nullopt;
     }
     for (const int p : path) state[static_cast<std::size_t>(p)] = kReachesRoot;

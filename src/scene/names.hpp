@@ -36,9 +36,8 @@ struct DhConventionName {
   std::string_view name;
   DhConvention convention;
 };
-inline constexpr std::array kDhConventions = {
-    DhConventionName{"modified", DhConvention::Modified},
-    DhConventionName{"standard", DhConvention::Standard}};
+inline constexpr std::array kDhConventions = {DhConventionName{"modified", DhConvention::Modified},
+                                              DhConventionName{"standard", DhConvention::Standard}};
 
 struct ProjectionName {
   std::string_view name;

@@ -23,6 +23,9 @@ class FigureReader : SectionReader {
 
  private:
   std::optional<Eigen::Matrix3d> readAxes(const YAML::Node& node, const std::string& what);
+  // The links' names and parents, in declaration order, checked by the link tree; whether the
+  // tree was built (into context_.tree, the nodes into context_.links).
+  bool readLinkTree(const YAML::Node& links);
   std::optional<kinematics::LinkSpec> readJoint(const LinkNodes& link, const YAML::Node& joint,
                                                 std::optional<DhConvention> convention,
                                                 const std::optional<YAML::Node>& conventionNode);
@@ -163,41 +166,7 @@ void FigureReader::readFigure(const YAML::Node& figure) {
     return;
   }
 
-  // The links' names and parents, in declaration order, for the link tree to check.
-  LinkTreeBuilder tree;
-  std::vector<Diagnostic> found;
-  for (std::size_t i = 0; i < linksNode->size(); ++i) {
-    const YAML::Node node = (*linksNode)[i];
-    LinkNodes link;
-    link.node = node;
-    const std::string what = "link " + std::to_string(i + 1);
-    if (!yaml_.expectMap(node, what, {"name", "parent", "joint", "meshes"})) {
-      context_.links.push_back(link);
-      continue;
-    }
-    if (const auto name = yaml_.required(node, "name", what)) {
-      if (const auto s = yaml_.string(*name, what + " name")) {
-        if (s->empty()) yaml_.error(*name, what + " has an empty name");
-        link.name = *s;
-        LinkDeclaration declaration{.name = *s, .nameWhere = yaml_.at(*name)};
-        if (const auto parent = YamlReader::child(node, "parent")) {
-          declaration.parent = yaml_.string(*parent, "the parent of link " + quote(*s));
-          declaration.parentWhere = yaml_.at(*parent);
-        }
-        tree.add(std::move(declaration), found);
-        yaml_.report(std::move(found));
-        found.clear();
-      }
-    }
-    link.jointNode = YamlReader::child(node, "joint");
-    link.meshesNode = YamlReader::child(node, "meshes");
-    context_.links.push_back(link);
-  }
-  if (yaml_.failed()) return;
-  std::optional<LinkTree> built = tree.build(found);
-  yaml_.report(std::move(found));
-  if (!built) return;
-  context_.tree = std::move(*built);
+  if (!readLinkTree(*linksNode)) return;
   const std::vector<int>& parentOf = context_.tree.parent;
   const std::vector<int>& figureIndex = context_.tree.figureIndex;
 
@@ -230,6 +199,44 @@ void FigureReader::readFigure(const YAML::Node& figure) {
         unitScale(scene_.figure.joint(scene_.figure.linkOfJoint(j)).type);
   scene_.endEffectorLink = figureIndex.back();
   if (const auto ee = YamlReader::child(figure, "end_effector")) readEndEffector(*ee);
+}
+
+bool FigureReader::readLinkTree(const YAML::Node& links) {
+  LinkTreeBuilder tree;
+  std::vector<Diagnostic> found;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const YAML::Node node = links[i];
+    LinkNodes link;
+    link.node = node;
+    const std::string what = "link " + std::to_string(i + 1);
+    if (!yaml_.expectMap(node, what, {"name", "parent", "joint", "meshes"})) {
+      context_.links.push_back(link);
+      continue;
+    }
+    if (const auto name = yaml_.required(node, "name", what)) {
+      if (const auto s = yaml_.string(*name, what + " name")) {
+        if (s->empty()) yaml_.error(*name, what + " has an empty name");
+        link.name = *s;
+        LinkDeclaration declaration{.name = *s, .nameWhere = yaml_.at(*name)};
+        if (const auto parent = YamlReader::child(node, "parent")) {
+          declaration.parent = yaml_.string(*parent, "the parent of link " + quote(*s));
+          declaration.parentWhere = yaml_.at(*parent);
+        }
+        tree.add(std::move(declaration), found);
+        yaml_.report(std::move(found));
+        found.clear();
+      }
+    }
+    link.jointNode = YamlReader::child(node, "joint");
+    link.meshesNode = YamlReader::child(node, "meshes");
+    context_.links.push_back(link);
+  }
+  if (yaml_.failed()) return false;
+  std::optional<LinkTree> built = tree.build(found);
+  yaml_.report(std::move(found));
+  if (!built) return false;
+  context_.tree = std::move(*built);
+  return true;
 }
 
 std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& link, const YAML::Node& joint,

@@ -45,7 +45,7 @@ struct ReaderContext {
   std::filesystem::path file;
   const LoadOptions& options;
   Units units;
-  Scene scene;                  // under construction
+  Scene scene;                   // under construction
   std::vector<LinkNodes> links;  // in declaration order
   LinkTree tree;                 // declaration order <-> figure order
 };
@@ -62,7 +62,9 @@ class SectionReader {
   Scene& scene_;
 };
 
-inline std::string quote(const std::string& s) { return "'" + s + "'"; }
+inline std::string quote(const std::string& s) {
+  return "'" + s + "'";
+}
 
 // read_figure.cpp
 void readUnits(ReaderContext& context, const YAML::Node& root);

@@ -9,9 +9,12 @@ namespace articula::scene {
 
 int Scene::clipTarget(const ChannelTarget& target) const {
   switch (target.kind) {
-    case ChannelTarget::Kind::Joint: return target.index;
-    case ChannelTarget::Kind::RootPosition: return figure.dof() + target.index;
-    case ChannelTarget::Kind::RootAngle: return figure.dof() + 3 + target.index;
+    case ChannelTarget::Kind::Joint:
+      return target.index;
+    case ChannelTarget::Kind::RootPosition:
+      return figure.dof() + target.index;
+    case ChannelTarget::Kind::RootAngle:
+      return figure.dof() + 3 + target.index;
   }
   return target.index;  // unreachable: every kind is listed above
 }

@@ -42,14 +42,16 @@ TEST(Diagnostics, QuoteAnotherFileFromDisk) {
   std::ofstream(file, std::ios::binary | std::ios::trunc) << "first\n  second line\n";
   const std::vector<Diagnostic> d = one(file.string(), 2, 3, "cannot load mesh: broken");
   EXPECT_EQ(formatDiagnostics(d, SourceText{"scene.yaml", "unrelated\nlines\n"}),
-            file.string() + ":2:3: error: cannot load mesh: broken\n"
-            " 2 |   second line\n"
-            "   |   ^\n");
+            file.string() +
+                ":2:3: error: cannot load mesh: broken\n"
+                " 2 |   second line\n"
+                "   |   ^\n");
   fs::remove(file);
 }
 
 TEST(Diagnostics, AFileThatCannotBeReadGetsItsFirstLineOnly) {
-  const std::vector<Diagnostic> d = one("/no/such/folder/scene.yaml", 4, 1, "gone", {"still noted"});
+  const std::vector<Diagnostic> d =
+      one("/no/such/folder/scene.yaml", 4, 1, "gone", {"still noted"});
   EXPECT_EQ(formatDiagnostics(d),
             "/no/such/folder/scene.yaml:4:1: error: gone\n"
             "/no/such/folder/scene.yaml: note: still noted\n");
@@ -65,7 +67,8 @@ TEST(Diagnostics, SuggestALikelyTypoOnly) {
   const std::vector<std::string_view> names{"step", "linear", "catmull-rom"};
   EXPECT_EQ(didYouMean("catmul-rom", names), " (did you mean 'catmull-rom'?)");
   EXPECT_EQ(didYouMean("cubic", names), "");
-  EXPECT_EQ(didYouMean("forarm", std::vector<std::string>{"base", "forearm"}), " (did you mean 'forearm'?)");
+  EXPECT_EQ(didYouMean("forarm", std::vector<std::string>{"base", "forearm"}),
+            " (did you mean 'forearm'?)");
 }
 
 TEST(Diagnostics, ListNamesAsMessagesDo) {

@@ -27,7 +27,8 @@ bool mentions(std::string_view text, std::string_view word) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
            c == '-';
   };
-  for (std::size_t at = text.find(word); at != std::string_view::npos; at = text.find(word, at + 1)) {
+  for (std::size_t at = text.find(word); at != std::string_view::npos;
+       at = text.find(word, at + 1)) {
     const bool startsName = at == 0 || !isNameCharacter(text[at - 1]);
     const std::size_t end = at + word.size();
     const bool endsName = end == text.size() || !isNameCharacter(text[end]);
@@ -39,8 +40,8 @@ bool mentions(std::string_view text, std::string_view word) {
 template <class Names>
 void expectDocumented(const std::string& page, std::string_view table, const Names& names) {
   for (const std::string_view name : names)
-    EXPECT_TRUE(mentions(page, name)) << "docs/scene-format.md does not name the " << table << " '"
-                                      << name << "'";
+    EXPECT_TRUE(mentions(page, name))
+        << "docs/scene-format.md does not name the " << table << " '" << name << "'";
 }
 
 TEST(SceneFormatDocs, NamesEveryNameOfEveryTable) {

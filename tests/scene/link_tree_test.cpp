@@ -45,7 +45,8 @@ TEST(LinkTree, AChainKeepsItsDeclarationOrder) {
 
 TEST(LinkTree, ASubtreeComesBeforeTheNextSibling) {
   // base -> a, base -> b, a -> c, declared base, a, b, c: depth first gives base, a, c, b.
-  const Outcome o = build({link(0, "base"), link(1, "a", "base"), link(2, "b", "base"), link(3, "c", "a")});
+  const Outcome o =
+      build({link(0, "base"), link(1, "a", "base"), link(2, "b", "base"), link(3, "c", "a")});
   ASSERT_TRUE(o.tree);
   EXPECT_EQ(o.tree->parent, (std::vector<int>{-1, 0, 0, 1}));
   EXPECT_EQ(o.tree->order, (std::vector<int>{0, 1, 3, 2}));
@@ -59,7 +60,8 @@ TEST(LinkTree, ADuplicateNameIsReportedWithTheFirstOnesLine) {
   EXPECT_EQ(o.diagnostics[0].where.file, "robot.urdf");
   EXPECT_EQ(o.diagnostics[0].where.line, 3);
   EXPECT_EQ(o.diagnostics[0].message, "duplicate link name 'arm'");
-  EXPECT_EQ(o.diagnostics[0].notes, (std::vector<std::string>{"the first link named 'arm' is at line 2"}));
+  EXPECT_EQ(o.diagnostics[0].notes,
+            (std::vector<std::string>{"the first link named 'arm' is at line 2"}));
 }
 
 TEST(LinkTree, AnUnknownParentSuggestsTheLikelyTypo) {
@@ -68,7 +70,8 @@ TEST(LinkTree, AnUnknownParentSuggestsTheLikelyTypo) {
   ASSERT_EQ(o.diagnostics.size(), 1u);
   EXPECT_EQ(o.diagnostics[0].where.line, 3);
   EXPECT_EQ(o.diagnostics[0].where.column, 20);
-  EXPECT_EQ(o.diagnostics[0].message, "unknown parent link 'forarm' of link 'hand' (did you mean 'forearm'?)");
+  EXPECT_EQ(o.diagnostics[0].message,
+            "unknown parent link 'forarm' of link 'hand' (did you mean 'forearm'?)");
 }
 
 TEST(LinkTree, ALinkCannotBeItsOwnParent) {
@@ -82,7 +85,8 @@ TEST(LinkTree, TheFirstLinkIsTheRoot) {
   ASSERT_EQ(o.diagnostics.size(), 1u);
   EXPECT_EQ(o.diagnostics[0].where.line, 1);
   EXPECT_EQ(o.diagnostics[0].message,
-            "the first link 'base' is the root and has no parent; place it in the world with 'figure.root'");
+            "the first link 'base' is the root and has no parent; place it in the world with "
+            "'figure.root'");
 }
 
 TEST(LinkTree, ACycleIsReportedAtItsFirstMemberThatNamesAParent) {
@@ -91,9 +95,11 @@ TEST(LinkTree, ACycleIsReportedAtItsFirstMemberThatNamesAParent) {
   EXPECT_FALSE(o.tree);
   ASSERT_EQ(o.diagnostics.size(), 1u);
   EXPECT_EQ(o.diagnostics[0].where.line, 2);
-  EXPECT_EQ(o.diagnostics[0].message, "link 'a' is part of a cycle of parents: a figure must be a tree");
-  EXPECT_EQ(o.diagnostics[0].notes,
-            (std::vector<std::string>{"the cycle, each link followed by its parent: a -> c -> b -> a"}));
+  EXPECT_EQ(o.diagnostics[0].message,
+            "link 'a' is part of a cycle of parents: a figure must be a tree");
+  EXPECT_EQ(
+      o.diagnostics[0].notes,
+      (std::vector<std::string>{"the cycle, each link followed by its parent: a -> c -> b -> a"}));
 }
 
 }  // namespace

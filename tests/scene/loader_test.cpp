@@ -222,6 +222,39 @@ animation:
   EXPECT_NEAR(q[1], 10 * kDeg, 1e-12);
 }
 
+TEST(SceneLoader, SamplesJointsAndTheRootThroughTheClip) {
+  const char* text = R"(articula: 1
+figure:
+  root: {origin: [0, 0, 0.5]}
+  links:
+    - name: base
+    - {name: a, joint: {type: revolute, axis: [0, 0, 1]}}
+    - {name: b, joint: {type: prismatic, axis: [1, 0, 0]}}
+animation:
+  interpolation: linear
+  channels:
+    - {root: position.x, keys: [[0, 0], [2, 1]]}
+    - {joint: b, keys: [[0, 0], [2, 0.4]]}
+    - {root: rotation.phi_z, keys: [[0, 0], [2, 90]]}
+)";
+  const Scene s = parseScene(text, "clip.yaml");
+  // One clip track per channel, in the file's order; root targets follow the joint variables.
+  ASSERT_EQ(s.channels.size(), 3u);
+  ASSERT_EQ(s.clip.tracks().size(), 3u);
+  EXPECT_EQ(s.channels[0].name, "root.position.x");
+  EXPECT_EQ(s.clip.tracks()[0].target, s.figure.dof() + 0);
+  EXPECT_EQ(s.clip.tracks()[1].target, 1);
+  EXPECT_EQ(s.clip.tracks()[2].target, s.figure.dof() + 5);
+  std::vector<double> q(2, -1.0);
+  Eigen::Isometry3d X_WR;
+  s.sample(1.0, q, X_WR);
+  EXPECT_EQ(q[0], 0.0);  // unkeyed
+  EXPECT_EQ(q[1], s.clip.tracks()[1].channel.sample(1.0));
+  EXPECT_NEAR(X_WR.translation().x(), 0.5, 1e-12);
+  EXPECT_EQ(X_WR.translation().z(), 0.5);  // the root's placement where no channel drives it
+  EXPECT_TRUE(X_WR.linear().isApprox(kinematics::rpyRotation(0, 0, 45 * kDeg), 1e-12));
+}
+
 TEST(SceneLoader, RejectsAJointKeyedBothWays) {
   const char* text = R"(articula: 1
 figure:
