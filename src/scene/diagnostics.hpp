@@ -36,8 +36,8 @@ struct SourceText {
 
 // Formats diagnostics, each against its own file: "file:line:col: error: message", the source
 // line and a caret under the column, then the notes ("file: note: ..."). The source line comes
-// from `inMemory` when the diagnostic is in that file, else from the file on disk; a file that
-// cannot be read gets the first line only.
+// from `inMemory` when the diagnostic is in that file, else from the file on disk; for a file that
+// cannot be read, only the "file:line:col: error:" line and the notes are printed.
 std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics,
                               std::optional<SourceText> inMemory = std::nullopt);
 

@@ -29,7 +29,7 @@ struct Choice {
   std::string_view what{};   // the kind of name: "unknown WHAT 'x'"
   std::string label{};       // the value in messages about its type: "'units.length'"
   std::string context{};     // after the name: " in the joint of link 'arm'"
-  std::string_view use{};    // the advice when no name is close, instead of "use a, b or c"
+  std::string_view use{};    // the advice in parentheses when no name is close: "use a, b or c"
 };
 
 class YamlReader {
