@@ -35,7 +35,7 @@ class Fingerprint {
 std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
                         const io::PngOptions& png) {
   Fingerprint f;
-  f.add(scene.text);
+  f.add(static_cast<std::int64_t>(scene.textFingerprint));
   for (const geometry::Mesh& mesh : stage.meshes)
     for (const geometry::MeshPart& part : mesh.parts) {
       f.add(part.positions);
