@@ -18,11 +18,9 @@ Eigen::Isometry3d transZ(double d) {
   return Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, d));
 }
 
-void requireMoving(JointType type, const char* function) {
-  if (type == JointType::Fixed) {
-    throw std::invalid_argument(std::string(function) +
-                                ": a DH row needs a revolute or prismatic joint");
-  }
+[[noreturn]] void rejectFixed(const char* function) {
+  throw std::invalid_argument(std::string(function) +
+                              ": a DH row needs a revolute, prismatic or helical joint");
 }
 
 }  // namespace
@@ -31,45 +29,66 @@ void requireMoving(JointType type, const char* function) {
 // joint's theta joins the offset (Rz(theta + q + offset) is the motion) and its d goes into the
 // fixed placement; a prismatic joint's d joins the offset and its theta goes into the placement.
 // AngleAxisd(0) and Translation(0) give an exact identity, so zero entries stay skippable in FK.
+// A helical joint is a revolute one whose screw, by theta + q + offset, also moves
+// pitch * theta along z: its fixed d is d - pitch * theta.
 
-JointPlacement modifiedDh(const DhRow& row, JointType type, double offset) {
-  requireMoving(type, "modifiedDh");
-  JointPlacement joint;
+Joint modifiedDh(const DhRow& row, JointType type, double offset, double pitch) {
+  Joint joint;
   joint.type = type;
   joint.axis = Eigen::Vector3d::UnitZ();
-  if (type == JointType::Revolute) {
-    joint.X_PJ = rotX(row.alpha) * transX(row.a) * transZ(row.d);
-    joint.offset = row.theta + offset;
-  } else {
-    joint.X_PJ = rotX(row.alpha) * transX(row.a) * rotZ(row.theta);
-    joint.offset = row.d + offset;
+  joint.pitch = pitch;
+  double d = row.d;
+  switch (type) {
+    case JointType::Helical:
+      d -= pitch * row.theta;
+      [[fallthrough]];
+    case JointType::Revolute:
+      joint.X_PJ = rotX(row.alpha) * transX(row.a) * transZ(d);
+      joint.offset = row.theta + offset;
+      break;
+    case JointType::Prismatic:
+      joint.X_PJ = rotX(row.alpha) * transX(row.a) * rotZ(row.theta);
+      joint.offset = row.d + offset;
+      break;
+    case JointType::Fixed:
+      rejectFixed("modifiedDh");
   }
   return joint;
 }
 
-JointPlacement standardDh(const DhRow& row, JointType type, double offset) {
-  requireMoving(type, "standardDh");
-  JointPlacement joint;
+Joint standardDh(const DhRow& row, JointType type, double offset, double pitch) {
+  Joint joint;
   joint.type = type;
   joint.axis = Eigen::Vector3d::UnitZ();
-  if (type == JointType::Revolute) {
-    joint.X_JL = transZ(row.d) * transX(row.a) * rotX(row.alpha);
-    joint.offset = row.theta + offset;
-  } else {
-    joint.X_PJ = rotZ(row.theta);
-    joint.X_JL = transX(row.a) * rotX(row.alpha);
-    joint.offset = row.d + offset;
+  joint.pitch = pitch;
+  double d = row.d;
+  switch (type) {
+    case JointType::Helical:
+      d -= pitch * row.theta;
+      [[fallthrough]];
+    case JointType::Revolute:
+      joint.X_JL = transZ(d) * transX(row.a) * rotX(row.alpha);
+      joint.offset = row.theta + offset;
+      break;
+    case JointType::Prismatic:
+      joint.X_PJ = rotZ(row.theta);
+      joint.X_JL = transX(row.a) * rotX(row.alpha);
+      joint.offset = row.d + offset;
+      break;
+    case JointType::Fixed:
+      rejectFixed("standardDh");
   }
   return joint;
 }
 
-JointPlacement pairedJoint(const Eigen::Isometry3d& X_PO, const Eigen::Isometry3d& X_CI,
-                           const Eigen::Vector3d& axis, JointType type, double offset) {
-  JointPlacement joint;
+Joint pairedJoint(const Eigen::Isometry3d& X_PO, const Eigen::Isometry3d& X_CI,
+                  const Eigen::Vector3d& axis, JointType type, double offset, double pitch) {
+  Joint joint;
   joint.type = type;
   joint.X_PJ = X_PO;
   joint.axis = axis;
   joint.offset = offset;
+  joint.pitch = pitch;
   joint.X_JL = X_CI.inverse(Eigen::Isometry);
   return joint;
 }

@@ -9,7 +9,8 @@
 
 namespace articula::kinematics {
 
-enum class JointType { Fixed, Revolute, Prismatic };
+// Helical: a screw, turning about the axis and moving along it by the joint's pitch per radian.
+enum class JointType { Fixed, Revolute, Prismatic, Helical };
 
 // What a joint's variable measures: nothing (fixed), an angle (radians) or a length (metres).
 enum class JointVariable { None, Angle, Length };
@@ -26,13 +27,14 @@ constexpr JointTraits jointTraits(JointType type) {
     case JointType::Fixed: return {"fixed", JointVariable::None, false, false};
     case JointType::Revolute: return {"revolute", JointVariable::Angle, true, false};
     case JointType::Prismatic: return {"prismatic", JointVariable::Length, false, true};
+    case JointType::Helical: return {"helical", JointVariable::Angle, true, true};
   }
   return {"", JointVariable::None, false, false};  // unreachable: every type is listed above
 }
 
 // Every joint type, in the order the docs and "use ..." messages list them.
 inline constexpr std::array kAllJointTypes = {JointType::Revolute, JointType::Prismatic,
-                                              JointType::Fixed};
+                                              JointType::Helical, JointType::Fixed};
 
 constexpr std::optional<JointType> jointTypeNamed(std::string_view name) {
   for (const JointType type : kAllJointTypes)

@@ -130,7 +130,7 @@ TEST(Allocation, ForwardKinematicsAllocatesNothing) {
   const Figure ur5Figure = figureFromTable(ur5(), Convention::Standard);
   std::vector<LinkSpec> specs{{"root", -1, {}, std::nullopt}};
   for (int i = 1; i < 30; ++i) {
-    JointPlacement joint;
+    Joint joint;
     joint.type = i % 5 == 0   ? JointType::Fixed
                  : i % 3 == 0 ? JointType::Prismatic
                               : JointType::Revolute;

@@ -66,7 +66,7 @@ Figure modifiedFigure() {
     specs.push_back({"link" + std::to_string(i + 1), static_cast<int>(i),
                      modifiedDh({r.a, r.alpha, r.d, r.theta}, r.type), std::nullopt});
   }
-  JointPlacement tool;
+  Joint tool;
   tool.X_PJ = rotX(kToolAlpha) * transX(kToolA);
   specs.push_back({"tool", 4, tool, std::nullopt});
   return Figure(std::move(specs));
@@ -80,7 +80,7 @@ Figure standardFigure() {
     specs.push_back({"link" + std::to_string(i + 1), static_cast<int>(i),
                      standardDh({a, alpha, r.d, r.theta}, r.type), std::nullopt});
   }
-  specs.push_back({"tool", 4, JointPlacement{}, std::nullopt});
+  specs.push_back({"tool", 4, Joint{}, std::nullopt});
   return Figure(std::move(specs));
 }
 
@@ -100,7 +100,7 @@ Eigen::Isometry3d jointTilt(size_t i) {
 
 Figure pairedFigure() {
   std::vector<LinkSpec> specs;
-  JointPlacement mount;
+  Joint mount;
   mount.X_PJ = bodyOffset(0);  // BF_0 = frame 0 * C_0, placed through the root's fixed mount
   specs.push_back({"base", -1, mount, std::nullopt});
   for (size_t i = 1; i <= kModified.size(); ++i) {

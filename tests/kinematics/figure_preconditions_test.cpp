@@ -12,8 +12,8 @@
 namespace articula::kinematics::test {
 namespace {
 
-JointPlacement revolute(const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ()) {
-  JointPlacement joint;
+Joint revolute(const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ()) {
+  Joint joint;
   joint.type = JointType::Revolute;
   joint.axis = axis;
   return joint;
@@ -64,7 +64,7 @@ TEST(FigurePreconditions, NonUnitAxes) {
        {Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.7071, 0.7071, 0),
         Eigen::Vector3d(0, 0, 1 + 1e-5), Eigen::Vector3d(NAN, 0, 1)}) {
     SCOPED_TRACE(::testing::Message() << axis.transpose());
-    JointPlacement prismatic = revolute(axis);
+    Joint prismatic = revolute(axis);
     prismatic.type = JointType::Prismatic;
     expectRejected({{"base", -1, {}, std::nullopt}, {"arm", 0, prismatic, std::nullopt}},
                    "link 1 ('arm')");
@@ -81,16 +81,16 @@ TEST(FigurePreconditions, AxisWithinToleranceIsAcceptedAndRenormalised) {
 }
 
 TEST(FigurePreconditions, FixedJointAxisIsNotChecked) {
-  JointPlacement fixed;
+  Joint fixed;
   fixed.axis = Eigen::Vector3d::Zero();
   EXPECT_NO_THROW(Figure({{"base", -1, {}, std::nullopt}, {"tool", 0, fixed, std::nullopt}}));
 }
 
 TEST(FigurePreconditions, NonFinitePlacementAndBackwardsLimits) {
-  JointPlacement bad = revolute();
+  Joint bad = revolute();
   bad.X_PJ.translation().x() = INFINITY;
   expectRejected({{"base", -1, {}, std::nullopt}, {"arm", 0, bad, std::nullopt}}, "not finite");
-  JointPlacement badOffset = revolute();
+  Joint badOffset = revolute();
   badOffset.offset = NAN;
   expectRejected({{"base", -1, {}, std::nullopt}, {"arm", 0, badOffset, std::nullopt}},
                  "not finite");
@@ -104,8 +104,8 @@ TEST(FigurePreconditions, DhRowsNeedAMovingJoint) {
 }
 
 TEST(FigureAccessors, NumberJointsInDeclarationOrderOverMovingLinks) {
-  JointPlacement fixed;
-  JointPlacement prismatic = revolute(Eigen::Vector3d::UnitX());
+  Joint fixed;
+  Joint prismatic = revolute(Eigen::Vector3d::UnitX());
   prismatic.type = JointType::Prismatic;
   const Figure figure({{"base", -1, {}, std::nullopt},
                        {"shoulder", 0, revolute(), JointLimits{-1.0, 1.0}},

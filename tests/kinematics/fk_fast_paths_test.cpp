@@ -87,11 +87,11 @@ class Generator {
   // Mostly revolute joints, so that long figures need several blocks of sines and cosines.
   std::vector<LinkSpec> specs(int links) {
     std::vector<LinkSpec> specs;
-    JointPlacement mount;
+    Joint mount;
     mount.X_PJ = placement();
     specs.push_back({"root", -1, mount, std::nullopt});
     for (int i = 1; i < links; ++i) {
-      JointPlacement joint;
+      Joint joint;
       const int kind = pick(8);
       joint.type = kind == 0 ? JointType::Fixed
                    : kind == 1 ? JointType::Prismatic

@@ -66,11 +66,11 @@ class RandomFigures {
 
   Figure tree(int links) {
     std::vector<LinkSpec> specs;
-    JointPlacement mount;
+    Joint mount;
     mount.X_PJ = placement();
     specs.push_back({"root", -1, mount, std::nullopt});
     for (int i = 1; i < links; ++i) {
-      JointPlacement joint;
+      Joint joint;
       const int kind = pick(4);
       joint.type = kind == 0   ? JointType::Fixed
                    : kind == 1 ? JointType::Prismatic
@@ -155,7 +155,7 @@ TEST(FkInvariants, RootPlacementMayAliasTheFirstOutput) {
 }
 
 TEST(FkInvariants, JointMotionIsRotationOrTranslationByQPlusOffset) {
-  JointPlacement joint;
+  Joint joint;
   joint.type = JointType::Revolute;
   joint.axis = Eigen::Vector3d(1, 2, 2) / 3.0;
   joint.offset = 0.25;

@@ -92,7 +92,7 @@ TEST(PlanarArm, RootPlacementMovesEverything) {
 }
 
 TEST(PlanarArm, JointAxisMinusZTurnsTheOtherWay) {
-  JointPlacement joint;
+  Joint joint;
   joint.type = JointType::Revolute;
   joint.axis = -Eigen::Vector3d::UnitZ();
   joint.X_JL = translation(1.0, 0.0, 0.0);
@@ -105,9 +105,9 @@ TEST(PlanarArm, JointAxisMinusZTurnsTheOtherWay) {
 TEST(Prismatic, SlideAlongRotatedArm) {
   // Turn by q1 about z, then slide along the turned x by q2 plus offset 0.25: the slider sits at
   // (q2 + 0.25) (cos q1, sin q1, 0) with heading q1.
-  JointPlacement turn;
+  Joint turn;
   turn.type = JointType::Revolute;
-  JointPlacement slide;
+  Joint slide;
   slide.type = JointType::Prismatic;
   slide.axis = Eigen::Vector3d::UnitX();
   slide.offset = 0.25;
@@ -132,11 +132,11 @@ TEST(Prismatic, ModifiedDhSlideAlongZWithConstantTheta) {
 }
 
 TEST(Prismatic, AlongMinusZAndAlongADiagonal) {
-  JointPlacement down;
+  Joint down;
   down.type = JointType::Prismatic;
   down.axis = -Eigen::Vector3d::UnitZ();
   down.X_PJ = translation(0.0, 0.0, 2.0);
-  JointPlacement diagonal;
+  Joint diagonal;
   diagonal.type = JointType::Prismatic;
   diagonal.axis = Eigen::Vector3d(1.0, 1.0, 0.0).normalized();
   const Figure figure({{"base", -1, {}, std::nullopt},
@@ -151,13 +151,13 @@ TEST(Prismatic, AlongMinusZAndAlongADiagonal) {
 TEST(Tree, BranchesShareTheirParentsPose) {
   // A T: a trunk up z by 1, then two arms turning about z, reaching 0.5 along +x and -x of the
   // trunk.
-  JointPlacement trunk;
+  Joint trunk;
   trunk.type = JointType::Fixed;
   trunk.X_PJ = translation(0.0, 0.0, 1.0);
-  JointPlacement left;
+  Joint left;
   left.type = JointType::Revolute;
   left.X_JL = translation(0.5, 0.0, 0.0);
-  JointPlacement right = left;
+  Joint right = left;
   right.X_JL = translation(-0.5, 0.0, 0.0);
   const Figure figure({{"base", -1, {}, std::nullopt},
                        {"trunk", 0, trunk, std::nullopt},
@@ -175,7 +175,7 @@ TEST(Tree, BranchesShareTheirParentsPose) {
 }
 
 TEST(Tree, RootMountIsAppliedAfterTheBasePlacement) {
-  JointPlacement mount;
+  Joint mount;
   mount.X_PJ = translation(0.0, 0.0, 0.5);
   mount.X_JL = Eigen::Isometry3d(Eigen::AngleAxisd(deg(90), Eigen::Vector3d::UnitX()));
   const Figure figure({{"base", -1, mount, std::nullopt}});

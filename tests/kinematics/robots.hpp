@@ -71,7 +71,7 @@ inline Eigen::Matrix4d referenceEndPose(const std::vector<TableRow>& table, Conv
 // frame i of the convention).
 inline Figure figureFromTable(const std::vector<TableRow>& table, Convention convention) {
   std::vector<LinkSpec> specs;
-  specs.push_back(LinkSpec{"base", -1, JointPlacement{}, std::nullopt});
+  specs.push_back(LinkSpec{"base", -1, Joint{}, std::nullopt});
   for (size_t i = 0; i < table.size(); ++i) {
     const TableRow& r = table[i];
     const DhRow row{r.a, r.alpha, r.d, r.theta};
