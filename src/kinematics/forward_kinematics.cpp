@@ -180,9 +180,9 @@ template <int K>
   }
 }
 
-// The sines and cosines of the revolute and helical joints' angles, evaluated two at a time (detail::sinCos2)
-// a block ahead of the links that use them: the evaluations are independent of each other and of
-// the chain of poses, so they overlap freely.
+// The sines and cosines of the revolute and helical joints' angles, evaluated two at a time
+// (detail::sinCos2) a block ahead of the links that use them: the evaluations are independent of
+// each other and of the chain of poses, so they overlap freely.
 class Rotations {
  public:
   Rotations(const detail::FkAnglePair* pairs, size_t pairCount, const double* q)
