@@ -18,6 +18,15 @@ Eigen::Isometry3d transZ(double d) {
   return Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, d));
 }
 
+// The joint of a DH row before its placements: about z of J.
+Joint dhJoint(JointType type, double pitch) {
+  Joint joint;
+  joint.type = type;
+  joint.axis = Eigen::Vector3d::UnitZ();
+  joint.pitch = pitch;
+  return joint;
+}
+
 [[noreturn]] void rejectFixed(const char* function) {
   throw std::invalid_argument(std::string(function) +
                               ": a DH row needs a revolute, prismatic or helical joint");
@@ -30,20 +39,15 @@ Eigen::Isometry3d transZ(double d) {
 // fixed placement; a prismatic joint's d joins the offset and its theta goes into the placement.
 // AngleAxisd(0) and Translation(0) give an exact identity, so zero entries stay skippable in FK.
 // A helical joint is a revolute one whose screw, by theta + q + offset, also moves
-// pitch * theta along z: its fixed d is d - pitch * theta.
+// pitch * theta along z: its fixed d is d - pitch * theta (d itself for a revolute joint, whose
+// pitch is 0: an exact d - 0).
 
 Joint modifiedDh(const DhRow& row, JointType type, double offset, double pitch) {
-  Joint joint;
-  joint.type = type;
-  joint.axis = Eigen::Vector3d::UnitZ();
-  joint.pitch = pitch;
-  double d = row.d;
+  Joint joint = dhJoint(type, pitch);
   switch (type) {
-    case JointType::Helical:
-      d -= pitch * row.theta;
-      [[fallthrough]];
     case JointType::Revolute:
-      joint.X_PJ = rotX(row.alpha) * transX(row.a) * transZ(d);
+    case JointType::Helical:
+      joint.X_PJ = rotX(row.alpha) * transX(row.a) * transZ(row.d - pitch * row.theta);
       joint.offset = row.theta + offset;
       break;
     case JointType::Prismatic:
@@ -57,17 +61,11 @@ Joint modifiedDh(const DhRow& row, JointType type, double offset, double pitch) 
 }
 
 Joint standardDh(const DhRow& row, JointType type, double offset, double pitch) {
-  Joint joint;
-  joint.type = type;
-  joint.axis = Eigen::Vector3d::UnitZ();
-  joint.pitch = pitch;
-  double d = row.d;
+  Joint joint = dhJoint(type, pitch);
   switch (type) {
-    case JointType::Helical:
-      d -= pitch * row.theta;
-      [[fallthrough]];
     case JointType::Revolute:
-      joint.X_JL = transZ(d) * transX(row.a) * rotX(row.alpha);
+    case JointType::Helical:
+      joint.X_JL = transZ(row.d - pitch * row.theta) * transX(row.a) * rotX(row.alpha);
       joint.offset = row.theta + offset;
       break;
     case JointType::Prismatic:

@@ -7,6 +7,7 @@
 
 #include "eigen_compare.hpp"
 #include "kinematics/figure.hpp"
+#include "random_figures.hpp"
 
 namespace articula::kinematics::test {
 namespace {
@@ -64,26 +65,9 @@ class RandomFigures {
     }
   }
 
+  // Mostly chains, sometimes a branch back to any earlier link.
   Figure tree(int links) {
-    std::vector<LinkSpec> specs;
-    Joint mount;
-    mount.X_PJ = placement();
-    specs.push_back({"root", -1, mount, std::nullopt});
-    for (int i = 1; i < links; ++i) {
-      Joint joint;
-      const int kind = pick(4);
-      joint.type = kind == 0   ? JointType::Fixed
-                   : kind == 1 ? JointType::Prismatic
-                               : JointType::Revolute;
-      joint.X_PJ = placement();
-      joint.axis = axis();
-      joint.offset = uniform(-1, 1);
-      joint.X_JL = placement();
-      // Mostly chains, sometimes a branch back to any earlier link.
-      const int parent = pick(4) == 0 ? pick(i) : i - 1;
-      specs.push_back({"link" + std::to_string(i), parent, joint, std::nullopt});
-    }
-    return Figure(std::move(specs));
+    return Figure(randomTree(*this, links, {.kinds = 4, .branchOneIn = 4}));
   }
 
   std::vector<double> configuration(const Figure& figure) {
@@ -101,19 +85,6 @@ class RandomFigures {
   std::mt19937_64 random_;
   std::normal_distribution<double> gaussian_;
 };
-
-// The definition, one Isometry3d product at a time.
-std::vector<Eigen::Isometry3d> referenceFk(const Figure& figure, const Eigen::Isometry3d& X_WR,
-                                           const std::vector<double>& q) {
-  std::vector<Eigen::Isometry3d> X_WL;
-  for (int i = 0; i < figure.linkCount(); ++i) {
-    const int j = figure.jointIndex(i);
-    const double qi = j < 0 ? 0.0 : q[static_cast<size_t>(j)];
-    const Eigen::Isometry3d& X_WP = i == 0 ? X_WR : X_WL[static_cast<size_t>(figure.parent(i))];
-    X_WL.push_back(X_WP * linkPlacement(figure.joint(i), qi));
-  }
-  return X_WL;
-}
 
 TEST(FkInvariants, SeededRandomTreesMatchTheDefinitionAndStayRigid) {
   RandomFigures random(1234);

@@ -30,6 +30,41 @@ inline Eigen::Matrix3d exactAxisRotation(int k, double angle) {
   return R;
 }
 
+// How randomTree draws a tree's joints.
+struct TreeOdds {
+  int kinds = 4;  // a joint is fixed or prismatic with odds 1 in kinds each, else revolute
+  int branchOneIn = 4;  // a link hangs off a random earlier link with odds 1 in branchOneIn
+  bool withHelical = false;  // two of the kinds that are revolute become helical instead
+};
+
+// A random tree from any source with pick(n), uniform(lo, hi), placement() and axis(); the draws,
+// in order per link: kind, X_PJ, axis, offset, X_JL, pitch (helical only), branch.
+template <typename Random>
+std::vector<LinkSpec> randomTree(Random& random, int links, const TreeOdds& odds) {
+  std::vector<LinkSpec> specs;
+  Joint mount;
+  mount.X_PJ = random.placement();
+  specs.push_back({"root", -1, mount, std::nullopt});
+  for (int i = 1; i < links; ++i) {
+    Joint joint;
+    const int kind = random.pick(odds.kinds);
+    joint.type = kind == 0 ? JointType::Fixed
+                 : kind == 1 ? JointType::Prismatic
+                             : JointType::Revolute;
+    joint.X_PJ = random.placement();
+    joint.axis = random.axis();
+    joint.offset = random.uniform(-1, 1);
+    joint.X_JL = random.placement();
+    if (odds.withHelical && (kind == 2 || kind == 3)) {
+      joint.type = JointType::Helical;
+      joint.pitch = random.uniform(-0.3, 0.3);
+    }
+    const int parent = random.pick(odds.branchOneIn) == 0 ? random.pick(i) : i - 1;
+    specs.push_back({"link" + std::to_string(i), parent, joint, std::nullopt});
+  }
+  return specs;
+}
+
 class Generator {
  public:
   explicit Generator(std::uint64_t seed) : random_(seed) {}
@@ -82,28 +117,7 @@ class Generator {
   // Mostly revolute joints, so that long figures need several blocks of sines and cosines; with
   // helical joints, a quarter of the joints are screws instead (the same draws otherwise).
   std::vector<LinkSpec> specs(int links, bool withHelical = false) {
-    std::vector<LinkSpec> specs;
-    Joint mount;
-    mount.X_PJ = placement();
-    specs.push_back({"root", -1, mount, std::nullopt});
-    for (int i = 1; i < links; ++i) {
-      Joint joint;
-      const int kind = pick(8);
-      joint.type = kind == 0 ? JointType::Fixed
-                   : kind == 1 ? JointType::Prismatic
-                               : JointType::Revolute;
-      joint.X_PJ = placement();
-      joint.axis = axis();
-      joint.offset = uniform(-1, 1);
-      joint.X_JL = placement();
-      if (withHelical && (kind == 2 || kind == 3)) {
-        joint.type = JointType::Helical;
-        joint.pitch = uniform(-0.3, 0.3);
-      }
-      const int parent = pick(5) == 0 ? pick(i) : i - 1;
-      specs.push_back({"link" + std::to_string(i), parent, joint, std::nullopt});
-    }
-    return specs;
+    return randomTree(*this, links, {.kinds = 8, .branchOneIn = 5, .withHelical = withHelical});
   }
 
   std::vector<double> configuration(const Figure& figure) {
