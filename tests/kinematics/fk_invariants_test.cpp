@@ -5,18 +5,22 @@
 
 #include <random>
 
-#include "eigen_compare.hpp"
 #include "kinematics/figure.hpp"
-#include "random_figures.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/random_figures.hpp"
 
 namespace articula::kinematics::test {
 namespace {
 
+using namespace articula::test;  // the helpers of tests/support/
+
 constexpr double kTolerance = 1e-12;
 
-class RandomFigures {
+// Trees with 1 joint in 4 fixed and 1 in 4 prismatic, mostly chains, branching back to any
+// earlier link 1 time in 4.
+class RandomFigures : public RandomFigureGenerator {
  public:
-  explicit RandomFigures(std::uint64_t seed) : random_(seed) {}
+  explicit RandomFigures(std::uint64_t seed) : RandomFigureGenerator(seed, {4, 4}) {}
 
   Eigen::Vector3d unitVector() {
     Eigen::Vector3d v;
@@ -35,7 +39,7 @@ class RandomFigures {
   }
 
   // Every shape the loop special-cases: identity, pure translation, general.
-  Eigen::Isometry3d placement() {
+  Eigen::Isometry3d placement() override {
     switch (pick(3)) {
       case 0:
         return Eigen::Isometry3d::Identity();
@@ -48,7 +52,7 @@ class RandomFigures {
 
   // Coordinate axes take their own path through the constructor, the rest (one of them a hair
   // off x) are rewritten about z.
-  Eigen::Vector3d axis() {
+  Eigen::Vector3d axis() override {
     switch (pick(6)) {
       case 0:
         return Eigen::Vector3d::UnitZ();
@@ -65,24 +69,9 @@ class RandomFigures {
     }
   }
 
-  // Mostly chains, sometimes a branch back to any earlier link.
-  Figure tree(int links) {
-    return Figure(randomTree(*this, links, {.kinds = 4, .branchOneIn = 4}));
-  }
-
-  std::vector<double> configuration(const Figure& figure) {
-    std::vector<double> q;
-    for (int j = 0; j < figure.dof(); ++j) q.push_back(uniform(-4, 4));
-    return q;
-  }
-
-  double uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(random_);
-  }
-  int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(random_); }
+  Figure tree(int links) { return Figure(specs(links)); }
 
  private:
-  std::mt19937_64 random_;
   std::normal_distribution<double> gaussian_;
 };
 

@@ -7,18 +7,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "eigen_compare.hpp"
 #include "kinematics/dh.hpp"
 #include "kinematics/figure.hpp"
-#include "random_figures.hpp"
+#include "support/eigen_compare.hpp"
+#include "support/random_figures.hpp"
 
 namespace articula::kinematics::test {
 namespace {
 
+using namespace articula::test;  // the helpers of tests/support/
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -69,6 +71,61 @@ std::vector<Eigen::Isometry3d> poses(const Figure& figure, const std::vector<dou
   forwardKinematics(figure, Eigen::Isometry3d::Identity(), q, X_WL);
   return X_WL;
 }
+
+// Trees with joints mostly revolute (1 in 8 fixed, 1 in 8 prismatic), branching back to an
+// earlier link 1 time in 5; withScrews turns about half of the revolute joints into screws.
+class ScrewTrees : public RandomFigureGenerator {
+ public:
+  explicit ScrewTrees(std::uint64_t seed) : RandomFigureGenerator(seed, {8, 5}) {}
+
+  // Identity, an exact turn about z with a translation (a shape the loop special-cases), general.
+  Eigen::Isometry3d placement() override {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    switch (pick(3)) {
+      case 0:
+        break;
+      case 1:
+        X.linear() << std::cos(0.7), -std::sin(0.7), 0, std::sin(0.7), std::cos(0.7), 0, 0, 0, 1;
+        X.translation() = Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+        break;
+      default:
+        X = rigid();
+        break;
+    }
+    return X;
+  }
+
+  // Coordinate axes of both signs (kept by the loop) and general ones (rewritten about z).
+  Eigen::Vector3d axis() override {
+    const int k = pick(3);
+    switch (pick(3)) {
+      case 0:
+        return Eigen::Vector3d::Unit(k);
+      case 1:
+        return -Eigen::Vector3d::Unit(k);
+      default:
+        return Eigen::Vector3d(uniform(-1, 1), uniform(-1, 1), 1.0).normalized();
+    }
+  }
+
+  Eigen::Isometry3d rigid() {
+    Eigen::Isometry3d X(Eigen::Translation3d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)));
+    X.rotate(Eigen::AngleAxisd(uniform(-3.2, 3.2), Eigen::Vector3d(1.0, uniform(-1, 1), 0.5)
+                                                       .normalized()));
+    return X;
+  }
+
+  std::vector<LinkSpec> withScrews(int links) {
+    std::vector<LinkSpec> specs = this->specs(links);
+    for (LinkSpec& spec : specs) {
+      if (spec.joint.type == JointType::Revolute && pick(2) == 0) {
+        spec.joint.type = JointType::Helical;
+        spec.joint.pitch = uniform(-0.3, 0.3);
+      }
+    }
+    return specs;
+  }
+};
 
 // A root and one link on the given joint.
 Figure oneJoint(const Joint& joint) {
@@ -183,7 +240,7 @@ TEST(Helical, PairedJointIsOuterTimesScrewTimesInverseInner) {
 }
 
 TEST(Helical, PitchZeroIsRevolute) {
-  Generator random(31);
+  ScrewTrees random(31);
   std::vector<LinkSpec> screws = random.specs(40);
   std::vector<LinkSpec> turns = screws;
   for (LinkSpec& spec : screws) {
@@ -200,14 +257,20 @@ TEST(Helical, PitchZeroIsRevolute) {
 }
 
 TEST(Helical, LoopMatchesLinkPlacementOnRandomTreesWithScrews) {
-  Generator random(4711);
+  ScrewTrees random(4711);
+  // Around one block of sines and cosines (32 rotating joints), odd and even counts.
   for (const int links : {2, 9, 34, 71}) {
     for (int figureIndex = 0; figureIndex < 4; ++figureIndex) {
-      const Figure figure(random.specs(links, true));
-      for (int trial = 0; trial < 3; ++trial) {
-        expectMatchesDefinition(figure, random.rigid(), random.configuration(figure),
-                                links * 1e-12);
-        if (::testing::Test::HasFatalFailure()) return;
+      const Figure figure(random.withScrews(links));
+      const Eigen::Isometry3d X_WR = random.rigid();
+      const std::vector<double> q = random.configuration(figure);
+      const std::vector<Eigen::Isometry3d> expected = referenceFk(figure, X_WR, q);
+      std::vector<Eigen::Isometry3d> X_WL(expected.size());
+      forwardKinematics(figure, X_WR, q, X_WL);
+      // Placements stay within about 1 m, so poses within about `links` m.
+      for (size_t i = 0; i < X_WL.size(); ++i) {
+        ASSERT_TRUE(posesNear(X_WL[i], expected[i], links * 1e-12))
+            << "link " << i << " of " << links << ", figure " << figureIndex;
       }
     }
   }
