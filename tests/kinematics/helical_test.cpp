@@ -258,10 +258,13 @@ TEST(Helical, PitchZeroIsRevolute) {
 
 TEST(Helical, LoopMatchesLinkPlacementOnRandomTreesWithScrews) {
   ScrewTrees random(4711);
+  int screws = 0;
   // Around one block of sines and cosines (32 rotating joints), odd and even counts.
   for (const int links : {2, 9, 34, 71}) {
     for (int figureIndex = 0; figureIndex < 4; ++figureIndex) {
       const Figure figure(random.withScrews(links));
+      for (int i = 0; i < figure.linkCount(); ++i)
+        screws += figure.joint(i).type == JointType::Helical ? 1 : 0;
       const Eigen::Isometry3d X_WR = random.rigid();
       const std::vector<double> q = random.configuration(figure);
       const std::vector<Eigen::Isometry3d> expected = referenceFk(figure, X_WR, q);
@@ -274,6 +277,7 @@ TEST(Helical, LoopMatchesLinkPlacementOnRandomTreesWithScrews) {
       }
     }
   }
+  EXPECT_GT(screws, 20);  // the trees do test the screw
 }
 
 // Builds a figure of a root and one link on `joint`, for the rejection tests.
