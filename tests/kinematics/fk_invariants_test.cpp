@@ -115,7 +115,7 @@ TEST(FkInvariants, RootPlacementMayAliasTheFirstOutput) {
 }
 
 TEST(FkInvariants, JointMotionIsRotationOrTranslationByQPlusOffset) {
-  JointPlacement joint;
+  Joint joint;
   joint.type = JointType::Revolute;
   joint.axis = Eigen::Vector3d(1, 2, 2) / 3.0;
   joint.offset = 0.25;

@@ -39,11 +39,11 @@ class RandomFigureGenerator {
   // random joint (type, X_PJ, axis, offset in [-1, 1], X_JL) and parent as the odds say.
   std::vector<kinematics::LinkSpec> specs(int links) {
     std::vector<kinematics::LinkSpec> specs;
-    kinematics::JointPlacement mount;
+    kinematics::Joint mount;
     mount.X_PJ = placement();
     specs.push_back({"root", -1, mount, std::nullopt});
     for (int i = 1; i < links; ++i) {
-      kinematics::JointPlacement joint;
+      kinematics::Joint joint;
       const int kind = pick(odds_.jointKindOdds);
       joint.type = kind == 0   ? kinematics::JointType::Fixed
                    : kind == 1 ? kinematics::JointType::Prismatic

@@ -73,7 +73,7 @@ inline Eigen::Matrix4d referenceEndPose(const std::vector<TableRow>& table, Conv
 inline kinematics::Figure figureFromTable(const std::vector<TableRow>& table,
                                           Convention convention) {
   std::vector<kinematics::LinkSpec> specs;
-  specs.push_back(kinematics::LinkSpec{"base", -1, kinematics::JointPlacement{}, std::nullopt});
+  specs.push_back(kinematics::LinkSpec{"base", -1, kinematics::Joint{}, std::nullopt});
   for (size_t i = 0; i < table.size(); ++i) {
     const TableRow& r = table[i];
     const kinematics::DhRow row{r.a, r.alpha, r.d, r.theta};
