@@ -8,46 +8,15 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "io/png.hpp"
-#include "kinematics/joint_type.hpp"
 #include "pipeline/readings.hpp"
 #include "scene/scene.hpp"
 
 namespace articula::cli {
-namespace {
-
-struct Unit {
-  std::string name;
-  double perInternal;  // file units per metre or radian
-};
-
-// Curves read in the units the scene file was written in.
-Unit angleUnit(const scene::Scene& s) { return {s.angleUnit, 1.0 / s.angleScale}; }
-Unit lengthUnit(const scene::Scene& s) { return {s.lengthUnit, 1.0 / s.lengthScale}; }
-
-// What the channel's value measures: a joint's variable kind comes from the joint traits table,
-// so a new joint type brings its unit along.
-bool measuresAngle(const scene::Scene& s, const scene::ChannelTarget& target) {
-  switch (target.kind) {
-    case scene::ChannelTarget::Kind::RootAngle: return true;
-    case scene::ChannelTarget::Kind::RootPosition: return false;
-    case scene::ChannelTarget::Kind::Joint: break;
-  }
-  const kinematics::JointType type = s.figure.joint(s.figure.linkOfJoint(target.index)).type;
-  switch (kinematics::jointTraits(type).variable) {
-    case kinematics::JointVariable::Angle: return true;
-    case kinematics::JointVariable::Length: return false;
-    case kinematics::JointVariable::None: break;  // a fixed joint has no channel (the loader refuses one)
-  }
-  return false;
-}
-
-}  // namespace
 
 int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream& err) {
   (void)err;
   const scene::Scene s = scene::loadScene(options.scene, {options.allowedPaths});
-  const Unit angle = angleUnit(s);
-  const Unit length = lengthUnit(s);
+  const scene::Scene::FileUnit angle = s.unitOf({.kind = scene::ChannelTarget::Kind::RootAngle});
   const double t0 = 0.0;
   const double t1 = std::max(s.timing.duration, 1.0 / s.timing.fps);
   // Four samples a frame show every wiggle a render could show.
@@ -59,7 +28,7 @@ int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream&
     const animation::Channel& channel = s.clip.tracks()[track].channel;
     canvas::Series line;
     line.name = c.name;
-    const Unit& unit = measuresAngle(s, c.target) ? angle : length;
+    const scene::Scene::FileUnit unit = s.unitOf(c.target);
     line.unit = unit.name;
     for (int i = 0; i < samples; ++i) {
       const double t = t0 + (t1 - t0) * i / (samples - 1);

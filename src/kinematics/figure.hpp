@@ -39,9 +39,6 @@ struct Joint {
   Eigen::Isometry3d X_JL = Eigen::Isometry3d::Identity();
 };
 
-// The joint's former name, kept only until src/cli follows the rename; remove it then.
-using JointPlacement = Joint;
-
 // One link as handed to the Figure builder.
 struct LinkSpec {
   std::string name;

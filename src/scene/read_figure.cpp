@@ -47,7 +47,8 @@ class FigureReader : SectionReader {
     switch (type) {
       case JointType::Fixed: return JointType::Revolute;
       case JointType::Revolute:
-      case JointType::Prismatic: return type;
+      case JointType::Prismatic:
+      case JointType::Helical: return type;
     }
     return type;  // unreachable: every type is listed above
   }
@@ -243,7 +244,7 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
                                                       std::optional<DhConvention> convention,
                                                       const std::optional<YAML::Node>& conventionNode) {
   const std::string what = "the joint of link " + quote(link.name);
-  if (!yaml_.expectMap(joint, what, {"type", "dh", "axis", "outer_frame", "inner_frame", "offset", "limits"}))
+  if (!yaml_.expectMap(joint, what, {"type", "dh", "axis", "outer_frame", "inner_frame", "offset", "limits", "pitch"}))
     return std::nullopt;
   kinematics::LinkSpec spec;
   const auto typeNode = yaml_.required(joint, "type", what);
@@ -263,6 +264,32 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
     const auto v = yaml_.number(*o, what + " offset");
     if (!v) return std::nullopt;
     offset = *v * jointScale;
+  }
+  // A screw's pitch is written in the file's units, length per angle (mm/deg with those units):
+  // required for a helical joint (without it the joint would silently be revolute), refused on
+  // any other type, where it would be ignored.
+  double pitch = 0;
+  const auto pitchNode = YamlReader::child(joint, "pitch");
+  switch (type) {
+    case JointType::Helical: {
+      if (!pitchNode) {
+        yaml_.error(*typeNode, what + " is helical: it needs a 'pitch' (length per angle, in the file's units)");
+        return std::nullopt;
+      }
+      const auto v = yaml_.number(*pitchNode, what + " pitch");
+      if (!v) return std::nullopt;
+      pitch = *v * units_.length / units_.angle;
+      break;
+    }
+    case JointType::Fixed:
+    case JointType::Revolute:
+    case JointType::Prismatic:
+      if (pitchNode) {
+        yaml_.error(*pitchNode, what + " is " + std::string(kinematics::jointTraits(type).name) +
+                                    ": 'pitch' belongs to a helical joint");
+        return std::nullopt;
+      }
+      break;
   }
   if (const auto limits = YamlReader::child(joint, "limits")) {
     if (!hasVariable) {
@@ -312,8 +339,8 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
     if (!ok) return std::nullopt;
     const JointType motion = movingType(type);
     switch (*convention) {
-      case DhConvention::Modified: spec.joint = kinematics::modifiedDh(row, motion, offset); break;
-      case DhConvention::Standard: spec.joint = kinematics::standardDh(row, motion, offset); break;
+      case DhConvention::Modified: spec.joint = kinematics::modifiedDh(row, motion, offset, pitch); break;
+      case DhConvention::Standard: spec.joint = kinematics::standardDh(row, motion, offset, pitch); break;
     }
   } else {
     Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity(), X_CI = Eigen::Isometry3d::Identity();
@@ -356,7 +383,7 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
       ok = false;
     }
     if (!ok) return std::nullopt;
-    spec.joint = kinematics::pairedJoint(X_PO, X_CI, u, movingType(type), offset);
+    spec.joint = kinematics::pairedJoint(X_PO, X_CI, u, movingType(type), offset, pitch);
   }
   if (!hasVariable) {
     // Fold the constant part of the motion into one fixed placement.

@@ -32,4 +32,19 @@ void Scene::sample(double t, std::span<double> q, Eigen::Isometry3d& X_WR) const
                                : kinematics::rpyRotation(root[3], root[4], root[5]);
 }
 
+Scene::FileUnit Scene::unitOf(const ChannelTarget& target) const {
+  const FileUnit angle{angleUnit, 1.0 / angleScale}, length{lengthUnit, 1.0 / lengthScale};
+  switch (target.kind) {
+    case ChannelTarget::Kind::RootAngle: return angle;
+    case ChannelTarget::Kind::RootPosition: return length;
+    case ChannelTarget::Kind::Joint: break;
+  }
+  switch (kinematics::jointTraits(figure.joint(figure.linkOfJoint(target.index)).type).variable) {
+    case kinematics::JointVariable::Angle: return angle;
+    case kinematics::JointVariable::Length: return length;
+    case kinematics::JointVariable::None: break;  // a fixed joint has no variable to drive
+  }
+  return {"", 1.0};
+}
+
 }  // namespace articula::scene

@@ -111,6 +111,14 @@ struct Scene {
   // 0..2 for the root position's x, y, z, + 3..5 for its angles psi_x, theta_y, phi_z.
   int clipTarget(const ChannelTarget& target) const;
 
+  // The file's unit of what a channel drives: its name ("deg", "mm") and how many file units make
+  // one radian or metre. A joint's comes from its type's variable kind (jointTraits).
+  struct FileUnit {
+    std::string name;
+    double perInternal = 1.0;
+  };
+  FileUnit unitOf(const ChannelTarget& target) const;
+
   int frameCount() const { return animation::frameCount(timing); }
   double frameTime(int frame) const { return animation::frameTime(timing, frame); }
 
