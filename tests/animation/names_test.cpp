@@ -1,6 +1,7 @@
 // Scene-file names of the interpolation and extrapolation kinds round-trip exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "animation/interpolation.hpp"
@@ -29,6 +30,23 @@ TEST(Names, ExtrapolationNamesAreTheSceneSpellings) {
 TEST(Names, ParseIsTheInverseOfName) {
   for (Interpolation kind : allInterpolations) EXPECT_EQ(parseInterpolation(name(kind)), kind);
   for (Extrapolation kind : allExtrapolations) EXPECT_EQ(parseExtrapolation(name(kind)), kind);
+}
+
+// A kind added to the enum but not to allInterpolations / allExtrapolations could not be parsed
+// from a scene file: every value name() knows (it returns "?" for the rest) must be in the list.
+TEST(Names, TheListsHoldEveryKind) {
+  for (int value = 0; value < 64; ++value) {
+    const auto interpolation = static_cast<Interpolation>(value);
+    if (name(interpolation) != "?") {
+      EXPECT_NE(std::find(allInterpolations.begin(), allInterpolations.end(), interpolation), allInterpolations.end())
+          << name(interpolation) << " is missing from allInterpolations";
+    }
+    const auto extrapolation = static_cast<Extrapolation>(value);
+    if (name(extrapolation) != "?") {
+      EXPECT_NE(std::find(allExtrapolations.begin(), allExtrapolations.end(), extrapolation), allExtrapolations.end())
+          << name(extrapolation) << " is missing from allExtrapolations";
+    }
+  }
 }
 
 TEST(Names, ParseRejectsOtherSpellings) {
