@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "common/error.hpp"
@@ -45,6 +46,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const char* const kExtensions[] = {".stl", ".obj", ".ply", ".gltf",
                                             ".glb", ".dae", ".fbx"};
   constexpr std::size_t kCount = sizeof kExtensions / sizeof kExtensions[0];
+  // The order is scripts/fuzz's (its seeds' first bytes), so this is a list of its own; it must
+  // still be io::kMeshFormats, in another order: a format added there and not here stops the run.
+  static const bool kSameFormats = [] {
+    for (const char* extension : kExtensions)
+      if (articula::io::meshFormatOf(std::string("mesh") + extension) == nullptr) return false;
+    return kCount == std::size(articula::io::kMeshFormats);
+  }();
+  if (!kSameFormats) __builtin_trap();
   if (size < 1) return 0;
   const std::filesystem::path file =
       scratchFolder() / (std::string("mesh") + kExtensions[data[0] % kCount]);
