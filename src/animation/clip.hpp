@@ -36,7 +36,9 @@ class Clip {
   void sample(double t, std::span<double> out, std::span<std::size_t> hints) const;
   // A window of the targets: out[target - firstTarget] = channel.sample(t) for every track whose
   // target lies in [firstTarget, firstTarget + out.size()); other entries are left alone. Lets a
-  // caller keep groups of targets (joint variables, a root placement) in separate buffers.
+  // caller keep groups of targets (joint variables, a root placement) in separate buffers. It takes
+  // no hints (each track finds its segment by bisection): Scene::sample serves frames in any order,
+  // one at a time, where a hint would rarely help.
   void sampleRange(double t, int firstTarget, std::span<double> out) const;
 
  private:

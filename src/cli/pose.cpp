@@ -7,7 +7,6 @@
 #include "cli/json.hpp"
 #include "cli/run.hpp"
 #include "common/error.hpp"
-#include "kinematics/state_vector.hpp"
 #include "pipeline/readings.hpp"
 #include "pipeline/stage.hpp"
 #include "scene/scene.hpp"
@@ -75,7 +74,7 @@ int poseCommand(const PoseOptions& options, std::ostream& out) {
     out << '}';
   }
   const Eigen::Isometry3d X_WE = pipeline::endEffectorPose(s, X_WL);
-  const kinematics::StateVector sv = kinematics::stateVector(X_WE);
+  const kinematics::StateVector sv = pipeline::endEffectorState(s, X_WL);
   out << "],\n \"end_effector\": {\"link\": ";
   json::string(out, figure.name(s.endEffectorLink));
   out << ", \"world\": ";

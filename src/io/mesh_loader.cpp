@@ -39,7 +39,6 @@ namespace {
 using geometry::Mesh;
 using geometry::MeshPart;
 
-[[noreturn]] void fail(const std::filesystem::path& file, const std::string& reason) { fileError(file, reason); }
 
 std::string lowerExtension(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
@@ -96,7 +95,7 @@ Eigen::Matrix4d fbxWorldFromFile(const aiScene& scene, const std::filesystem::pa
     cmPerUnit = static_cast<double>(*f);
   }
   if (!std::isfinite(cmPerUnit) || cmPerUnit <= 0.0)
-    fail(file, "FBX UnitScaleFactor must be a positive number, not " + std::to_string(cmPerUnit));
+    fileError(file, "FBX UnitScaleFactor must be a positive number, not " + std::to_string(cmPerUnit));
 
   const int up = metadata<int>(scene, "UpAxis").value_or(1);
   const int upSign = metadata<int>(scene, "UpAxisSign").value_or(1);
@@ -108,7 +107,7 @@ Eigen::Matrix4d fbxWorldFromFile(const aiScene& scene, const std::filesystem::pa
   const auto signOk = [](int s) { return s == 1 || s == -1; };
   if (!axisOk(up) || !axisOk(front) || !axisOk(coord) || up == front || up == coord ||
       front == coord || !signOk(upSign) || !signOk(frontSign) || !signOk(coordSign))
-    fail(file, "FBX axis system is inconsistent (UpAxis " + std::to_string(up) + ", FrontAxis " +
+    fileError(file, "FBX axis system is inconsistent (UpAxis " + std::to_string(up) + ", FrontAxis " +
                    std::to_string(front) + ", CoordAxis " + std::to_string(coord) + ")");
 
   // Column a of R is where the file's axis a goes: coord -> +X, front -> -Y, up -> +Z.
@@ -345,7 +344,7 @@ struct Converter {
                                  static_cast<double>(p.z), 1.0);
       t.positions[v] = p_W.head<3>().cast<float>();
       if (!t.positions[v].allFinite())
-        fail(file, "vertex coordinate overflows after the node transforms in mesh '" +
+        fileError(file, "vertex coordinate overflows after the node transforms in mesh '" +
                        std::string(source.mName.C_Str()) + "'");
     }
     bool fileNormals = source.mNormals != nullptr && format != Format::Stl;
@@ -386,7 +385,7 @@ struct Converter {
     }
     MeshPart& part = mesh.parts[slot];
     if (part.positions.size() + t.positions.size() > std::numeric_limits<std::uint32_t>::max())
-      fail(file, "too many vertices for 32-bit indices");
+      fileError(file, "too many vertices for 32-bit indices");
     if (fileNormals)
       appendWithFileNormals(t, part);
     else
@@ -403,7 +402,7 @@ struct Converter {
       stack.pop_back();
       const Eigen::Matrix4d X_PN = toEigen(node->mTransformation);
       if (!X_PN.allFinite())
-        fail(file, "node '" + std::string(node->mName.C_Str()) + "' has a non-finite transform");
+        fileError(file, "node '" + std::string(node->mName.C_Str()) + "' has a non-finite transform");
       const Eigen::Matrix4d X_WN = X_WP * X_PN;
       for (unsigned i = 0; i < node->mNumMeshes; ++i) {
         if (node->mMeshes[i] < scene.mNumMeshes)
@@ -420,7 +419,7 @@ void checkFinite(const aiScene& scene, const std::filesystem::path& file) {
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D& p = mesh.mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        fail(file, "vertex " + std::to_string(v) + " of mesh '" + mesh.mName.C_Str() +
+        fileError(file, "vertex " + std::to_string(v) + " of mesh '" + mesh.mName.C_Str() +
                        "' has a non-finite coordinate (NaN or infinity)");
     }
   }
@@ -485,9 +484,9 @@ std::string importFailure(const std::filesystem::path& file, const std::string& 
 
 void checkReadable(const std::filesystem::path& file) {
   std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) fail(file, "cannot read mesh: is a directory");
+  if (std::filesystem::is_directory(file, ec)) fileError(file, "cannot read mesh: is a directory");
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail(file, "cannot read mesh: " + std::system_category().message(errno));
+  if (fd < 0) fileError(file, "cannot read mesh: " + std::system_category().message(errno));
   ::close(fd);
 }
 
@@ -514,7 +513,7 @@ Mesh loadMesh(const std::filesystem::path& file) {
   // The formats whose conventions io knows and tests; assimp's other readers (about forty, some
   // barely maintained) stay out of reach of scene files.
   if (meshFormatOf(file) == nullptr)
-    fail(file, "unsupported mesh format '" + file.extension().string() +
+    fileError(file, "unsupported mesh format '" + file.extension().string() +
                    "' (supported: " + meshFormatList(", ") + ")");
   refuseInputsThatBreakAssimp(file);
 
@@ -530,7 +529,7 @@ Mesh loadMesh(const std::filesystem::path& file) {
   // Two stages: the raw (validated) scene is checked for NaN/Inf first, because FindInvalidData
   // would otherwise drop such a mesh silently, then the post-processing runs.
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
-  if (scene == nullptr) fail(file, importFailure(file, importer.GetErrorString()));
+  if (scene == nullptr) fileError(file, importFailure(file, importer.GetErrorString()));
   checkFinite(*scene, file);
   // No aiProcess_GenSmoothNormals: assimp computes it per vertex index, which is wrong for indexed
   // files (glTF, PLY: a shared box corner gets one face's normal); normals are generated below.
@@ -538,8 +537,8 @@ Mesh loadMesh(const std::filesystem::path& file) {
                                        aiProcess_FindDegenerates | aiProcess_FindInvalidData |
                                        aiProcess_JoinIdenticalVertices |
                                        aiProcess_ValidateDataStructure);
-  if (scene == nullptr) fail(file, importFailure(file, importer.GetErrorString()));
-  if (scene->mRootNode == nullptr) fail(file, "no triangles (empty mesh)");
+  if (scene == nullptr) fileError(file, importFailure(file, importer.GetErrorString()));
+  if (scene->mRootNode == nullptr) fileError(file, "no triangles (empty mesh)");
 
   const Format format = formatOf(*scene, file);
   Converter converter{*scene, format, file, {}, {}};
@@ -548,7 +547,7 @@ Mesh loadMesh(const std::filesystem::path& file) {
   parts.erase(std::remove_if(parts.begin(), parts.end(),
                              [](const MeshPart& p) { return p.indices.empty(); }),
               parts.end());
-  if (parts.empty()) fail(file, "no triangles (empty mesh)");
+  if (parts.empty()) fileError(file, "no triangles (empty mesh)");
   return std::move(converter.mesh);
 }
 
@@ -557,7 +556,7 @@ const Mesh& MeshCache::load(const std::filesystem::path& file) {
   const std::filesystem::path key = std::filesystem::canonical(file, ec);
   if (ec) {
     loadMesh(file);  // throws the usual message for a missing or unreadable file
-    fail(file, "cannot resolve the path: " + ec.message());
+    fileError(file, "cannot resolve the path: " + ec.message());
   }
   const auto it = meshes_.find(key);
   if (it != meshes_.end()) return it->second;

@@ -195,14 +195,11 @@ std::filesystem::path temporaryName(const std::filesystem::path& path) {
   return path.parent_path() / name;
 }
 
-[[noreturn]] void throwReadError(const std::filesystem::path& name, const std::string& reason) {
-  fileError(name, reason);
-}
 
 std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
   std::vector<std::uint8_t> bytes;
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throwReadError(path, "cannot read PNG: " + errnoText(errno));
+  if (fd < 0) fileError(path, "cannot read PNG: " + errnoText(errno));
   std::uint8_t buffer[1 << 16];
   for (;;) {
     const ssize_t n = ::read(fd, buffer, sizeof buffer);
@@ -210,7 +207,7 @@ std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
       if (errno == EINTR) continue;
       const int error = errno;
       ::close(fd);
-      throwReadError(path, "cannot read PNG: " + errnoText(error));
+      fileError(path, "cannot read PNG: " + errnoText(error));
     }
     if (n == 0) break;
     try {
@@ -290,17 +287,17 @@ image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesyste
   png.version = PNG_IMAGE_VERSION;
   PngImageGuard guard{png};
   if (png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()) == 0)
-    throwReadError(name, std::string("not a valid PNG: ") + png.message);
+    fileError(name, std::string("not a valid PNG: ") + png.message);
   constexpr png_uint_32 kMaxSide = 32768;
   constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
   if (png.width > kMaxSide || png.height > kMaxSide ||
       std::uint64_t{png.width} * std::uint64_t{png.height} > kMaxPixels)
-    throwReadError(name, "PNG is too large (" + std::to_string(png.width) + "x" +
+    fileError(name, "PNG is too large (" + std::to_string(png.width) + "x" +
                              std::to_string(png.height) + "; at most 32768x32768 and 2^28 pixels)");
   png.format = PNG_FORMAT_RGBA;
   image::Image result(static_cast<int>(png.width), static_cast<int>(png.height));
   if (png_image_finish_read(&png, nullptr, result.rgba.data(), 0, nullptr) == 0)
-    throwReadError(name, std::string("not a valid PNG: ") + png.message);
+    fileError(name, std::string("not a valid PNG: ") + png.message);
   return result;
 }
 

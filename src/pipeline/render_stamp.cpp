@@ -1,41 +1,15 @@
 #include "pipeline/render_stamp.hpp"
 
 #include <cstdint>
-#include <cstdio>
 #include <vector>
 
+#include "common/fingerprint.hpp"
+
 namespace articula::pipeline {
-namespace {
-
-// FNV-1a, 64 bits: a fingerprint, not a defence against forgery.
-class Fingerprint {
- public:
-  void add(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) hash_ = (hash_ ^ bytes[i]) * 0x100000001b3ULL;
-  }
-  template <class T>
-  void add(const std::vector<T>& values) {
-    add(values.data(), values.size() * sizeof(T));
-  }
-  void add(const std::string& text) { add(text.data(), text.size()); }
-  void add(std::int64_t value) { add(&value, sizeof value); }
-  std::string hex() const {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash_));
-    return text;
-  }
-
- private:
-  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
-};
-
-}  // namespace
-
 std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
                         const io::PngOptions& png) {
-  Fingerprint f;
-  f.add(static_cast<std::int64_t>(scene.textFingerprint));
+  // Continued from the scene text's fingerprint: the same value as hashing the text itself here.
+  Fingerprint f(scene.textFingerprint);
   for (const geometry::Mesh& mesh : stage.meshes)
     for (const geometry::MeshPart& part : mesh.parts) {
       f.add(part.positions);

@@ -64,6 +64,17 @@ std::string closestMatch(std::string_view word, std::span<const std::string_view
 
 // " (did you mean 'candidate'?)" for the closestMatch, empty when there is none: the one wording
 // of every suggestion a message makes.
+// A name from the file as messages quote it: 'name'.
+inline std::string quote(std::string_view name) {
+  // Appended piece by piece: "'" + std::string(name) + "'" trips GCC 12's false -Wrestrict.
+  std::string quoted;
+  quoted.reserve(name.size() + 2);
+  quoted += '\'';
+  quoted += name;
+  quoted += '\'';
+  return quoted;
+}
+
 std::string didYouMean(std::string_view word, std::span<const std::string_view> candidates);
 std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);
 

@@ -4,14 +4,6 @@
 #include <map>
 
 namespace articula::scene {
-namespace {
-
-std::string quote(const std::string& s) {
-  return "'" + s + "'";
-}
-
-}  // namespace
-
 void LinkTreeBuilder::add(LinkDeclaration link, std::vector<Diagnostic>& diagnostics) {
   const auto [first, inserted] = byName_.emplace(link.name, links_.size());
   if (!inserted) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/fingerprint.hpp"
 #include "scene/reader_context.hpp"
 #include "scene/scene.hpp"
 
@@ -25,13 +26,6 @@ using detail::YamlReader;
 
 void stopIfFailed(ReaderContext& context, std::string_view text) {
   if (context.yaml.failed()) fail(context, text);
-}
-
-// FNV-1a, 64 bits: a fingerprint, not a defence against forgery.
-std::uint64_t fingerprint(std::string_view text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
-  return hash;
 }
 
 void readSections(ReaderContext& context, std::string_view text) {
@@ -59,7 +53,9 @@ void readSections(ReaderContext& context, std::string_view text) {
   scene.angleScale = context.units.angle;
 
   scene.file = context.file;
-  scene.textFingerprint = fingerprint(text);
+  Fingerprint textFingerprint;
+  textFingerprint.add(text);
+  scene.textFingerprint = textFingerprint.value();
   scene.name = context.file.stem().string();
   if (const auto figure = yaml.required(root, "figure", "the scene")) detail::readFigure(context, *figure);
   stopIfFailed(context, text);

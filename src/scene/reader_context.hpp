@@ -62,10 +62,6 @@ class SectionReader {
   Scene& scene_;
 };
 
-inline std::string quote(const std::string& s) {
-  return "'" + s + "'";
-}
-
 // read_figure.cpp
 void readUnits(ReaderContext& context, const YAML::Node& root);
 void readFigure(ReaderContext& context, const YAML::Node& figure);

@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
+#include "common/fingerprint.hpp"
 #include "pipeline/readings.hpp"
 #include "pipeline/render_stamp.hpp"
 
@@ -67,6 +70,36 @@ TEST(RenderStamp, IsEqualForEqualInputsAndChangesWithTheSettings) {
   io::PngOptions level = png;
   level.level = 6;
   EXPECT_NE(renderStamp(scene, stage, settings, level), stamp);
+}
+
+// The stamp hashes the scene file's bytes themselves (then the meshes and settings), so it stays
+// the value earlier versions wrote and a resumed render keeps their frames: recomputed here from
+// the file's bytes, independently of how the scene keeps its fingerprint.
+TEST(RenderStamp, HashesTheSceneTextThenTheMeshesThenTheSettings) {
+  const scene::Scene scene = scene::loadScene(kScene);
+  const Stage stage = buildStage(scene);
+  const render::Settings settings;
+  const io::PngOptions png;
+  std::ifstream in(kScene, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Fingerprint expected;
+  expected.add(text);
+  for (const geometry::Mesh& mesh : stage.meshes)
+    for (const geometry::MeshPart& part : mesh.parts) {
+      expected.add(part.positions);
+      expected.add(part.normals);
+      expected.add(part.indices);
+      expected.add(part.color ? std::vector<float>{part.color->x(), part.color->y(), part.color->z()}
+                              : std::vector<float>{});
+    }
+  for (const std::int64_t v :
+       {std::int64_t{settings.width}, std::int64_t{settings.height}, std::int64_t(settings.aa),
+        std::int64_t{settings.transparentBackground}, std::int64_t{settings.showFrames}, std::int64_t{settings.shadows},
+        std::int64_t{settings.ground}, std::int64_t{settings.backFaceCulling}, std::int64_t{png.level},
+        std::int64_t(png.filter), std::int64_t{png.alpha}})
+    expected.add(v);
+  const std::string stamp = renderStamp(scene, stage, settings, png);
+  EXPECT_EQ(stamp.substr(stamp.rfind(" render ") + 8), expected.hex()) << stamp;
 }
 
 }  // namespace
