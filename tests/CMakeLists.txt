@@ -2,13 +2,15 @@ include(GoogleTest)
 
 add_subdirectory(support)
 
-# articula_test(MODULE [LIBS targets...] [LABELS more...]): one test executable per folder
-# tests/MODULE/, built from its .cpp files, every test labelled MODULE (so `ctest -L MODULE` runs
-# that module alone) and LABELS (`gl`: the tests that need an OSMesa context).
+# articula_test(MODULE [RUNS_ARTICULA] [LIBS targets...] [LABELS more...]): one test executable
+# per folder tests/MODULE/, built from its .cpp files, every test labelled MODULE (so `ctest -L
+# MODULE` runs that module alone) and LABELS (`gl`: the tests that need an OSMesa context, so that
+# `ctest -LE gl` runs every test that needs none). RUNS_ARTICULA: end-to-end tests that run the
+# real executable, whose path they get as ARTICULA_EXE.
 # ARTICULA_SOURCE_DIR and ARTICULA_BINARY_DIR let tests find files in the repository and write
 # into the build tree.
 function(articula_test module)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUNS_ARTICULA" "" "LIBS;LABELS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT sources)
     return()
@@ -19,7 +21,7 @@ function(articula_test module)
   target_link_libraries(test_${module} PRIVATE articula::test_support)
   target_compile_definitions(test_${module} PRIVATE
     ARTICULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARTICULA_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  if(module STREQUAL "cli")  # end-to-end tests run the real executable
+  if(ARG_RUNS_ARTICULA)
     target_compile_definitions(test_${module} PRIVATE ARTICULA_EXE="$<TARGET_FILE:articula>")
     add_dependencies(test_${module} articula)
   endif()
@@ -44,5 +46,9 @@ articula_test(io LIBS articula::io)
 articula_test(canvas LIBS articula::canvas)
 articula_test(render LIBS articula::render LABELS gl)
 articula_test(pipeline LIBS articula::pipeline)
-articula_test(cli LIBS articula::cli articula::io articula::image LABELS gl)
+# The command line end to end: tests/commands on what fails or answers before a GL context is made
+# (usage, pose, the bad corpus of scenes and command lines, no context to be had), tests/cli on the
+# runs that make one; both are labelled cli.
+articula_test(commands RUNS_ARTICULA LIBS articula::cli LABELS cli)
+articula_test(cli RUNS_ARTICULA LIBS articula::io articula::image LABELS gl)
 articula_test(golden LIBS articula::pipeline LABELS gl)

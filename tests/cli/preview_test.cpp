@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "io/png.hpp"
-#include "run_support.hpp"
+#include "support/run_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -77,13 +77,6 @@ TEST(Preview, AMissingFileIsAFailedCellToo) {
   EXPECT_EQ(code, 1) << out;
   EXPECT_NE(out.find("nope.stl"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(dir / "sheet.png"));
-}
-
-TEST(Preview, NoFilesIsAUsageError) {
-  std::string out;
-  EXPECT_EQ(runShell(std::string(ARTICULA_EXE) + " preview", &out), 2) << out;
-  EXPECT_NE(out.find("usage"), std::string::npos) << out;
-  EXPECT_EQ(runShell(std::string(ARTICULA_EXE) + " preview " + mesh("box_ascii.stl") + " --views 0", &out), 2) << out;
 }
 
 TEST(Preview, TurntableWritesAFrameSequencePerFile) {

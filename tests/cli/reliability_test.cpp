@@ -1,10 +1,9 @@
-// Reliability, end to end (issue 7): every bad input exits 2 with its one expected message and
-// writes nothing; every environment failure (an output folder that cannot be created or written,
-// a disk that fills up mid-sequence, no GL context) exits 3 with a message naming the path, leaves
-// no partial PNG and keeps the frames already written intact; a signal stops a render cleanly.
+// Reliability, end to end, where a GL context is made (issue 7): every environment failure (an
+// output folder that cannot be created or written, a disk that fills up mid-sequence) exits 3 with
+// a message naming the path, leaves no partial PNG and keeps the frames already written intact; a
+// signal stops a render cleanly. The render makes its context before its output folder, so even
+// the folder cases need one. The cases without a context are in tests/commands/reliability_test.cpp.
 //
-// The bad corpus (tests/data/scenes/bad/, see its README) runs through cli::run in this process,
-// which is what main() calls: every file, fast. A few cases also run through the real executable.
 // The full-disk and read-only cases mount a small tmpfs (root only; skipped where mounting is not
 // permitted) and always unmount it.
 #include <gtest/gtest.h>
@@ -14,273 +13,37 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <set>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "cli/run.hpp"
 #include "io/png.hpp"
-#include "run_support.hpp"
 #include "support/bad_corpus.hpp"
+#include "support/run_support.hpp"
 
 namespace articula::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-using test::corpus;
-using test::kFoundWhenMeshesLoad;
-using test::namesWithExtension;
+using test::arm;
+using test::listing;
+using test::Outcome;
 using test::readText;
-using test::replaceAll;
-using test::source;
-using test::updating;
+using test::renderArgs;
+using test::runExecutable;
 
-// A valid scene of the test's own (built-in shapes, frames 0-60), so that the examples in scenes/
-// can change without changing these tests.
-fs::path arm() {
-  static const fs::path file =
-      fs::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/reliability_arm.yaml");
-  return file;
-}
 // A fresh, empty folder in the build tree.
 fs::path freshDir(const std::string& name) { return test::freshDir("reliability_test", name); }
 
-std::vector<std::string> listing(const fs::path& dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-struct Outcome {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-// cli::run in this process, as main() calls it.
-Outcome runInProcess(std::vector<std::string> args) {
-  args.insert(args.begin(), "articula");
-  std::ostringstream out, err;
-  Outcome o;
-  o.exitCode = run(args, out, err);
-  o.out = out.str();
-  o.err = err.str();
-  return o;
-}
-
-std::vector<std::string> words(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::string> w;
-  for (std::string s; in >> s;) w.push_back(s);
-  return w;
-}
-
-// The real executable through the shell: `env` goes before it, `args` after; stderr is captured,
-// stdout dropped. Under LeakSanitizer (the asan preset) the child's list of suppressions, printed
-// at exit, would follow the message: it is turned off.
-Outcome runExecutable(const std::string& args, const std::string& env = "") {
-  const test::ShellResult r =
-      test::capture("LSAN_OPTIONS=\"${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0\" " + env +
-                    " " ARTICULA_EXE " " + args + " 2>&1 >/dev/null");
-  Outcome o;
-  o.exitCode = r.exitCode;
-  o.err = r.output;
-  return o;
-}
-
-std::string withPlaceholders(const std::string& text, const fs::path& out) {
-  return replaceAll(
-      replaceAll(replaceAll(text, out.string(), "<out>"), corpus().string(), "<corpus>"),
-      source().string(), "<source>");
-}
-
-std::string expectedFor(const std::string& name) {
-  const fs::path file = corpus() / (name + ".expected");
-  EXPECT_TRUE(fs::exists(file)) << "missing " << file
-                                << " (ARTICULA_UPDATE_EXPECTED=1 writes it; review it)";
-  return readText(file);
-}
-
-// ---- The bad corpus through the command line ---------------------------------------------------
-
-// One test per kind for the whole corpus (one process under CTest); each failure names its file.
-TEST(BadCorpusEndToEnd, EveryBadSceneExitsTwoWithItsMessageAndWritesNothing) {
-  for (const std::string& name : namesWithExtension(".yaml")) {
-    SCOPED_TRACE("scene: " + (corpus() / (name + ".yaml")).string());
-    const fs::path out = freshDir("scene_" + name);
-    const Outcome o = runInProcess({"render", (corpus() / (name + ".yaml")).string(), "--size",
-                                    "64x48", "-q", "-o", (out / "frames" / "f_####.png").string()});
-    const std::string err = withPlaceholders(o.err, out);
-    if (updating() && kFoundWhenMeshesLoad.count(name))
-      std::ofstream(corpus() / (name + ".expected"), std::ios::binary | std::ios::trunc) << err;
-    EXPECT_EQ(o.exitCode, kBadInput) << err;
-    EXPECT_EQ(err, expectedFor(name));
-    EXPECT_EQ(o.out, "");
-    EXPECT_EQ(listing(out), std::vector<std::string>{})
-        << "a bad scene must not create the output folder";
-    fs::remove_all(out);
-  }
-}
-
-// NAME.args: one command line (after "articula"), words separated by spaces, with <source>,
-// <corpus> and <out> (an empty folder that must stay empty) for the paths.
-TEST(BadCorpusEndToEnd, EveryBadCommandLineExitsTwoWithItsMessageAndWritesNothing) {
-  for (const std::string& name : namesWithExtension(".args")) {
-    SCOPED_TRACE("command line: " + (corpus() / (name + ".args")).string());
-    const fs::path out = freshDir("args_" + name);
-    std::string line = readText(corpus() / (name + ".args"));
-    line = replaceAll(
-        replaceAll(replaceAll(line, "<source>", source().string()), "<corpus>", corpus().string()),
-        "<out>", out.string());
-    const Outcome o = runInProcess(words(line));
-    const std::string err = withPlaceholders(o.err, out);
-    if (updating())
-      std::ofstream(corpus() / (name + ".expected"), std::ios::binary | std::ios::trunc) << err;
-    EXPECT_EQ(o.exitCode, kBadInput) << err;
-    EXPECT_EQ(err, expectedFor(name));
-    EXPECT_EQ(o.out, "");
-    EXPECT_EQ(listing(out), std::vector<std::string>{}) << "bad arguments must not write anything";
-    fs::remove_all(out);
-  }
-}
-
-// The same, through the real executable, for one of each kind.
-TEST(Reliability, TheExecutableGivesTheSameMessagesAndExitCodes) {
-  const fs::path out = freshDir("executable");
-  for (const char* name : {"unknown_parent", "mesh_truncated_stl", "yaml_unclosed_quote"}) {
-    const Outcome o =
-        runExecutable("render " + (corpus() / (std::string(name) + ".yaml")).string() + " -q -o " +
-                      (out / "frames" / "f_####.png").string());
-    EXPECT_EQ(o.exitCode, 2) << name;
-    EXPECT_EQ(withPlaceholders(o.err, out), expectedFor(name)) << name;
-  }
-  const Outcome o = runExecutable("render " + arm().string() + " --size 100000x100000 -o " +
-                                  (out / "frames" / "f_####.png").string());
-  EXPECT_EQ(o.exitCode, 2);
-  EXPECT_EQ(withPlaceholders(o.err, out), expectedFor("size_too_large"));
-  EXPECT_EQ(listing(out), std::vector<std::string>{});
-}
-
-// ---- Mesh paths stay inside the scene's folder
-// ---------------------------------------------------
-
-// A scene folder with a mesh in it, a folder outside it with another, and symlinks between them.
-class MeshPaths : public testing::Test {
- protected:
-  void SetUp() override {
-    // One folder per test process (ctest runs this fixture's tests in parallel), with a short
-    // path whatever the checkout's: the expected messages quote the source line, and a long one
-    // would be shown as a window around the column.
-    root_ = fs::temp_directory_path() / ("articula-mesh-paths-" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    root_ = fs::canonical(root_);
-    scenes_ = root_ / "scenes";
-    outside_ = root_ / "outside";
-    fs::create_directories(scenes_ / "parts");
-    fs::create_directories(outside_);
-    fs::copy_file(source() / "tests/data/meshes/box_ascii.stl", scenes_ / "parts" / "box.stl");
-    fs::copy_file(source() / "tests/data/meshes/box_ascii.stl", outside_ / "box.stl");
-    fs::create_symlink(outside_ / "box.stl", scenes_ / "link_to_outside.stl");  // absolute target
-    fs::create_symlink("../outside", scenes_ / "outside_folder");            // relative, a folder
-    fs::create_symlink("parts/box.stl", scenes_ / "link_inside.stl");        // stays inside
-    fs::create_symlink(scenes_ / "parts", outside_ / "parts_from_outside");  // into the folder
-  }
-
-  // `articula pose` checks mesh paths as `render` does, without needing GL.
-  Outcome pose(const std::string& file, const std::vector<std::string>& extra = {}) {
-    const fs::path scene = scenes_ / "scene.yaml";
-    std::ofstream(scene, std::ios::trunc)
-        << "articula: 1\nfigure:\n  links:\n    - name: base\n      meshes: [{file: " << file
-        << "}]\n";
-    std::vector<std::string> args{"pose", scene.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    Outcome o = runInProcess(args);
-    o.err = replaceAll(o.err, root_.string(), "<root>");
-    return o;
-  }
-
-  std::string refused(const std::string& file, const std::string& folder) {
-    return "<root>/scenes/scene.yaml:5:23: error: mesh file '" + file +
-           "' is outside the scene's folder '<root>/scenes'\n"
-           " 5 |       meshes: [{file: " +
-           file +
-           "}]\n"
-           "   |                       ^\n"
-           "<root>/scenes/scene.yaml: note: scenes may read files only under their own folder; to "
-           "allow another, "
-           "pass --allow-path " +
-           folder + "\n";
-  }
-
-  void TearDown() override { fs::remove_all(root_); }
-
-  fs::path root_, scenes_, outside_;
-};
-
-TEST_F(MeshPaths, AFileInsideTheFolderLoads) {
-  EXPECT_EQ(pose("parts/box.stl").exitCode, 0);
-  EXPECT_EQ(pose("parts/../parts/box.stl").exitCode, 0);                  // '..' that stays inside
-  EXPECT_EQ(pose((scenes_ / "parts" / "box.stl").string()).exitCode, 0);  // absolute, inside
-  EXPECT_EQ(pose("link_inside.stl").exitCode, 0);  // a symlink whose target is inside
-}
-
-TEST_F(MeshPaths, DotDotThatLeavesTheFolderIsRefusedWithTheWayToAllowIt) {
-  const Outcome o = pose("../outside/box.stl");
-  EXPECT_EQ(o.exitCode, kBadInput);
-  EXPECT_EQ(o.err, refused("../outside/box.stl", "<root>/outside"));
-}
-
-TEST_F(MeshPaths, AnAbsolutePathOutsideIsRefused) {
-  const Outcome o = pose((outside_ / "box.stl").string());
-  EXPECT_EQ(o.exitCode, kBadInput);
-  EXPECT_EQ(o.err, refused("<root>/outside/box.stl", "<root>/outside"));
-}
-
-TEST_F(MeshPaths, SymlinksArePathsToWhereTheyPoint) {
-  Outcome o = pose("link_to_outside.stl");
-  EXPECT_EQ(o.exitCode, kBadInput);
-  EXPECT_EQ(o.err, refused("link_to_outside.stl", "<root>/outside"));
-  o = pose("outside_folder/box.stl");  // through a symlinked folder
-  EXPECT_EQ(o.exitCode, kBadInput);
-  EXPECT_EQ(o.err, refused("outside_folder/box.stl", "<root>/outside"));
-}
-
-TEST_F(MeshPaths, AllowPathLetsAnotherFolderIn) {
-  EXPECT_EQ(pose("../outside/box.stl", {"--allow-path", outside_.string()}).exitCode, 0);
-  EXPECT_EQ(pose("link_to_outside.stl", {"--allow-path", outside_.string()}).exitCode, 0);
-  // Allowed by where it points, not by how it is named: a symlink into the scene's folder is fine.
-  EXPECT_EQ(pose((outside_ / "parts_from_outside" / "box.stl").string()).exitCode, 0);
-  // And a relative --allow-path is relative to the working directory, not to the scene.
-  const fs::path cwd = fs::current_path();
-  fs::current_path(root_);
-  const Outcome o = pose("../outside/box.stl", {"--allow-path", "outside"});
-  fs::current_path(cwd);
-  EXPECT_EQ(o.exitCode, 0) << o.err;
-}
-
 // ---- Environment failures: exit 3, nothing partial
 // -----------------------------------------------
-
-std::string renderArgs(const fs::path& pattern, const std::string& frames,
-                       const std::string& extra = "") {
-  return "render " + arm().string() + " --size 160x120 -q --frames " + frames + " -o " +
-         pattern.string() + " " + extra;
-}
 
 bool isPng(const fs::path& p) {
   try {
@@ -384,37 +147,6 @@ TEST(Reliability, AReadOnlyOutputFolderExitsThree) {
     EXPECT_EQ(listing(disk), std::vector<std::string>{});
   }
   EXPECT_FALSE(isMountPoint(disk));
-}
-
-TEST(Reliability, NoGlContextExitsThreeSayingWhatWasTriedAndWritesNothing) {
-  const fs::path out = freshDir("no_gl");
-  // Mesa cannot offer the 3.3 core profile articula asks for when told to expose GL 2.1 only, so
-  // OSMesaCreateContextAttribs fails as it does on a machine without a usable driver.
-  const Outcome o = runExecutable(renderArgs(out / "frames" / "f_####.png", "0-2"),
-                                  "MESA_GL_VERSION_OVERRIDE=2.1");
-  EXPECT_EQ(o.exitCode, 3) << o.err;
-  EXPECT_EQ(o.err,
-            "articula: error: OSMesa: OSMesaCreateContextAttribs failed for an OpenGL 3.3 "
-            "core-profile context (RGBA8, "
-            "24-bit depth); libOSMesa from Mesa with the llvmpipe driver is needed (Debian: "
-            "libosmesa6); Mesa's "
-            "environment has MESA_GL_VERSION_OVERRIDE=2.1, which may forbid it\n");
-  EXPECT_EQ(listing(out), std::vector<std::string>{}) << "no output folder without a GL context";
-}
-
-// Mesa 22.3's OSMesaCreateContextAttribs dereferences a null screen when GALLIUM_DRIVER names a
-// driver libOSMesa does not have, and the process would die of SIGSEGV inside it: the context
-// refuses such a value first.
-TEST(Reliability, AnUnknownGalliumDriverExitsThreeInsteadOfCrashingInMesa) {
-  const fs::path out = freshDir("unknown_gallium_driver");
-  const Outcome o =
-      runExecutable(renderArgs(out / "frames" / "f_####.png", "0"), "GALLIUM_DRIVER=nonexistent");
-  EXPECT_EQ(o.exitCode, 3) << o.err;
-  EXPECT_EQ(o.err,
-            "articula: error: OSMesa: GALLIUM_DRIVER=nonexistent names a driver that libOSMesa "
-            "does not have (it has "
-            "llvmpipe and softpipe); unset GALLIUM_DRIVER or set it to llvmpipe\n");
-  EXPECT_EQ(listing(out), std::vector<std::string>{});
 }
 
 TEST(Reliability, SigintStopsBetweenFramesAndKeepsEveryWrittenFrameWhole) {

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "io/png.hpp"
-#include "run_support.hpp"
+#include "support/run_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -110,12 +110,6 @@ TEST(Render, AnUnwritableOutputFolderIsAnEnvironmentError) {
                             (dir / "file" / "f_####.png").string(), &out);
   EXPECT_EQ(code, 3) << out;
   EXPECT_NE(out.find("output: cannot create the folder '" + (dir / "file").string() + "'"), std::string::npos) << out;
-}
-
-TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
-  std::string out;
-  EXPECT_EQ(runShell(articula() + "render " + scene("ur5.yaml") + allow() + "--size 100000x100000", &out), 2) << out;
-  EXPECT_NE(out.find("--size '100000x100000' is outside 1x1 to 8192x8192 pixels"), std::string::npos) << out;
 }
 
 TEST(Render, ASignalStopsCleanlyAndARerunCompletesTheSameSequence) {

@@ -1,4 +1,5 @@
-// The command line, end to end: the real executable run as a user runs it.
+// The command line, end to end: the real executable run as a user runs it, on commands that make
+// no GL context (those that draw are tested in tests/cli).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -10,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "run_support.hpp"
+#include "support/run_support.hpp"
 
 namespace articula::cli {
 namespace {
@@ -84,6 +85,23 @@ TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
   const test::ShellResult r = runArticula("pose " + (dir / "bad.yaml").string(), true);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("bad.yaml:3:24: error: unknown key 'colour' in link 1"), std::string::npos) << r.output;
+}
+
+// ---- Usage errors of the commands that draw: refused before a context is made ----------------
+
+TEST(Preview, NoFilesIsAUsageError) {
+  const std::string mesh = ARTICULA_SOURCE_DIR "/tests/data/meshes/box_ascii.stl";
+  std::string out;
+  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " preview", &out), 2) << out;
+  EXPECT_NE(out.find("usage"), std::string::npos) << out;
+  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " preview " + mesh + " --views 0", &out), 2) << out;
+}
+
+TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
+  std::string out;
+  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " render " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
+                           "/assets --size 100000x100000", &out), 2) << out;
+  EXPECT_NE(out.find("--size '100000x100000' is outside 1x1 to 8192x8192 pixels"), std::string::npos) << out;
 }
 
 }  // namespace
