@@ -94,14 +94,22 @@ TEST(Preview, NoFilesIsAUsageError) {
   std::string out;
   EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " preview", &out), 2) << out;
   EXPECT_NE(out.find("usage"), std::string::npos) << out;
-  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " preview " + mesh + " --views 0", &out), 2) << out;
+  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " preview " + mesh + " --views 0", &out), 2)
+      << out;
 }
 
 TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
   std::string out;
-  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " render " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
-                           "/assets --size 100000x100000", &out), 2) << out;
-  EXPECT_NE(out.find("--size '100000x100000' is outside 1x1 to 8192x8192 pixels"), std::string::npos) << out;
+  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) +
+                               " render " ARTICULA_SOURCE_DIR
+                               "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
+                               "/assets --size 100000x100000",
+                           &out),
+            2)
+      << out;
+  EXPECT_NE(out.find("--size '100000x100000' is outside 1x1 to 8192x8192 pixels"),
+            std::string::npos)
+      << out;
 }
 
 }  // namespace

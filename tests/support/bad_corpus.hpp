@@ -1,8 +1,9 @@
 #pragma once
 // The bad-input corpus tests/data/scenes/bad/ as its two tests see it
-// (tests/scene/bad_corpus_test.cpp in-process, tests/cli/reliability_test.cpp end to end): where it
-// is, which files it holds, how an expected message is read and written back, and which cases only
-// fail once meshes load. Paths come from ARTICULA_SOURCE_DIR, which every test executable defines.
+// (tests/scene/bad_corpus_test.cpp in-process, tests/commands/reliability_test.cpp end to end):
+// where it is, which files it holds, how an expected message is read and written back, and which
+// cases only fail once meshes load. Paths come from ARTICULA_SOURCE_DIR, which every test
+// executable defines.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
