@@ -51,7 +51,7 @@ TEST(Stage, PoseWithJointsKeepsTheAnimatedRootAndTakesTheGivenJoints) {
   EXPECT_TRUE(given[2].translation().isApprox(Eigen::Vector3d(0, 0, 0.5))) << given[2].translation().transpose();
 }
 
-// (The end effector's pose is checked against the UR5's published flange by tests/cli.)
+// (The end effector's pose is checked against the UR5's published flange by tests/commands.)
 TEST(Readings, ARootWithoutARotationTrackHasNoAngles) {
   EXPECT_TRUE(rootAnglesAt(scene::loadScene(kScene), 0.5).isZero());
 }

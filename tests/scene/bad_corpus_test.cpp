@@ -2,7 +2,7 @@
 // NAME.yaml sits next to NAME.expected, the loader's whole message (locations, source lines,
 // carets and notes) with the corpus folder's absolute path written as <corpus> and the
 // repository's as <source>. This test loads
-// every scene in-process and compares the full text; tests/cli/reliability_test.cpp runs the same
+// every scene in-process and compares the full text; tests/commands/reliability_test.cpp runs the same
 // files through `articula render` and also checks the exit code and that nothing was written.
 //
 // ARTICULA_UPDATE_EXPECTED=1 rewrites the .expected files from what the loader says: for a new
