@@ -1,6 +1,8 @@
 #pragma once
-// Plain CPU triangle meshes, shared by the mesh loader (io) and the renderer (render).
+// Plain CPU triangle meshes, shared by the mesh loader (io) and the renderer (render), and where
+// one sits on a figure (the scene gives it, the renderer draws it).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -37,6 +39,18 @@ struct Bounds {
 };
 
 Bounds bounds(const Mesh& mesh);
+
+// A mesh attached to a link of a figure: the one type that the scene's mesh entries, the stage
+// and the renderer's instances share, so that what the scene says reaches the renderer unchanged.
+struct MeshAttachment {
+  int link = 0;  // the link's index in the figure, and into the link poses X_WL that are drawn
+  // The mesh's placement in the link's body frame L, with scale (may mirror): X_LM * p_M, for a
+  // point p_M in the mesh's own coordinates, is in L, in metres.
+  Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();
+  // Linear RGB in [0, 1] (scene files give sRGB; the scene converts). If empty, each mesh part's
+  // own colour, else the link's palette colour (image::paletteColor).
+  std::optional<Eigen::Vector3f> color;
+};
 
 // Built-in shapes, centred on the origin; cylinder and capsule along +z. Smooth normals on curved
 // surfaces, flat normals on the box's faces.

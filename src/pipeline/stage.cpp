@@ -1,6 +1,7 @@
 #include "pipeline/stage.hpp"
 
 #include "common/error.hpp"
+#include "geometry/frame_setup.hpp"
 #include "io/mesh_loader.hpp"
 #include "kinematics/figure.hpp"
 
@@ -52,12 +53,7 @@ Stage buildStage(const scene::Scene& scene) {
       case scene::MeshSpec::Kind::Capsule: stage.meshes.push_back(geometry::makeCapsule(spec.radius, spec.length)); break;
     }
     if (index < 0) index = static_cast<int>(stage.meshes.size()) - 1;
-    render::Instance instance;
-    instance.mesh = index;
-    instance.link = spec.link;
-    instance.X_LM = spec.X_LM;
-    instance.color = spec.color;
-    stage.instances.push_back(instance);
+    stage.instances.push_back({.mesh = index, .attachment = spec.attachment});
   }
 
   // Bounds over every frame of the clip: the corners of each mesh's box, posed.
@@ -68,15 +64,10 @@ Stage buildStage(const scene::Scene& scene) {
   const int frames = scene.frameCount();
   for (int f = 0; f < frames; ++f) {
     poseAt(scene, scene.frameTime(f), q, X_WL);
-    for (const render::Instance& inst : stage.instances) {
-      const geometry::Bounds& b = local[static_cast<std::size_t>(inst.mesh)];
-      if (b.empty()) continue;
-      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(inst.link)] * inst.X_LM;
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3d corner((c & 1) ? b.max.x() : b.min.x(), (c & 2) ? b.max.y() : b.min.y(),
-                                     (c & 4) ? b.max.z() : b.min.z());
-        stage.bounds.extend(X_WM * corner);
-      }
+    for (const render::Instance& instance : stage.instances) {
+      const geometry::MeshAttachment& attachment = instance.attachment;
+      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(attachment.link)] * attachment.X_LM;
+      stage.bounds.extend(geometry::transformedBounds(local[static_cast<std::size_t>(instance.mesh)], X_WM));
     }
     if (stage.instances.empty())  // a figure without meshes: frame its link origins
       for (const Eigen::Isometry3d& X : X_WL) stage.bounds.extend(X.translation());

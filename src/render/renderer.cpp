@@ -159,31 +159,33 @@ struct Renderer::Impl {
     maxLink = -1;
     for (const Instance& instance : instances) {
       const GpuMesh& mesh = meshes[static_cast<std::size_t>(instance.mesh)];
-      const Eigen::Matrix3d A = instance.X_LM.linear();
+      const geometry::MeshAttachment& attachment = instance.attachment;
+      const Eigen::Matrix3d A = attachment.X_LM.linear();
       for (const GpuMesh::Part& part : mesh.parts) {
         if (part.count == 0) continue;
         DrawItem item;
         item.vao = mesh.vao.id();
         item.count = part.count;
         item.offsetBytes = part.offsetBytes;
-        item.link = instance.link;
-        item.X_LM = instance.X_LM.matrix();
+        item.link = attachment.link;
+        item.X_LM = attachment.X_LM.matrix();
         item.normal_LM = A.inverse().transpose();
-        item.color = instance.color ? *instance.color
-                     : part.color   ? *part.color
-                                    : paletteColor(instance.link);
+        item.color = attachment.color ? *attachment.color
+                     : part.color     ? *part.color
+                                      : paletteColor(attachment.link);
         item.mirrored = A.determinant() < 0;
         items.push_back(item);
       }
-      maxLink = std::max(maxLink, instance.link);
+      maxLink = std::max(maxLink, attachment.link);
     }
   }
 
   geometry::Bounds posedBounds(std::span<const Eigen::Isometry3d> X_WL) const {
     geometry::Bounds world;
     for (const Instance& instance : instances) {
-      if (instance.link >= static_cast<int>(X_WL.size())) continue;
-      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(instance.link)] * instance.X_LM;
+      const geometry::MeshAttachment& attachment = instance.attachment;
+      if (attachment.link >= static_cast<int>(X_WL.size())) continue;
+      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(attachment.link)] * attachment.X_LM;
       world.extend(geometry::transformedBounds(
           meshes[static_cast<std::size_t>(instance.mesh)].bounds, X_WM));
     }
@@ -423,9 +425,9 @@ void Renderer::setInstances(std::vector<Instance> instances) {
       throw std::invalid_argument("render: instance of mesh " + std::to_string(instance.mesh) +
                                   ", but " + std::to_string(impl_->meshes.size()) +
                                   " meshes were added");
-    if (instance.link < 0)
+    if (instance.attachment.link < 0)
       throw std::invalid_argument("render: instance on negative link " +
-                                  std::to_string(instance.link));
+                                  std::to_string(instance.attachment.link));
   }
   impl_->instances = std::move(instances);
   impl_->rebuildItems();

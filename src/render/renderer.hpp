@@ -36,11 +36,8 @@ struct Settings {
 // One mesh drawn on one link.
 struct Instance {
   int mesh = 0;  // from Renderer::addMesh
-  int link = 0;  // index into the link poses given to Renderer::draw
-  // The mesh's placement in the link's body frame; may scale (also mirror).
-  Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();
-  // Linear RGB in [0, 1]; if empty, the mesh part's own colour, else paletteColor(link).
-  std::optional<Eigen::Vector3f> color;
+  // attachment.link indexes the link poses given to Renderer::draw.
+  geometry::MeshAttachment attachment;
 };
 
 // A joint's axis, drawn with showFrames as a thin yellow arrow through the joint.
@@ -105,7 +102,8 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-// The link colours (image/color.hpp), where the renderer's callers and Instance::color find them.
+// The link colours (image/color.hpp), where the renderer's callers and an instance's colour find
+// them.
 using image::paletteColor;
 
 }  // namespace articula::render

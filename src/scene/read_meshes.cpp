@@ -12,6 +12,18 @@ namespace {
 
 constexpr auto kShapeNames = namesOf(kShapes);
 
+// Whether the shape has a length along its z axis, so that 'from' and 'to' can place it.
+bool isLengthwise(MeshSpec::Kind kind) {
+  switch (kind) {
+    case MeshSpec::Kind::Cylinder:
+    case MeshSpec::Kind::Capsule: return true;
+    case MeshSpec::Kind::File:
+    case MeshSpec::Kind::Box:
+    case MeshSpec::Kind::Sphere: return false;
+  }
+  return false;  // not reached: the switch covers every kind
+}
+
 class MeshReader : SectionReader {
  public:
   explicit MeshReader(ReaderContext& context) : SectionReader(context) {}
@@ -84,7 +96,7 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
   if (!yaml_.expectMap(node, what, {"file", "shape", "size", "radius", "length", "from", "to", "origin", "rpy", "axes", "scale", "color"}))
     return;
   MeshSpec mesh;
-  mesh.link = link;
+  mesh.attachment.link = link;
   mesh.where = yaml_.at(node);
   const auto file = YamlReader::child(node, "file");
   const auto shape = YamlReader::child(node, "shape");
@@ -128,8 +140,7 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
   const auto from = YamlReader::child(node, "from");
   const auto to = YamlReader::child(node, "to");
   if (from || to) {
-    const bool lengthwise = mesh.kind == MeshSpec::Kind::Cylinder || mesh.kind == MeshSpec::Kind::Capsule;
-    if (!lengthwise || !from || !to) {
+    if (!isLengthwise(mesh.kind) || !from || !to) {
       yaml_.error(from ? *from : *to, what + ": 'from' and 'to' go together, on a cylinder or a capsule");
       return;
     }
@@ -147,12 +158,12 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
       return;
     }
     mesh.length = d.norm();  // a capsule's from/to are the centres of its round ends
-    mesh.X_LM = Eigen::Affine3d::Identity();
-    mesh.X_LM.translation() = 0.5 * (*a + *b) * units_.length;
-    mesh.X_LM.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
+    mesh.attachment.X_LM = Eigen::Affine3d::Identity();
+    mesh.attachment.X_LM.translation() = 0.5 * (*a + *b) * units_.length;
+    mesh.attachment.X_LM.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
     if (const auto c = YamlReader::child(node, "color")) {
-      mesh.color = readColor(*c, what + " color");
-      if (!mesh.color) return;
+      mesh.attachment.color = readColor(*c, what + " color");
+      if (!mesh.attachment.color) return;
     }
     if (const auto sc = YamlReader::child(node, "scale")) {
       yaml_.error(*sc, what + ": 'scale' applies to mesh files");
@@ -189,11 +200,11 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
   }
   // File coordinates are in the scene's length unit, times scale.
   if (mesh.kind == MeshSpec::Kind::File) scale *= units_.length;
-  mesh.X_LM = Eigen::Affine3d(X.matrix());
-  mesh.X_LM.linear() = mesh.X_LM.linear() * scale.asDiagonal();
+  mesh.attachment.X_LM = Eigen::Affine3d(X.matrix());
+  mesh.attachment.X_LM.linear() = mesh.attachment.X_LM.linear() * scale.asDiagonal();
   if (const auto c = YamlReader::child(node, "color")) {
-    mesh.color = readColor(*c, what + " color");
-    if (!mesh.color) return;
+    mesh.attachment.color = readColor(*c, what + " color");
+    if (!mesh.attachment.color) return;
   }
   scene_.meshes.push_back(std::move(mesh));
 }

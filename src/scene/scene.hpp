@@ -16,26 +16,25 @@
 #include "animation/rotation_track.hpp"
 #include "animation/timing.hpp"
 #include "geometry/camera.hpp"
+#include "geometry/mesh.hpp"
 #include "kinematics/figure.hpp"
 #include "scene/diagnostics.hpp"
 
 namespace articula::scene {
 
-// One mesh attached to a link's body frame: a file loaded later by the io module, or a built-in
-// shape that needs no file.
+// One mesh entry of a link: what to draw (a file loaded later by the io module, or a built-in
+// shape that needs no file), where the entry is, and how it is attached to its link.
 struct MeshSpec {
   enum class Kind { File, Box, Cylinder, Sphere, Capsule };
   Kind kind = Kind::File;
   std::filesystem::path file;  // Kind::File: absolute, resolved against the scene's folder
   SourceLocation where;        // the mesh entry, for errors found when loading the file
-  int link = 0;
   Eigen::Vector3d size = Eigen::Vector3d::Ones();  // box edge lengths, m
   double radius = 0.05;                            // cylinder, sphere, capsule, m
   double length = 0.1;                             // cylinder, capsule (straight part), m
-  // Mesh placement in the link's body frame, with scale: X_LM * (file coordinates) is in the
-  // link frame, in metres.
-  Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();
-  std::optional<Eigen::Vector3f> color;  // linear RGB (the file gives sRGB; converted at load)
+  // The link, the placement (X_LM maps file or shape coordinates into the link frame, in metres,
+  // with the file's unit and scale folded in) and the colour.
+  geometry::MeshAttachment attachment;
 };
 
 // The built-in shapes as a mesh's 'shape' names them.

@@ -33,6 +33,19 @@ TEST(Stage, BoundsCoverEveryPosedMeshOfTheClip) {
   }
 }
 
+TEST(Stage, InstancesCarryTheScenesAttachmentsUnchanged) {
+  const scene::Scene scene = scene::loadScene(kScene);
+  const Stage stage = buildStage(scene);
+  ASSERT_EQ(stage.instances.size(), scene.meshes.size());
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const geometry::MeshAttachment& given = scene.meshes[m].attachment;
+    const geometry::MeshAttachment& drawn = stage.instances[m].attachment;
+    EXPECT_EQ(drawn.link, given.link) << m;
+    EXPECT_TRUE(drawn.X_LM.matrix() == given.X_LM.matrix()) << m;
+    EXPECT_TRUE(drawn.color == given.color) << m;
+  }
+}
+
 TEST(Stage, PoseWithJointsKeepsTheAnimatedRootAndTakesTheGivenJoints) {
   const scene::Scene scene = scene::loadScene(kScene);
   std::vector<double> q;

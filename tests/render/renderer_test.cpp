@@ -46,8 +46,8 @@ struct BoxScene {
     const int box = r.addMesh(geometry::makeBox({0.4, 0.4, 0.8}));
     Instance instance;
     instance.mesh = box;
-    instance.X_LM = Eigen::Translation3d(0, 0, 0.4);
-    instance.color = color;
+    instance.attachment.X_LM = Eigen::Translation3d(0, 0, 0.4);
+    instance.attachment.color = color;
     r.setInstances({instance});
     r.setStageBounds(stage);
   }
@@ -182,9 +182,9 @@ EdgeCounts countEdges(AntiAliasing aa, const std::string& name) {
   const image::Image background = r.draw(X_WL, camera);
   Instance box;
   box.mesh = r.addMesh(geometry::makeBox({0.8, 0.8, 0.8}));
-  box.X_LM = Eigen::Translation3d(0, 0, 0.4) *
-             Eigen::AngleAxisd(10 * std::numbers::pi / 180, Eigen::Vector3d::UnitX());
-  box.color = Eigen::Vector3f(0.05f, 0.1f, 0.5f);
+  box.attachment.X_LM = Eigen::Translation3d(0, 0, 0.4) *
+                        Eigen::AngleAxisd(10 * std::numbers::pi / 180, Eigen::Vector3d::UnitX());
+  box.attachment.color = Eigen::Vector3f(0.05f, 0.1f, 0.5f);
   r.setInstances({box});
   const image::Image image = r.draw(X_WL, camera);
   writeImage(image, name);
@@ -277,7 +277,7 @@ TEST(Renderer, OrientationPlusXIsRightAndUpIsUp) {
   const auto blobAt = [&](const Eigen::Vector3d& p, const char* name) {
     Instance i;
     i.mesh = sphere;
-    i.X_LM = Eigen::Translation3d(p);
+    i.attachment.X_LM = Eigen::Translation3d(p);
     r.setInstances({i});
     const image::Image image = r.draw(X_WL, camera);
     writeImage(image, name);
@@ -305,11 +305,11 @@ TEST(Renderer, ColourComesFromTheInstanceThenThePartThenThePalette) {
   box.parts[0].color = red;
   Instance instance;
   instance.mesh = r.addMesh(box);
-  instance.X_LM = Eigen::Translation3d(0, 0, 0.4);
+  instance.attachment.X_LM = Eigen::Translation3d(0, 0, 0.4);
   r.setInstances({instance});
   r.setStageBounds(scene.stage);
   EXPECT_TRUE(r.draw(scene.X_WL, scene.camera) == byInstance) << "part colour";
-  instance.color = Eigen::Vector3f(0.1f, 0.8f, 0.1f);
+  instance.attachment.color = Eigen::Vector3f(0.1f, 0.8f, 0.1f);
   r.setInstances({instance});
   EXPECT_FALSE(r.draw(scene.X_WL, scene.camera) == byInstance) << "instance colour wins";
   EXPECT_TRUE(renderBox(s) == renderBox(s, paletteColor(0))) << "palette colour of link 0";
@@ -324,7 +324,7 @@ TEST(Renderer, MirroredPlacementStillShowsItsOutside) {
   BoxScene scene;
   Instance instance;
   instance.mesh = r.addMesh(geometry::makeBox({0.4, 0.4, 0.8}));
-  instance.X_LM = Eigen::Translation3d(0, 0, 0.4) * Eigen::Scaling(-1.0, 1.0, 1.0);
+  instance.attachment.X_LM = Eigen::Translation3d(0, 0, 0.4) * Eigen::Scaling(-1.0, 1.0, 1.0);
   r.setInstances({instance});
   r.setStageBounds(scene.stage);
   EXPECT_TRUE(r.draw(scene.X_WL, scene.camera) == plain);
@@ -409,7 +409,7 @@ TEST(Renderer, RejectsInstancesOfUnknownMeshesAndMissingPoses) {
   EXPECT_THROW(r.setInstances({bad}), std::invalid_argument);
   Instance onLink2;
   onLink2.mesh = r.addMesh(geometry::makeSphere(0.1));
-  onLink2.link = 2;
+  onLink2.attachment.link = 2;
   r.setInstances({onLink2});
   const std::vector<Eigen::Isometry3d> two(2, Eigen::Isometry3d::Identity());
   EXPECT_THROW(r.draw(two, geometry::Camera{}), std::invalid_argument);
@@ -422,7 +422,7 @@ TEST(Renderer, PosedBoundsFollowTheLinks) {
   Renderer r(smallSettings());
   Instance i;
   i.mesh = r.addMesh(geometry::makeBox({1, 1, 1}));
-  i.link = 1;
+  i.attachment.link = 1;
   r.setInstances({i});
   std::vector<Eigen::Isometry3d> X_WL(2, Eigen::Isometry3d::Identity());
   X_WL[1].translate(Eigen::Vector3d(2, 0, 0.5));

@@ -318,9 +318,9 @@ figure:
   const Scene s = parseScene(text, "c.yaml");
   ASSERT_EQ(s.meshes.size(), 1u);
   EXPECT_NEAR(s.meshes[0].length, 1.0, 1e-15);
-  const Eigen::Vector3d axis = s.meshes[0].X_LM.linear() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d axis = s.meshes[0].attachment.X_LM.linear() * Eigen::Vector3d::UnitZ();
   EXPECT_NEAR(axis.x(), 1.0, 1e-12);
-  EXPECT_NEAR(s.meshes[0].X_LM.translation().x(), 0.5, 1e-15);
+  EXPECT_NEAR(s.meshes[0].attachment.X_LM.translation().x(), 0.5, 1e-15);
 }
 
 }  // namespace
