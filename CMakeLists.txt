@@ -38,7 +38,38 @@ find_package(Freetype REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# OpenGL: entry points through a glad loader generated at build time (src/render), contexts from
+# EGL (GLVND's libEGL; the device and surfaceless platforms) and, where the system still has it,
+# OSMesa, which Mesa removed in 25.1.
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_program(ARTICULA_GLAD glad DOC "glad 2 loader generator (Debian: python3-glad)")
+if(NOT ARTICULA_GLAD)
+  message(FATAL_ERROR "glad (the OpenGL loader generator) was not found; Debian: apt install python3-glad")
+endif()
+set(ARTICULA_WITH_OSMESA AUTO CACHE STRING
+    "The OSMesa back end: AUTO (when pkg-config finds osmesa), ON (required) or OFF")
+set_property(CACHE ARTICULA_WITH_OSMESA PROPERTY STRINGS AUTO ON OFF)
+if(NOT ARTICULA_WITH_OSMESA MATCHES "^(AUTO|ON|OFF)$")
+  message(FATAL_ERROR "ARTICULA_WITH_OSMESA is '${ARTICULA_WITH_OSMESA}'; use AUTO, ON or OFF")
+endif()
+if(ARTICULA_WITH_OSMESA STREQUAL "OFF")
+  set(ARTICULA_OSMESA_FOUND FALSE)
+  message(STATUS "OSMesa back end: off (ARTICULA_WITH_OSMESA=OFF); EGL only")
+else()
+  if(ARTICULA_WITH_OSMESA STREQUAL "ON")
+    pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  else()
+    pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+  endif()
+  set(ARTICULA_OSMESA_FOUND ${OSMESA_FOUND})
+  if(OSMESA_FOUND)
+    message(STATUS "OSMesa back end: on (osmesa ${OSMESA_VERSION})")
+  else()
+    message(STATUS "OSMesa back end: left out, pkg-config finds no osmesa (Debian: libosmesa6-dev; "
+                   "Mesa 25.1 and later have none); articula renders through EGL only")
+  endif()
+endif()
 
 add_subdirectory(src)
 

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
@@ -150,6 +151,11 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   settings.aa = parseAa(options.aa);
   settings.transparentBackground = options.background == "transparent";
   settings.showFrames = options.showFrames;
+  // A stopgap until the command line has --gl: ARTICULA_GL names the back end (empty: auto).
+  if (const char* gl = std::getenv("ARTICULA_GL"); gl != nullptr && *gl != '\0' && std::string_view(gl) != "auto") {
+    settings.gl.backend = render::parseGlBackend(gl);
+    if (!settings.gl.backend) throw InputError(std::string("ARTICULA_GL=") + gl + " names no GL back end");
+  }
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
   const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);
 

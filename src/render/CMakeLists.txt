@@ -1,4 +1,28 @@
-articula_module(render PUBLIC_DEPS articula::geometry articula::image articula::common Eigen3::Eigen PRIVATE_DEPS PkgConfig::OSMESA)
+articula_module(render PUBLIC_DEPS articula::geometry articula::image articula::common Eigen3::Eigen
+  PRIVATE_DEPS OpenGL::EGL)
+
+# The GL entry points come from a glad loader generated into the build tree (never committed):
+# each back end fills its pointers through its own get-proc-address, so nothing links libGL,
+# libOpenGL or libOSMesa for gl* symbols. render/gl.hpp includes its header, which tests use too.
+enable_language(C)
+set(glad_dir ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(OUTPUT ${glad_dir}/src/gl.c ${glad_dir}/include/glad/gl.h
+  COMMAND ${ARTICULA_GLAD} --quiet --reproducible --api gl:core=3.3 --extensions= --out-path ${glad_dir} c
+  COMMENT "Generating the OpenGL 3.3 core loader with glad" VERBATIM)
+add_library(articula_gl_loader STATIC ${glad_dir}/src/gl.c)
+target_include_directories(articula_gl_loader SYSTEM PUBLIC ${glad_dir}/include)
+set_target_properties(articula_gl_loader PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(articula_render PUBLIC articula_gl_loader)
+
+if(ARTICULA_OSMESA_FOUND)
+  target_link_libraries(articula_render PRIVATE PkgConfig::OSMESA)
+  target_compile_definitions(articula_render PRIVATE ARTICULA_WITH_OSMESA=1)
+else()
+  get_target_property(render_sources articula_render SOURCES)
+  list(FILTER render_sources EXCLUDE REGEX "/osmesa_context\\.cpp$")
+  set_property(TARGET articula_render PROPERTY SOURCES ${render_sources})
+  target_compile_definitions(articula_render PRIVATE ARTICULA_WITH_OSMESA=0)
+endif()
 
 # Shaders are embedded at build time (shaders.cpp includes the generated table), so the
 # executable needs no source tree and no working directory at run time.

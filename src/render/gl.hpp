@@ -1,8 +1,6 @@
 #pragma once
-// The OpenGL API as libOSMesa exports it (Mesa's libOSMesa.so.8 carries every gl* entry point, so
-// the prototypes are linked directly; no libGL, no loader). Only render's sources include this.
-#ifndef GL_GLEXT_PROTOTYPES
-#define GL_GLEXT_PROTOTYPES 1
-#endif
-#include <GL/gl.h>
-#include <GL/glext.h>
+// The OpenGL 3.3 core API through glad's loader, generated at build time into the build tree. The
+// function pointers are filled by GlContext when a context is made current, with the get-proc-
+// address of that context's back end (EGL or OSMesa); nothing links gl* symbols. Only render's
+// sources (and its tests) include this.
+#include <glad/gl.h>

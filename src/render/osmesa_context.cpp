@@ -1,7 +1,11 @@
 #include "render/osmesa_context.hpp"
 
 #include "render/gl.hpp"
-// gl.hpp first: osmesa.h needs GL's types.
+// gl.hpp first: osmesa.h needs GL's types, and its own #include <GL/gl.h> is then skipped (glad
+// defines that header's guard), so the macros it would define come from here.
+#ifndef GLAPIENTRY
+#define GLAPIENTRY
+#endif
 #include <GL/osmesa.h>
 
 #include <cstdlib>
@@ -10,6 +14,7 @@
 #include <string_view>
 
 #include "common/error.hpp"
+#include "render/gl_backend_support.hpp"
 
 namespace articula::render {
 namespace {
@@ -18,29 +23,11 @@ constexpr int kMajor = 3;
 constexpr int kMinor = 3;
 constexpr int kDepthBits = 24;
 
-// The variables by which Mesa's environment decides what OSMesa can create, "NAME=value, ...",
-// for the message when it creates nothing.
-std::string mesaEnvironment() {
-  std::string set;
-  for (const char* name : {"GALLIUM_DRIVER", "MESA_GL_VERSION_OVERRIDE",
-                           "MESA_GLSL_VERSION_OVERRIDE", "LIBGL_ALWAYS_SOFTWARE"}) {
-    if (const char* value = std::getenv(name)) {
-      if (!set.empty()) set += ", ";
-      set += std::string(name) + "=" + value;
-    }
-  }
-  return set;
-}
-
-std::string glString(GLenum name) {
-  const GLubyte* s = glGetString(name);
-  return s != nullptr ? std::string(reinterpret_cast<const char*>(s)) : std::string();
-}
-
 }  // namespace
 
 OsmesaContext::OsmesaContext(int width, int height)
-    : width_(width),
+    : GlContext(GlBackend::Osmesa),
+      width_(width),
       height_(height),
       colorBuffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0) {
   const int attribs[] = {OSMESA_FORMAT,
@@ -79,42 +66,37 @@ OsmesaContext::OsmesaContext(int width, int height)
              : "; Mesa's environment has " + environment + ", which may forbid it"));
   }
   try {
-    makeCurrent();
+    finishCreation();
   } catch (...) {
+    forgetIfCurrent();
     OSMesaDestroyContext(context_);
     throw;
-  }
-  renderer_ = glString(GL_RENDERER);
-  version_ = glString(GL_VERSION);
-  GLint major = 0, minor = 0;
-  glGetIntegerv(GL_MAJOR_VERSION, &major);
-  glGetIntegerv(GL_MINOR_VERSION, &minor);
-  if (major * 10 + minor < kMajor * 10 + kMinor) {
-    OSMesaDestroyContext(context_);
-    throw EnvironmentError("OSMesa: asked for an OpenGL 3.3 core-profile context, got '" +
-                           version_ + "' from '" + renderer_ + "'");
   }
 }
 
 OsmesaContext::~OsmesaContext() {
+  forgetIfCurrent();
   OSMesaDestroyContext(context_);
 }
 
-bool OsmesaContext::isCurrent() const {
+bool OsmesaContext::isBoundToThread() const {
   return OSMesaGetCurrentContext() == context_;
 }
 
-void OsmesaContext::makeCurrent() {
-  if (isCurrent()) return;
+void OsmesaContext::releaseFromThread() noexcept {
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+}
+
+GlContext::ProcAddressLoader OsmesaContext::procAddressLoader() const {
+  return &OSMesaGetProcAddress;
+}
+
+void OsmesaContext::bindToThread() {
   if (OSMesaMakeCurrent(context_, colorBuffer_.data(), GL_UNSIGNED_BYTE, width_, height_) ==
       GL_FALSE) {
     throw EnvironmentError("OSMesa: OSMesaMakeCurrent failed for a " + std::to_string(width_) +
                            "x" + std::to_string(height_) + " RGBA8 buffer");
   }
-}
-
-std::unique_ptr<GlContext> createGlContext() {
-  return std::make_unique<OsmesaContext>();
 }
 
 }  // namespace articula::render

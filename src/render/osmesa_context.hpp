@@ -1,6 +1,6 @@
 #pragma once
-// The one place that knows about OSMesa, behind GlContext. Mesa has deprecated OSMesa; an EGL
-// surfaceless context on llvmpipe is the likely replacement, another implementation of GlContext.
+// The one place that knows about OSMesa, behind GlContext. Mesa removed OSMesa in 25.1, so it is
+// optional at build time (ARTICULA_WITH_OSMESA); EGL surfaceless gives the same llvmpipe.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,7 +18,7 @@ namespace articula::render {
 // The constructor creates the context and makes it current on the calling thread; it throws
 // EnvironmentError ("OSMesa: ...", naming what was asked for) if that fails. Declare it before
 // any GL object so that it outlives them all. Not copyable, not movable (GL objects refer to it).
-// createGlContext() returns one.
+// createGlContext() returns one for the `osmesa` back end.
 class OsmesaContext final : public GlContext {
  public:
   explicit OsmesaContext(int width = 8, int height = 8);
@@ -26,25 +26,17 @@ class OsmesaContext final : public GlContext {
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
-  // Makes this context current on the calling thread (a no-op if it already is). Throws
-  // EnvironmentError if OSMesa refuses.
-  void makeCurrent() override;
-  bool isCurrent() const override;
-
-  const std::string& glRenderer() const override {
-    return renderer_;
-  }  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  const std::string& glVersion() const override {
-    return version_;
-  }  // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
 
  private:
+  void bindToThread() override;
+  void releaseFromThread() noexcept override;
+  bool isBoundToThread() const override;
+  ProcAddressLoader procAddressLoader() const override;
+
   osmesa_context* context_ = nullptr;
   int width_;
   int height_;
   std::vector<std::uint8_t> colorBuffer_;
-  std::string renderer_;
-  std::string version_;
 };
 
 }  // namespace articula::render

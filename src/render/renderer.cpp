@@ -65,8 +65,9 @@ struct DrawItem {
 }  // namespace
 
 struct Renderer::Impl {
-  // Declared first: the context outlives every GL object below.
-  std::unique_ptr<GlContext> context = createGlContext();
+  std::vector<std::string> skippedGlBackends;  // filled while the context is created
+  // Declared before the GL objects: the context outlives every one of them.
+  std::unique_ptr<GlContext> context;
   Settings settings;
   Look look;
 
@@ -89,7 +90,7 @@ struct Renderer::Impl {
   std::optional<geometry::Bounds> stage;
   std::vector<JointAxis> jointAxes;
 
-  explicit Impl(const Settings& s) : settings(s) {
+  explicit Impl(const Settings& s) : context(createGlContext(s.gl, &skippedGlBackends)), settings(s) {
     if (s.width <= 0 || s.height <= 0)
       throw std::invalid_argument("render: image size must be positive, got " +
                                   std::to_string(s.width) + "x" + std::to_string(s.height));
@@ -409,6 +410,12 @@ const std::string& Renderer::glRenderer() const {
 }
 const std::string& Renderer::glVersion() const {
   return impl_->context->glVersion();
+}
+const GlContext& Renderer::context() const {
+  return *impl_->context;
+}
+const std::vector<std::string>& Renderer::skippedGlBackends() const {
+  return impl_->skippedGlBackends;
 }
 
 int Renderer::addMesh(const geometry::Mesh& mesh) {

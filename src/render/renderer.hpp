@@ -1,5 +1,6 @@
 #pragma once
-// Draws a posed articulated figure into an Image, off-screen, with OpenGL (OSMesa, llvmpipe).
+// Draws a posed articulated figure into an Image, off-screen, with OpenGL (a GlContext: EGL or
+// OSMesa, render/gl_context.hpp).
 #include <Eigen/Geometry>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "image/color.hpp"
 #include "image/image.hpp"
 #include "geometry/camera.hpp"
+#include "render/gl_context.hpp"
 
 namespace articula::render {
 
@@ -31,6 +33,7 @@ struct Settings {
   // Meshes wind counter-clockwise seen from outside (geometry/mesh.hpp), so back faces are not
   // drawn (a third less time with MSAA). Turn off for open or inconsistently wound meshes.
   bool backFaceCulling = true;
+  GlRequest gl{};  // which GL back end (and device) to draw with; empty = auto
 };
 
 // One mesh drawn on one link.
@@ -59,8 +62,9 @@ struct JointAxis {
 // background, a ground plane with a grid that fades out with distance.
 class Renderer {
  public:
-  // Creates the GL context and every GL resource for the settings' size and anti-aliasing.
-  // Throws EnvironmentError ("OSMesa: ..." or "GL: ...") if that fails.
+  // Creates the GL context (createGlContext(settings.gl)) and every GL resource for the settings'
+  // size and anti-aliasing. Throws EnvironmentError (prefixed with the back end, e.g. "EGL
+  // surfaceless: ...", or "GL: ...") if that fails.
   explicit Renderer(const Settings& settings);
   ~Renderer();
   Renderer(Renderer&&) noexcept;
@@ -69,6 +73,11 @@ class Renderer {
   const Settings& settings() const;
   const std::string& glRenderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
   const std::string& glVersion() const;   // GL_VERSION
+  // The context drawn with: its back end, device, GL_RENDERER and GL_VERSION.
+  const GlContext& context() const;
+  // The back ends that auto passed over before it found this one, one line each (e.g.
+  // "egl-device: no hardware EGL device (1 software device)"); empty for a named back end.
+  const std::vector<std::string>& skippedGlBackends() const;
 
   // Uploads a mesh once; returns its index for Instance::mesh. A mesh with no triangles is allowed
   // (it draws nothing); an index past its part's vertices throws std::invalid_argument.

@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <span>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -31,6 +32,7 @@
 
 #include "cli/run.hpp"
 #include "io/png.hpp"
+#include "render/gl_context.hpp"
 #include "run_support.hpp"
 #include "support/bad_corpus.hpp"
 
@@ -386,12 +388,18 @@ TEST(Reliability, AReadOnlyOutputFolderExitsThree) {
   EXPECT_FALSE(isMountPoint(disk));
 }
 
+bool osmesaBuilt() {
+  const std::span<const render::GlBackend> built = render::builtGlBackends();
+  return std::find(built.begin(), built.end(), render::GlBackend::Osmesa) != built.end();
+}
+
 TEST(Reliability, NoGlContextExitsThreeSayingWhatWasTriedAndWritesNothing) {
   const fs::path out = freshDir("no_gl");
   // Mesa cannot offer the 3.3 core profile articula asks for when told to expose GL 2.1 only, so
   // OSMesaCreateContextAttribs fails as it does on a machine without a usable driver.
+  if (!osmesaBuilt()) GTEST_SKIP() << "this build has no OSMesa";
   const Outcome o = runExecutable(renderArgs(out / "frames" / "f_####.png", "0-2"),
-                                  "MESA_GL_VERSION_OVERRIDE=2.1");
+                                  "ARTICULA_GL=osmesa MESA_GL_VERSION_OVERRIDE=2.1");
   EXPECT_EQ(o.exitCode, 3) << o.err;
   EXPECT_EQ(o.err,
             "articula: error: OSMesa: OSMesaCreateContextAttribs failed for an OpenGL 3.3 "
@@ -407,8 +415,9 @@ TEST(Reliability, NoGlContextExitsThreeSayingWhatWasTriedAndWritesNothing) {
 // refuses such a value first.
 TEST(Reliability, AnUnknownGalliumDriverExitsThreeInsteadOfCrashingInMesa) {
   const fs::path out = freshDir("unknown_gallium_driver");
-  const Outcome o =
-      runExecutable(renderArgs(out / "frames" / "f_####.png", "0"), "GALLIUM_DRIVER=nonexistent");
+  if (!osmesaBuilt()) GTEST_SKIP() << "this build has no OSMesa";
+  const Outcome o = runExecutable(renderArgs(out / "frames" / "f_####.png", "0"),
+                                  "ARTICULA_GL=osmesa GALLIUM_DRIVER=nonexistent");
   EXPECT_EQ(o.exitCode, 3) << o.err;
   EXPECT_EQ(o.err,
             "articula: error: OSMesa: GALLIUM_DRIVER=nonexistent names a driver that libOSMesa "

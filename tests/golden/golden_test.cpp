@@ -2,12 +2,17 @@
 // `articula render` (loadScene, buildStage, makeRenderer, cameraFor, poseAt) at 320x240 and compared
 // with tests/golden/<scene>_<frame>.png by image::compare with its default thresholds.
 // ARTICULA_UPDATE_GOLDENS=1 writes the goldens instead (see README.md in this folder).
+// ARTICULA_GL=egl-device|egl-surfaceless|osmesa renders through that back end (default: auto), so
+// that CI runs the goldens once per back end; GoldenBackends compares the back ends with each other.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +21,8 @@
 #include "kinematics/figure.hpp"
 #include "pipeline/renderer_setup.hpp"
 #include "pipeline/stage.hpp"
+#include "render/gl_context.hpp"
+#include "render/render_test_support.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
@@ -40,17 +47,18 @@ struct Rig {
   render::Renderer renderer;
   geometry::Camera camera;
 
-  explicit Rig(const std::string& name)
+  explicit Rig(const std::string& name, const render::GlRequest& gl = render::test::requestedGl())
       : scene(scene::loadScene(fs::path(ARTICULA_SOURCE_DIR) / "scenes" / (name + ".yaml"),
                                {{fs::path(ARTICULA_SOURCE_DIR "/assets")}})),
         stage(pipeline::buildStage(scene)),
-        renderer(pipeline::makeRenderer(scene, stage, settings())),
+        renderer(pipeline::makeRenderer(scene, stage, settings(gl))),
         camera(pipeline::cameraFor(scene, stage, kWidth, kHeight)) {}
 
-  static render::Settings settings() {
+  static render::Settings settings(const render::GlRequest& gl) {
     render::Settings s;  // what `articula render --size 320x240` uses
     s.width = kWidth;
     s.height = kHeight;
+    s.gl = gl;
     return s;
   }
 
@@ -116,6 +124,38 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                            name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
                            return name;
                          });
+
+// On llvmpipe every back end runs the same rasteriser: the goldens' frames are byte-identical
+// through each back end this build has (egl-device where its device is Mesa's software one).
+TEST(GoldenBackends, EveryBuiltBackEndGivesTheSameBytesOnLlvmpipe) {
+  std::vector<render::GlRequest> requests;
+  for (const render::GlBackend backend : render::builtGlBackends())
+    if (backend != render::GlBackend::EglDevice) requests.push_back({.backend = backend, .device = std::nullopt});
+  requests.push_back({.backend = render::GlBackend::EglDevice, .device = 0});
+  for (const char* scene : {"ur5", "puma560", "stanford_arm", "walker", "interpolation"}) {
+    std::vector<image::Image> reference;
+    std::string referenceName;
+    for (const render::GlRequest& request : requests) {
+      Rig rig(scene, request);
+      const render::GlContext& context = rig.renderer.context();
+      const std::string backend = std::string(render::name(context.backend())) + " " + context.device();
+      if (context.glRenderer().find("llvmpipe") == std::string::npos) continue;  // a GPU: differs
+      std::vector<image::Image> frames;
+      for (const int f : goldenFrames(rig.scene)) frames.push_back(rig.frame(f));
+      if (reference.empty()) {
+        reference = std::move(frames);
+        referenceName = backend;
+        continue;
+      }
+      for (std::size_t i = 0; i < frames.size(); ++i) {
+        const image::CompareOptions exact{.threshold = 0, .maxFraction = 0};
+        EXPECT_EQ(reference[i], frames[i])
+            << scene << " frame " << i << ": " << backend << " against " << referenceName << ": "
+            << image::summary(image::compare(reference[i], frames[i], exact), exact);
+      }
+    }
+  }
+}
 
 // The tolerances must catch real changes, not only pass equal images.
 

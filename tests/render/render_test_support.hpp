@@ -6,12 +6,26 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "image/image.hpp"
+#include "render/gl_context.hpp"
 
 namespace articula::render::test {
+
+// The back end named by ARTICULA_GL ("auto" or unset: auto), so that CI runs the tests that draw
+// once per back end. A name that is no back end throws std::invalid_argument.
+inline GlRequest requestedGl() {
+  const char* value = std::getenv("ARTICULA_GL");
+  if (value == nullptr || *value == '\0' || std::string(value) == "auto") return {};
+  const std::optional<GlBackend> backend = parseGlBackend(value);
+  if (!backend) throw std::invalid_argument(std::string("ARTICULA_GL=") + value + " names no GL back end");
+  return {.backend = backend, .device = std::nullopt};
+}
 
 // Writes the image to ARTICULA_BINARY_DIR/test_output/render/NAME.pam and returns the path.
 inline std::string writeImage(const image::Image& image, const std::string& name) {

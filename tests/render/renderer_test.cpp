@@ -28,6 +28,7 @@ Settings smallSettings() {
   Settings s;
   s.width = kWidth;
   s.height = kHeight;
+  s.gl = test::requestedGl();  // ARTICULA_GL: the back end CI runs these tests on
   return s;
 }
 

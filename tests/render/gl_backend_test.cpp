@@ -1,16 +1,20 @@
-// The OSMesa context, GL object handles, shader errors and the read-back row order, on the real
-// llvmpipe context. The suite is named `osmesa` so that `ctest -R osmesa` selects it.
+// Each GL back end this build has (egl-device on device 0, Mesa's software device here), and on
+// each of them GL object handles, shader errors and the read-back row order. A test's name ends
+// with its back end, so that `ctest -R osmesa` (or egl_surfaceless, egl_device) selects one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "common/error.hpp"
 #include "image/color.hpp"
 #include "render/gl_objects.hpp"
-#include "render/osmesa_context.hpp"
+#include "render/egl_context.hpp"
+#include "render/gl_context.hpp"
 #include "render/readback.hpp"
 #include "render/renderer.hpp"
 #include "render/shaders.hpp"
@@ -24,8 +28,7 @@ static_assert(!std::is_copy_constructible_v<Buffer> && !std::is_copy_assignable_
 static_assert(std::is_nothrow_move_constructible_v<Program> &&
               std::is_nothrow_move_assignable_v<Program>);
 static_assert(!std::is_copy_constructible_v<Framebuffer> && !std::is_copy_constructible_v<Shader>);
-static_assert(!std::is_copy_constructible_v<OsmesaContext> &&
-              !std::is_move_constructible_v<OsmesaContext>);
+static_assert(!std::is_copy_constructible_v<EglContext> && !std::is_move_constructible_v<EglContext>);
 
 constexpr std::string_view kVersion = "#version 330 core\n";
 
@@ -71,11 +74,27 @@ struct Target {
   return ::testing::AssertionSuccess();
 }
 
-TEST(osmesa, ContextIsCoreProfile33OrLaterOnLlvmpipe) {
-  OsmesaContext context;
+// The back ends under test: every one built, egl-device on device 0 by index.
+std::vector<GlRequest> backendsUnderTest() {
+  std::vector<GlRequest> requests;
+  for (const GlBackend backend : builtGlBackends())
+    requests.push_back({.backend = backend,
+                        .device = backend == GlBackend::EglDevice ? std::optional(0) : std::nullopt});
+  return requests;
+}
+
+class GlBackendTest : public testing::TestWithParam<GlRequest> {
+ protected:
+  const std::unique_ptr<GlContext> context_ = createGlContext(GetParam());
+};
+
+TEST_P(GlBackendTest, ContextIsCoreProfile33OrLaterOnLlvmpipe) {
+  GlContext& context = *context_;
   EXPECT_TRUE(context.isCurrent());
+  EXPECT_EQ(context.backend(), GetParam().backend);
   EXPECT_NE(context.glRenderer().find("llvmpipe"), std::string::npos) << context.glRenderer();
   EXPECT_NE(context.glVersion().find("Core Profile"), std::string::npos) << context.glVersion();
+  EXPECT_EQ(context.device(), context.backend() == GlBackend::EglDevice ? "EGL device 0 (software)" : "");
   GLint major = 0, minor = 0, profile = 0;
   glGetIntegerv(GL_MAJOR_VERSION, &major);
   glGetIntegerv(GL_MINOR_VERSION, &minor);
@@ -90,8 +109,7 @@ TEST(osmesa, ContextIsCoreProfile33OrLaterOnLlvmpipe) {
 
 // Clear to one colour, draw an off-centre rectangle in the top-left with a shader, read back:
 // the rectangle must land in the Image's top-left (rows top-down), with exact edges and colours.
-TEST(osmesa, FramebufferReadbackIsTopDownWithExactPixels) {
-  OsmesaContext context;
+TEST_P(GlBackendTest, FramebufferReadbackIsTopDownWithExactPixels) {
   constexpr int w = 64, h = 48;
   Target target(w, h);
   const Shader vs = compileShader(GL_VERTEX_SHADER, {kVersion, kRectVert}, "rect.vert");
@@ -140,8 +158,7 @@ TEST(osmesa, FramebufferReadbackIsTopDownWithExactPixels) {
 
 // The shaders write sRGB-encoded values into RGBA8 themselves: check common.glsl's encoding
 // against the CPU's through the whole path (shader, framebuffer, glReadPixels).
-TEST(osmesa, SrgbEncodingInTheShaderReadsBackAsExpected) {
-  OsmesaContext context;
+TEST_P(GlBackendTest, SrgbEncodingInTheShaderReadsBackAsExpected) {
   Target target(4, 1);
   constexpr std::string_view frag = R"(
 out vec4 fragColor;
@@ -168,8 +185,7 @@ void main() {
   EXPECT_EQ(image.pixel(0, 0)[0], 188);  // 0.5 linear is 0.735 in sRGB
 }
 
-TEST(osmesa, ShaderCompileErrorNamesTheShaderAndGivesTheLog) {
-  OsmesaContext context;
+TEST_P(GlBackendTest, ShaderCompileErrorNamesTheShaderAndGivesTheLog) {
   try {
     compileShader(GL_FRAGMENT_SHADER, {kVersion, "void main() { undefinedThing = 1.0; }\n"},
                   "broken.frag");
@@ -181,8 +197,7 @@ TEST(osmesa, ShaderCompileErrorNamesTheShaderAndGivesTheLog) {
   }
 }
 
-TEST(osmesa, ProgramLinkErrorNamesTheProgram) {
-  OsmesaContext context;
+TEST_P(GlBackendTest, ProgramLinkErrorNamesTheProgram) {
   // The fragment stage calls a function that no stage defines: compiles, does not link.
   const Shader vs = compileShader(
       GL_VERTEX_SHADER, {kVersion, "void main() { gl_Position = vec4(0.0); }\n"}, "a.vert");
@@ -198,8 +213,7 @@ TEST(osmesa, ProgramLinkErrorNamesTheProgram) {
   }
 }
 
-TEST(osmesa, GlObjectMoveZeroesTheSourceAndDestructionDeletes) {
-  OsmesaContext context;
+TEST_P(GlBackendTest, GlObjectMoveZeroesTheSourceAndDestructionDeletes) {
   GLuint name = 0;
   {
     Buffer a = Buffer::create();
@@ -219,7 +233,7 @@ TEST(osmesa, GlObjectMoveZeroesTheSourceAndDestructionDeletes) {
   EXPECT_EQ(glIsBuffer(name), GL_FALSE);
 }
 
-TEST(osmesa, EveryEmbeddedShaderIsThere) {
+TEST(EmbeddedShaders, EveryEmbeddedShaderIsThere) {
   for (const char* name :
        {"common.glsl", "lighting.glsl", "mesh.vert", "mesh.frag", "shadow.vert", "shadow.frag",
         "ground.vert", "ground.frag", "fullscreen.vert", "background.frag", "fxaa.frag"}) {
@@ -227,6 +241,13 @@ TEST(osmesa, EveryEmbeddedShaderIsThere) {
   }
   EXPECT_THROW(embeddedShader("missing.frag"), std::out_of_range);
 }
+
+INSTANTIATE_TEST_SUITE_P(Built, GlBackendTest, testing::ValuesIn(backendsUnderTest()),
+                         [](const testing::TestParamInfo<GlRequest>& p) {
+                           std::string label(name(*p.param.backend));
+                           std::replace(label.begin(), label.end(), '-', '_');
+                           return label;
+                         });
 
 }  // namespace
 }  // namespace articula::render
