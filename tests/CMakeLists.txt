@@ -49,6 +49,6 @@ articula_test(pipeline LIBS articula::pipeline)
 # The command line end to end: tests/commands on what fails or answers before a GL context is made
 # (usage, pose, the bad corpus of scenes and command lines, no context to be had), tests/cli on the
 # runs that make one; both are labelled cli.
-articula_test(commands RUNS_ARTICULA LIBS articula::cli LABELS cli)
+articula_test(commands RUNS_ARTICULA LIBS articula::cli articula::render LABELS cli)
 articula_test(cli RUNS_ARTICULA LIBS articula::io articula::image LABELS gl)
 articula_test(golden LIBS articula::pipeline LABELS gl)

@@ -9,13 +9,16 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/run.hpp"
+#include "render/gl_context.hpp"
 #include "support/bad_corpus.hpp"
 #include "support/run_support.hpp"
 
@@ -232,12 +235,18 @@ TEST_F(MeshPaths, AllowPathLetsAnotherFolderIn) {
 // ---- No GL context: exit 3, nothing written
 // -----------------------------------------------
 
+bool osmesaBuilt() {
+  const std::span<const render::GlBackend> built = render::builtGlBackends();
+  return std::find(built.begin(), built.end(), render::GlBackend::Osmesa) != built.end();
+}
+
 TEST(Reliability, NoGlContextExitsThreeSayingWhatWasTriedAndWritesNothing) {
   const fs::path out = freshDir("no_gl");
   // Mesa cannot offer the 3.3 core profile articula asks for when told to expose GL 2.1 only, so
   // OSMesaCreateContextAttribs fails as it does on a machine without a usable driver.
+  if (!osmesaBuilt()) GTEST_SKIP() << "this build has no OSMesa";
   const Outcome o = runExecutable(renderArgs(out / "frames" / "f_####.png", "0-2"),
-                                  "MESA_GL_VERSION_OVERRIDE=2.1");
+                                  "ARTICULA_GL=osmesa MESA_GL_VERSION_OVERRIDE=2.1");
   EXPECT_EQ(o.exitCode, 3) << o.err;
   EXPECT_EQ(o.err,
             "articula: error: OSMesa: OSMesaCreateContextAttribs failed for an OpenGL 3.3 "
@@ -254,7 +263,7 @@ TEST(Reliability, NoGlContextExitsThreeSayingWhatWasTriedAndWritesNothing) {
 TEST(Reliability, AnUnknownGalliumDriverExitsThreeInsteadOfCrashingInMesa) {
   const fs::path out = freshDir("unknown_gallium_driver");
   const Outcome o =
-      runExecutable(renderArgs(out / "frames" / "f_####.png", "0"), "GALLIUM_DRIVER=nonexistent");
+      runExecutable(renderArgs(out / "frames" / "f_####.png", "0"), "ARTICULA_GL=osmesa GALLIUM_DRIVER=nonexistent");
   EXPECT_EQ(o.exitCode, 3) << o.err;
   EXPECT_EQ(o.err,
             "articula: error: OSMesa: GALLIUM_DRIVER=nonexistent names a driver that libOSMesa "
