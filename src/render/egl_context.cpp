@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
+#include <set>
 #include <mutex>
 #include <string_view>
 #include <utility>
@@ -83,20 +83,22 @@ void requireClientExtensions(std::string_view prefix, std::initializer_list<std:
   throw EnvironmentError(std::string(prefix) + ": the EGL driver lacks " + missing);
 }
 
-// eglGetPlatformDisplay gives the same display for the same device, and eglTerminate ends every
-// context on it: a display is terminated when its last context goes.
+// eglGetPlatformDisplay gives the same display for the same device. A display, once initialised,
+// stays so until the process ends, never eglTerminate'd: that would unload Mesa's driver
+// (swrast_dri.so), whose few hundred bytes of never-freed state would then leak from an unmapped
+// library that no sanitizer suppression can name, and the next context on that display would pay
+// the driver's start-up again.
 std::mutex displayMutex;
-std::map<EGLDisplay, int> displayUsers;
+std::set<EGLDisplay> initialisedDisplays;
 
 void initializeDisplay(EGLDisplay display, std::string_view prefix, const std::string& what) {
   if (display == EGL_NO_DISPLAY)
     throw EnvironmentError(std::string(prefix) + ": eglGetPlatformDisplayEXT failed for " + what +
                            " (" + lastEglError() + ")");
   const std::lock_guard lock(displayMutex);
-  if (displayUsers[display]++ > 0) return;
+  if (initialisedDisplays.contains(display)) return;
   EGLint major = 0, minor = 0;
   if (eglInitialize(display, &major, &minor) == EGL_FALSE) {
-    displayUsers.erase(display);
     const std::string error = lastEglError();
     const std::string environment = mesaEnvironment();
     throw EnvironmentError(std::string(prefix) + ": eglInitialize failed for " + what + " (" +
@@ -105,13 +107,7 @@ void initializeDisplay(EGLDisplay display, std::string_view prefix, const std::s
                                 ? std::string()
                                 : "; Mesa's environment has " + environment + ", which may forbid it"));
   }
-}
-
-void releaseDisplay(EGLDisplay display) {
-  const std::lock_guard lock(displayMutex);
-  if (--displayUsers[display] > 0) return;
-  displayUsers.erase(display);
-  eglTerminate(display);
+  initialisedDisplays.insert(display);
 }
 
 // An OpenGL 3.3 core context on an initialised display, without a config where the display allows
@@ -275,7 +271,6 @@ EglContext::EglContext(GlBackend backend, void* display, std::string device)
   } catch (...) {
     forgetIfCurrent();
     if (context_ != nullptr) eglDestroyContext(display_, context_);
-    releaseDisplay(display_);
     throw;
   }
 }
@@ -283,7 +278,6 @@ EglContext::EglContext(GlBackend backend, void* display, std::string device)
 EglContext::~EglContext() {
   forgetIfCurrent();
   eglDestroyContext(display_, context_);
-  releaseDisplay(display_);
 }
 
 std::unique_ptr<EglContext> EglContext::surfaceless() {
