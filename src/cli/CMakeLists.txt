@@ -1,7 +1,7 @@
 # cli reads argv, runs the commands and prints; the frame loop and the readings it prints come from
 # the pipeline, the scene, meshes, images and settings it passes along from the modules below.
-articula_module(cli PUBLIC_DEPS articula::common
-                PRIVATE_DEPS articula::pipeline articula::scene articula::render articula::io articula::image
+articula_module(cli PUBLIC_DEPS articula::common articula::render
+                PRIVATE_DEPS articula::pipeline articula::scene articula::io articula::image
                              articula::kinematics articula::canvas CLI11::CLI11 Threads::Threads)
 target_compile_definitions(articula_cli PRIVATE ARTICULA_VERSION="${PROJECT_VERSION}")
 

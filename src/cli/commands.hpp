@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/gl_choice.hpp"
+
 namespace articula::cli {
 
 struct PoseOptions {
@@ -48,6 +50,7 @@ struct RenderOptions {
   std::optional<std::string> shard;   // "K/N"
   bool shardFromEnv = false;
   int shardCount = 0;                 // with --shard-from-env; needed for JOB_COMPLETION_INDEX
+  GlOptions gl;
 };
 int renderCommand(const RenderOptions&, std::ostream& out, std::ostream& err);
 
@@ -58,9 +61,19 @@ struct PreviewOptions {
   int cellSize = 256;                         // pixels, each view is cellSize x cellSize
   std::optional<std::filesystem::path> turntable;  // instead: DIR/<stem>/frame_####.png per asset
   int frames = 36;                            // turntable frames per asset
+  GlOptions gl;
 };
 // A contact sheet (or turntable sequences) of mesh files. A file that fails to load gets a cell
 // that says why; the command then returns kNegative and names the files on err.
 int previewCommand(const PreviewOptions&, std::ostream& out, std::ostream& err);
+
+struct GlInfoOptions {
+  GlOptions gl;  // only the device: gl-info tries every back end
+  bool json = false;
+};
+// Tries every back end this build has (and says which it has not) and prints, for each, whether
+// it works here and its device, GL_RENDERER and GL_VERSION, or why it fails; then what auto takes.
+// kOk if at least one works, kEnvironment if none does.
+int glInfoCommand(const GlInfoOptions&, std::ostream& out, std::ostream& err);
 
 }  // namespace articula::cli

@@ -133,7 +133,9 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
   render::Settings settings;
   settings.width = settings.height = options.cellSize;
   settings.backFaceCulling = false;  // arbitrary files: open or inconsistently wound meshes too
+  settings.gl = glRequest(options.gl, processEnvironment);
   render::Renderer renderer(settings);
+  noteSkippedGlBackends(renderer.skippedGlBackends(), err);
 
   std::vector<Asset> assets;
   for (const fs::path& file : options.assets) {

@@ -1,4 +1,4 @@
-// `articula render`: the main job. Frames are rendered on this thread (one OSMesa context per
+// `articula render`: the main job. Frames are rendered on this thread (one GL context per
 // process) and encoded to PNG on worker threads; every frame is a pure function of (scene, f).
 #include <unistd.h>
 
@@ -151,11 +151,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   settings.aa = parseAa(options.aa);
   settings.transparentBackground = options.background == "transparent";
   settings.showFrames = options.showFrames;
-  // A stopgap until the command line has --gl: ARTICULA_GL names the back end (empty: auto).
-  if (const char* gl = std::getenv("ARTICULA_GL"); gl != nullptr && *gl != '\0' && std::string_view(gl) != "auto") {
-    settings.gl.backend = render::parseGlBackend(gl);
-    if (!settings.gl.backend) throw InputError(std::string("ARTICULA_GL=") + gl + " names no GL back end");
-  }
+  settings.gl = glRequest(options.gl, processEnvironment);
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
   const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);
 
@@ -187,10 +183,11 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     todo.push_back(f);
   }
 
+  if (!options.quiet) noteSkippedGlBackends(renderer.skippedGlBackends(), err);
   Progress progress(err, options.quiet, ::isatty(STDERR_FILENO) != 0, todo.size());
   progress.line("articula: " + scene.file.string() + ": " + std::to_string(todo.size()) + " of " +
                 std::to_string(frameCount) + " frames at " + std::to_string(options.width) + "x" +
-                std::to_string(options.height) + " on " + renderer.glRenderer());
+                std::to_string(options.height) + " on " + describe(renderer.context()));
   const auto count = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); };
   if (todo.size() < frames.size())
     progress.line("articula: skipping " + count(frames.size() - todo.size()) + " already rendered");

@@ -49,6 +49,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       ->excludes(shardOpt);
   renderCmd->add_option("--shard-count", render.shardCount, "number of shards, with --shard-from-env (Kubernetes)")
       ->check(CLI::Range(1, 1000000));
+  addGlOptions(*renderCmd, render.gl);
 
   PoseOptions pose;
   CLI::App* poseCmd = app.add_subcommand("pose", "print link poses and the end effector's state vector as JSON");
@@ -84,6 +85,13 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   previewCmd->add_option("--turntable", preview.turntable,
                          "instead of a sheet, write DIR/<file stem>/frame_####.png for each file");
   previewCmd->add_option("--frames", preview.frames, "frames per turntable [36]")->check(CLI::Range(1, 100000));
+  addGlOptions(*previewCmd, preview.gl);
+
+  GlInfoOptions glInfo;
+  CLI::App* glInfoCmd =
+      app.add_subcommand("gl-info", "list the OpenGL back ends this build has and which of them work here");
+  addGlOptions(*glInfoCmd, glInfo.gl, false);
+  glInfoCmd->add_flag("--json", glInfo.json, "print JSON instead of text");
 
   // CLI11 reads an unknown word as a positional argument; name it as a command instead.
   if (args.size() > 1 && !args[1].empty() && args[1][0] != '-') {
@@ -137,6 +145,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       }
       return previewCommand(preview, out, err);
     }
+    if (glInfoCmd->parsed()) return glInfoCommand(glInfo, out, err);
     err << "articula: error: no command\n" << kUsage;
     return kBadInput;
   } catch (const scene::SceneError& e) {

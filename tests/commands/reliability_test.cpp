@@ -261,6 +261,7 @@ TEST(Reliability, NoGlContextExitsThreeSayingWhatWasTriedAndWritesNothing) {
 // driver libOSMesa does not have, and the process would die of SIGSEGV inside it: the context
 // refuses such a value first.
 TEST(Reliability, AnUnknownGalliumDriverExitsThreeInsteadOfCrashingInMesa) {
+  if (!osmesaBuilt()) GTEST_SKIP() << "this build has no OSMesa";
   const fs::path out = freshDir("unknown_gallium_driver");
   const Outcome o =
       runExecutable(renderArgs(out / "frames" / "f_####.png", "0"), "ARTICULA_GL=osmesa GALLIUM_DRIVER=nonexistent");
