@@ -50,5 +50,5 @@ articula_test(pipeline LIBS articula::pipeline)
 # (usage, pose, the bad corpus of scenes and command lines, no context to be had), tests/cli on the
 # runs that make one; both are labelled cli.
 articula_test(commands RUNS_ARTICULA LIBS articula::cli articula::render LABELS cli)
-articula_test(cli RUNS_ARTICULA LIBS articula::io articula::image LABELS gl)
+articula_test(cli RUNS_ARTICULA LIBS articula::io articula::image articula::render LABELS gl)
 articula_test(golden LIBS articula::pipeline LABELS gl)

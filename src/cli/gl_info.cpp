@@ -98,9 +98,7 @@ int glInfoCommand(const GlInfoOptions& options, std::ostream& out, std::ostream&
   std::vector<Trial> trials;
   for (const render::GlBackend backend : everyGlBackend()) {
     const bool inBuild = std::find(built.begin(), built.end(), backend) != built.end();
-    Trial trial;
-    if (inBuild) trial = attempt({.backend = backend, .device = device}, nullptr);
-    trial.backend = backend;
+    Trial trial = attempt({.backend = backend, .device = device}, nullptr);  // one not built says so
     trial.built = inBuild;
     trials.push_back(trial);
   }
