@@ -1,21 +1,37 @@
 #!/usr/bin/env bash
 # Whole-render benchmark (docs/PERFORMANCE.md, "Whole renders (issue 5)"). Builds nothing.
 #
-#   bench/render.sh BUILD_DIR [REPEATS]
+#   bench/render.sh BUILD_DIR [REPEATS] [BACKEND]
+#   bench/render.sh BUILD_DIR --compare-backends [PAIRS]
 #
 # BUILD_DIR must hold a Release build of `articula` and, for the stage figures, of
 # `bench/bench_render_stages` (configure with -DARTICULA_BUILD_BENCH=ON). Generates the reference
 # scene (bench/make_heavy_arm: a 6-link arm, 96 768 triangles per frame) into BUILD_DIR/bench-data,
 # writes frames into BUILD_DIR/bench-out (removed afterwards) and prints Markdown tables on stdout.
-# REPEATS (default 3): each timed run is repeated and the median reported.
+# REPEATS (default 3): each timed run is repeated and the median reported. BACKEND: the GL back
+# end, as for articula's --gl [ARTICULA_GL, else auto]; the Machine section names the one taken
+# and its GL_RENDERER. When gl-info finds a hardware EGL device, a GPU section follows (1080p and
+# 4K, 4x MSAA, about 100k and 1M triangles), so the figure can be taken on a GPU machine.
+#
+# --compare-backends: only egl-surfaceless against osmesa, alternated in one run (A B A B, PAIRS
+# pairs, default 3): the whole process's frames/s (120 frames, 1280x720, msaa) and the time to
+# the first PNG (median of 5 per pair), each back end's median and range over the pairs.
 set -euo pipefail
 
 if [[ $# -lt 1 ]]; then
-  echo "usage: bench/render.sh BUILD_DIR [REPEATS]" >&2
+  echo "usage: bench/render.sh BUILD_DIR [REPEATS] [BACKEND] | BUILD_DIR --compare-backends [PAIRS]" >&2
   exit 2
 fi
 build=$(cd "$1" && pwd)
-repeats=${2:-3}
+compare=0
+if [[ ${2:-} == --compare-backends ]]; then
+  compare=1
+  pairs=${3:-3}
+  repeats=1
+else
+  repeats=${2:-3}
+  [[ -n ${3:-} ]] && export ARTICULA_GL=$3
+fi
 here=$(cd "$(dirname "$0")" && pwd)
 articula=$build/articula
 stages=$build/bench/bench_render_stages
@@ -48,17 +64,78 @@ render_seconds() {
   echo "$a $b" | awk '{printf "%.4f\n", $2 - $1}'
 }
 
+# The header line of a render: "articula: SCENE: N of M frames at WxH on BACKEND, [DEVICE, ]GL_RENDERER".
+header_line() {
+  rm -rf "$out"
+  "$articula" render "$scene" --allow-path "$data" -o "$out/frame_####.png" --frames 0 --size 64x64 "$@" 2>&1 |
+    grep -m1 "^articula: $scene:"
+  rm -rf "$out"
+}
+
 echo "## Machine"
 echo
 echo "- CPU: $(lscpu | sed -n 's/^Model name:[[:space:]]*//p'), nproc $(nproc)"
-rm -rf "$out"
-first_line=$("$articula" render "$scene" --allow-path "$data" -o "$out/frame_####.png" --frames 0 --size 64x64 2>&1)
-first_line=${first_line%%$'\n'*}
-rm -rf "$out"
-echo "- articula's first line: \`$first_line\`"
-echo "- Mesa (libosmesa6): $(dpkg-query -W -f='${Version}' libosmesa6 2>/dev/null || echo unknown)"
+if ((compare)); then
+  for backend in egl-surfaceless osmesa; do echo "- $backend: \`$(header_line --gl "$backend")\`"; done
+else
+  echo "- GL back end (${ARTICULA_GL:-auto}), articula's first line: \`$(header_line)\`"
+fi
+echo "- Mesa: $(dpkg-query -W -f='${Version}' libegl-mesa0 2>/dev/null || echo unknown)"
 echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC'), load average at start: $(load)"
 echo
+
+if ((compare)); then
+  # Frames/s of one whole process and the median time to the first PNG, for one back end.
+  whole_fps() { render_seconds "$scene" --frames "0-$((frames - 1))" --size "$size" --aa msaa --gl "$1" |
+    awk -v n="$frames" '{printf "%.2f\n", n / $1}'; }
+  first_png() { for _ in $(seq 5); do render_seconds "$scene" --frames 0 --size "$size" --aa msaa --gl "$1"; done | median; }
+  declare -A fps ttf
+  for pair in $(seq "$pairs"); do
+    for backend in egl-surfaceless osmesa; do
+      fps[$backend]+="$(whole_fps "$backend") "
+      ttf[$backend]+="$(first_png "$backend") "
+    done
+    echo "pair $pair done, load $(load)" >&2
+  done
+  summary() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {m = NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2; printf "%.2f (%.2f-%.2f)", m, a[1], a[NR]}'; }
+  echo "## EGL surfaceless vs OSMesa: $pairs alternated pairs, $frames frames at $size, msaa (median (range) over the pairs)"
+  echo
+  echo "| back end | whole process (frames/s) | time to the first PNG (s) | runs (frames/s) |"
+  echo "|---|---|---|---|"
+  for backend in egl-surfaceless osmesa; do
+    echo "| $backend | $(summary <<<"${fps[$backend]}") | $(summary <<<"${ttf[$backend]}") | ${fps[$backend]% } |"
+  done
+  echo
+  
+# A GPU: only where gl-info finds a hardware EGL device (llvmpipe takes minutes at 4K).
+if "$articula" gl-info --json | grep -q '"device": "EGL device [0-9]* (hardware'; then
+  gpu_data=$build/bench-data-1m
+  python3 "$here/make_heavy_arm" "$gpu_data" --segments 416 >&2  # 6 x 172 224 = 1 033 344 triangles
+  echo "## GPU: \`$(header_line --gl egl-device)\`"
+  echo
+  echo "4x MSAA, $frames frames, whole process (start-up included), median of $repeats; time to the first PNG, median of 5."
+  echo
+  echo "| triangles per frame | size | whole process (frames/s) | time to the first PNG (s) | load |"
+  echo "|---|---|---|---|---|"
+  for triangles in 96768 1033344; do
+    if [[ $triangles == 96768 ]]; then gpu_scene=$scene; gpu_allow=$data; else gpu_scene=$gpu_data/heavy_arm.yaml; gpu_allow=$gpu_data; fi
+    for gpu_size in 1920x1080 3840x2160; do
+      gpu_seconds() { rm -rf "$out"; local a b; a=$(now)
+        "$articula" render "$gpu_scene" --allow-path "$gpu_allow" -o "$out/frame_####.png" --size "$gpu_size" --aa msaa --gl egl-device -q "$@"
+        b=$(now); rm -rf "$out"; echo "$a $b" | awk '{printf "%.4f\n", $2 - $1}'; }
+      whole=$(for _ in $(seq "$repeats"); do gpu_seconds --frames "0-$((frames - 1))"; done | median)
+      first=$(for _ in $(seq 5); do gpu_seconds --frames 0; done | median)
+      echo "| $triangles | $gpu_size | $(awk -v n="$frames" -v s="$whole" 'BEGIN {printf "%.2f", n / s}') | $first | $(load) |"
+    done
+  done
+  echo
+else
+  echo "No hardware EGL device here (\`articula gl-info\`): the GPU section is skipped."
+  echo
+fi
+echo "Load average at the end: $(load)"
+  exit 0
+fi
 
 echo "## Frames/s: $frames frames at $size, shadows on, PNG level 1, no filter"
 echo
@@ -127,6 +204,33 @@ if ((have_stages)); then
   echo "|---|---|---|---|---|"
   "$stages" png "$scene" 1280x720 "$data"
   "$stages" png "$scene" 1920x1080 "$data"
+  echo
+fi
+
+# A GPU: only where gl-info finds a hardware EGL device (llvmpipe takes minutes at 4K).
+if "$articula" gl-info --json | grep -q '"device": "EGL device [0-9]* (hardware'; then
+  gpu_data=$build/bench-data-1m
+  python3 "$here/make_heavy_arm" "$gpu_data" --segments 416 >&2  # 6 x 172 224 = 1 033 344 triangles
+  echo "## GPU: \`$(header_line --gl egl-device)\`"
+  echo
+  echo "4x MSAA, $frames frames, whole process (start-up included), median of $repeats; time to the first PNG, median of 5."
+  echo
+  echo "| triangles per frame | size | whole process (frames/s) | time to the first PNG (s) | load |"
+  echo "|---|---|---|---|---|"
+  for triangles in 96768 1033344; do
+    if [[ $triangles == 96768 ]]; then gpu_scene=$scene; gpu_allow=$data; else gpu_scene=$gpu_data/heavy_arm.yaml; gpu_allow=$gpu_data; fi
+    for gpu_size in 1920x1080 3840x2160; do
+      gpu_seconds() { rm -rf "$out"; local a b; a=$(now)
+        "$articula" render "$gpu_scene" --allow-path "$gpu_allow" -o "$out/frame_####.png" --size "$gpu_size" --aa msaa --gl egl-device -q "$@"
+        b=$(now); rm -rf "$out"; echo "$a $b" | awk '{printf "%.4f\n", $2 - $1}'; }
+      whole=$(for _ in $(seq "$repeats"); do gpu_seconds --frames "0-$((frames - 1))"; done | median)
+      first=$(for _ in $(seq 5); do gpu_seconds --frames 0; done | median)
+      echo "| $triangles | $gpu_size | $(awk -v n="$frames" -v s="$whole" 'BEGIN {printf "%.2f", n / s}') | $first | $(load) |"
+    done
+  done
+  echo
+else
+  echo "No hardware EGL device here (\`articula gl-info\`): the GPU section is skipped."
   echo
 fi
 echo "Load average at the end: $(load)"

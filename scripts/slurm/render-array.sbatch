@@ -8,7 +8,10 @@
 #   ARTICULA_ARGS="--allow-path $PWD/assets" \
 #     sbatch --array=0-7 scripts/slurm/render-array.sbatch
 #
-# or the same with sbatch --export=ALL,SCENE=...,OUT=... (values without commas).
+# or the same with sbatch --export=ALL,SCENE=...,OUT=... (values without commas). On GPU nodes,
+# ask for one GPU per task and articula renders on it (docs/distributed.md):
+#
+#   SCENE=... OUT=... GL=egl-device sbatch --array=0-7 --gres=gpu:1 scripts/slurm/render-array.sbatch
 #
 #   ARTICULA       the articula executable [articula on PATH]; give an absolute path or one
 #                  relative to the submit folder (tasks start there, on a shared file system)
@@ -19,6 +22,11 @@
 #   SIZE           WxH, as for --size [articula's default]
 #   ARTICULA_ARGS  more options for `articula render`, split on spaces (e.g. "--aa fxaa
 #                  --allow-path /shared/assets")
+#   GL             the OpenGL back end, as for --gl [auto: a GPU when the task has one, else
+#                  llvmpipe through EGL surfaceless or OSMesa]
+#   GL_DEVICE      the GPU, as for --gl-device [the first GPU Slurm bound to the task]. With
+#                  --gres=gpu:N Slurm sets CUDA_VISIBLE_DEVICES, and articula counts GPUs in its
+#                  order, so 0 is always the task's own first GPU, whatever its number on the node
 #   SHARDS         only to rerun some tasks of an earlier array: the N of that array, with task ids
 #                  0..N-1 (sbatch --array=2,5 with SHARDS=8 redoes shards 2 and 5 of 8). Unset, N
 #                  comes from the array itself, which must then be a dense range like 0-7.
@@ -116,6 +124,8 @@ fi
 [ -n "${OUT:-}" ] && args+=(-o "$OUT")
 [ -n "${FRAMES:-}" ] && args+=(--frames "$FRAMES")
 [ -n "${SIZE:-}" ] && args+=(--size "$SIZE")
+[ -n "${GL:-}" ] && args+=(--gl "$GL")
+[ -n "${GL_DEVICE:-}" ] && args+=(--gl-device "$GL_DEVICE")
 if [ -n "${ARTICULA_ARGS:-}" ]; then
   read -r -a extra <<<"$ARTICULA_ARGS"  # split on spaces, no globbing
   args+=("${extra[@]}")
