@@ -106,34 +106,7 @@ if ((compare)); then
     echo "| $backend | $(summary <<<"${fps[$backend]}") | $(summary <<<"${ttf[$backend]}") | ${fps[$backend]% } |"
   done
   echo
-  
-# A GPU: only where gl-info finds a hardware EGL device (llvmpipe takes minutes at 4K).
-if "$articula" gl-info --json | grep -q '"device": "EGL device [0-9]* (hardware'; then
-  gpu_data=$build/bench-data-1m
-  python3 "$here/make_heavy_arm" "$gpu_data" --segments 416 >&2  # 6 x 172 224 = 1 033 344 triangles
-  echo "## GPU: \`$(header_line --gl egl-device)\`"
-  echo
-  echo "4x MSAA, $frames frames, whole process (start-up included), median of $repeats; time to the first PNG, median of 5."
-  echo
-  echo "| triangles per frame | size | whole process (frames/s) | time to the first PNG (s) | load |"
-  echo "|---|---|---|---|---|"
-  for triangles in 96768 1033344; do
-    if [[ $triangles == 96768 ]]; then gpu_scene=$scene; gpu_allow=$data; else gpu_scene=$gpu_data/heavy_arm.yaml; gpu_allow=$gpu_data; fi
-    for gpu_size in 1920x1080 3840x2160; do
-      gpu_seconds() { rm -rf "$out"; local a b; a=$(now)
-        "$articula" render "$gpu_scene" --allow-path "$gpu_allow" -o "$out/frame_####.png" --size "$gpu_size" --aa msaa --gl egl-device -q "$@"
-        b=$(now); rm -rf "$out"; echo "$a $b" | awk '{printf "%.4f\n", $2 - $1}'; }
-      whole=$(for _ in $(seq "$repeats"); do gpu_seconds --frames "0-$((frames - 1))"; done | median)
-      first=$(for _ in $(seq 5); do gpu_seconds --frames 0; done | median)
-      echo "| $triangles | $gpu_size | $(awk -v n="$frames" -v s="$whole" 'BEGIN {printf "%.2f", n / s}') | $first | $(load) |"
-    done
-  done
-  echo
-else
-  echo "No hardware EGL device here (\`articula gl-info\`): the GPU section is skipped."
-  echo
-fi
-echo "Load average at the end: $(load)"
+  echo "Load average at the end: $(load)"
   exit 0
 fi
 
