@@ -126,15 +126,18 @@ TEST(GlChoice, AutoWhenEveryBackEndFailsExitsThreeGivingEveryReasonOnce) {
 
 // Mesa's libEGL prints "libEGL warning: egl: failed to create dri2 screen" here on its own, once
 // per display it tries: articula keeps stderr to its one line unless the user set EGL_LOG_LEVEL.
+// When eglInitialize fails this way Mesa unloads its driver with a few kilobytes still allocated,
+// which LeakSanitizer (in the asan build) reports from the unmapped library and no suppression can
+// name: leak detection is off for these two runs only (ASAN_OPTIONS is ignored by other builds).
 TEST(GlChoice, LibEglsOwnWarningsAreSilencedUnlessTheUserAsksForThem) {
   const std::string message =
       "articula: error: EGL surfaceless: eglInitialize failed for Mesa's surfaceless platform "
       "(EGL_NOT_INITIALIZED); Mesa's environment has GALLIUM_DRIVER=nonexistent, which may forbid "
       "it\n";
-  Outcome o = renderWith("egl_warnings_silenced", "--gl egl-surfaceless", "-u EGL_LOG_LEVEL GALLIUM_DRIVER=nonexistent");
+  Outcome o = renderWith("egl_warnings_silenced", "--gl egl-surfaceless", "-u EGL_LOG_LEVEL GALLIUM_DRIVER=nonexistent ASAN_OPTIONS=detect_leaks=0");
   EXPECT_EQ(o.exitCode, 3) << o.err;
   EXPECT_EQ(o.err, message);
-  o = renderWith("egl_warnings_asked_for", "--gl egl-surfaceless", "EGL_LOG_LEVEL=warning GALLIUM_DRIVER=nonexistent");
+  o = renderWith("egl_warnings_asked_for", "--gl egl-surfaceless", "EGL_LOG_LEVEL=warning GALLIUM_DRIVER=nonexistent ASAN_OPTIONS=detect_leaks=0");
   EXPECT_EQ(o.exitCode, 3) << o.err;
   EXPECT_EQ(o.err, "libEGL warning: egl: failed to create dri2 screen\n" + message);
 }
