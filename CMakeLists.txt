@@ -23,7 +23,11 @@ target_compile_options(articula_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
   -Wold-style-cast -Woverloaded-virtual -Wdouble-promotion
   -Wimplicit-fallthrough -Wmisleading-indentation -Wduplicated-cond -Wlogical-op
-  $<$<BOOL:${ARTICULA_WERROR}>:-Werror>)
+  $<$<BOOL:${ARTICULA_WERROR}>:-Werror>
+  # GCC 12 reports false out-of-bounds copies inside libstdc++'s string concatenation at -O3
+  # (GCC bugs 105329 and 105651, fixed in 13), depending on inlining and on the lengths of the
+  # literals (the checkout's path among them): warnings, never errors, there.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=array-bounds -Wno-error=stringop-overflow -Wno-error=restrict>)
 
 if(ARTICULA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -2,6 +2,15 @@ include(GoogleTest)
 
 add_subdirectory(support)
 
+# One precompiled header for every test executable: GoogleTest and Eigen are parsed once per build
+# instead of once per test file (about a third of a test file's compile time, twice in CI: the
+# release and the sanitizer builds).
+add_library(articula_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/pch.cpp)
+target_link_libraries(articula_test_pch PRIVATE GTest::gtest GTest::gmock Eigen3::Eigen articula::warnings)
+target_precompile_headers(articula_test_pch PRIVATE
+  <gtest/gtest.h> <gmock/gmock.h> <Eigen/Geometry> <Eigen/Dense>
+  <algorithm> <cmath> <filesystem> <fstream> <string> <vector>)
+
 # articula_test(MODULE [RUNS_ARTICULA] [LIBS targets...] [LABELS more...]): one test executable
 # per folder tests/MODULE/, built from its .cpp files, every test labelled MODULE (so `ctest -L
 # MODULE` runs that module alone) and LABELS (`gl`: the tests that need an OSMesa context, so that
@@ -16,6 +25,7 @@ function(articula_test module)
     return()
   endif()
   add_executable(test_${module} ${sources})
+  target_precompile_headers(test_${module} REUSE_FROM articula_test_pch)
   target_link_libraries(test_${module} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main articula::warnings)
   target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_${module} PRIVATE articula::test_support)
