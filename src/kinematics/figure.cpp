@@ -16,10 +16,34 @@ using Matrix34 = Eigen::Matrix<double, 3, 4>;
                               "'): " + what);
 }
 
+const std::string& ownJointName(const LinkSpec& spec) {
+  return spec.jointName.empty() ? spec.name : spec.jointName;
+}
+
+void validateMimic(const std::vector<LinkSpec>& specs, size_t i) {
+  const LinkSpec& spec = specs[i];
+  const Mimic& mimic = *spec.mimic;
+  const JointVariable variable = jointTraits(spec.joint.type).variable;
+  if (variable == JointVariable::None) reject(i, spec.name, "a fixed joint cannot be a mimic");
+  if (mimic.link < 0 || static_cast<size_t>(mimic.link) >= specs.size() ||
+      static_cast<size_t>(mimic.link) == i) {
+    reject(i, spec.name, "mimic link index " + std::to_string(mimic.link) + " is not another link");
+  }
+  const LinkSpec& source = specs[static_cast<size_t>(mimic.link)];
+  if (source.mimic) reject(i, spec.name, "mimics '" + source.name + "', which is a mimic itself");
+  if (jointTraits(source.joint.type).variable != variable) {
+    reject(i, spec.name, "mimics '" + source.name + "', whose joint variable is of another kind");
+  }
+  if (!std::isfinite(mimic.multiplier) || !std::isfinite(mimic.offset)) {
+    reject(i, spec.name, "mimic multiplier or offset is not finite");
+  }
+}
+
 void validate(const std::vector<LinkSpec>& specs) {
   if (specs.empty()) throw std::invalid_argument("figure: no links");
-  std::unordered_set<std::string_view> seen;
+  std::unordered_set<std::string_view> seen, seenJoints;
   seen.reserve(specs.size());
+  seenJoints.reserve(specs.size());
   for (size_t i = 0; i < specs.size(); ++i) {
     const LinkSpec& spec = specs[i];
     const Joint& joint = spec.joint;
@@ -37,6 +61,10 @@ void validate(const std::vector<LinkSpec>& specs) {
                  std::to_string(i - 1) + ")");
     }
     if (!seen.insert(spec.name).second) reject(i, spec.name, "duplicate link name");
+    if (moves && !seenJoints.insert(ownJointName(spec)).second) {
+      reject(i, spec.name, "duplicate joint name '" + ownJointName(spec) + "'");
+    }
+    if (spec.mimic) validateMimic(specs, i);
     if (!joint.X_PJ.matrix().allFinite() || !joint.X_JL.matrix().allFinite() ||
         !joint.axis.allFinite() || !std::isfinite(joint.offset)) {
       reject(i, spec.name, "joint placement, axis or offset is not finite");
@@ -248,6 +276,11 @@ Figure::Figure(std::vector<LinkSpec> specs) {
       jointLink_.push_back(static_cast<int>(i));
       ++dof_;
     }
+    if (jointIndex_.back() >= 0) {
+      jointNames_.push_back(ownJointName(spec));
+      mimics_.push_back(spec.mimic);
+      if (!spec.mimic) independent_.push_back(jointIndex_.back());
+    }
     const CompiledLink compiled = compile(spec, jointIndex_.back(), program_.packets);
     const FkStep& step = program_.steps.emplace_back(compiled.step);
     if (jointTraits(spec.joint.type).rotates) {
@@ -257,6 +290,30 @@ Figure::Figure(std::vector<LinkSpec> specs) {
     parents_.push_back(spec.parent);
     joints_.push_back(spec.joint);
     limits_.push_back(spec.limits);
+  }
+  // A mimic follows a joint variable, which may come after it in the specs.
+  for (std::optional<Mimic>& mimic : mimics_) {
+    if (mimic) mimic->link = jointIndex_[static_cast<size_t>(mimic->link)];
+  }
+}
+
+int Figure::findJoint(std::string_view name) const {
+  for (size_t j = 0; j < jointNames_.size(); ++j) {
+    if (jointNames_[j] == name) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+void applyMimics(const Figure& figure, std::span<double> q) {
+  if (q.size() != static_cast<size_t>(figure.dof())) {
+    throw std::invalid_argument("applyMimics: q has " + std::to_string(q.size()) +
+                                " values for a figure of " + std::to_string(figure.dof()));
+  }
+  for (int j = 0; j < figure.dof(); ++j) {
+    if (const auto& mimic = figure.mimic(j)) {
+      q[static_cast<size_t>(j)] =
+          mimic->multiplier * q[static_cast<size_t>(mimic->link)] + mimic->offset;
+    }
   }
 }
 

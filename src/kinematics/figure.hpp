@@ -17,6 +17,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "kinematics/detail/fk_program.hpp"
@@ -39,18 +40,38 @@ struct Joint {
   Eigen::Isometry3d X_JL = Eigen::Isometry3d::Identity();
 };
 
-// One link as handed to the Figure builder.
+// A joint that follows another: its variable is multiplier * q_source + offset (URDF's <mimic>,
+// a gripper's second finger). Its own entry in q is overwritten by applyMimics.
+struct Mimic {
+  int link = -1;  // the link whose joint is followed (index into the spec list)
+  double multiplier = 1.0;
+  double offset = 0.0;  // in the followed joint's variable's units: rad or m
+};
+
+// One link as handed to the Figure builder. (A constructor rather than an aggregate, so that the
+// many {name, parent, joint, limits} lists need not spell the rarer trailing members.)
 struct LinkSpec {
+  LinkSpec() = default;
+  LinkSpec(std::string linkName, int parentIndex, Joint linkJoint,
+           std::optional<JointLimits> jointLimits, std::string ownJointName = {},
+           std::optional<Mimic> follows = std::nullopt)
+      : name(std::move(linkName)), parent(parentIndex), joint(linkJoint), limits(jointLimits),
+        jointName(std::move(ownJointName)), mimic(follows) {}
+
   std::string name;
   int parent = -1;  // index into the spec list; -1 only for the root (the first link)
   Joint joint;
   std::optional<JointLimits> limits;
+  // The joint's own name (URDF's <joint name>); empty: the joint is named by its link.
+  std::string jointName;
+  std::optional<Mimic> mimic;  // moving joints only
 };
 
-// How far from 1 the norm of a moving (not Fixed) joint's axis may be before Figure rejects it
-// (an axis typed with 7 digits passes; Figure renormalises what it accepts). The scene loader
-// should reject with a located diagnostic first, with this same tolerance.
-inline constexpr double kAxisUnitTolerance = 1e-6;
+// How far from 1 the norm of a moving (not Fixed) joint's axis may be before Figure rejects it;
+// Figure renormalises what it accepts. Loose enough for the 4-digit axes of published robot
+// descriptions ([0, -0.7071, 0.7071] is 1 - 1.6e-5), tight enough to catch a typo. The scene
+// readers reject with a located diagnostic first, with this same tolerance.
+inline constexpr double kAxisUnitTolerance = 1e-3;
 
 // Immutable figure: flat arrays in parent-before-child order (the order of the specs, which the
 // constructor checks). Joint variables are numbered in declaration order over the non-fixed links.
@@ -63,9 +84,12 @@ class Figure {
   Figure() = default;
   // Precondition (checked, throws std::invalid_argument naming the link: the scene loader
   // validates first): specs non-empty, specs[0].parent == -1 and specs[0].joint Fixed, every other
-  // parent in [0, i), unique names, unit axes on moving joints (within kAxisUnitTolerance; the
-  // stored axis is renormalised), finite placements, axes, offsets and pitches, a non-zero pitch
-  // only on a Helical joint, limits with lower <= upper.
+  // parent in [0, i), unique link names, unique joint names (a joint without its own name is
+  // named by its link), unit axes on moving joints (within kAxisUnitTolerance; the stored axis is
+  // renormalised), finite placements, axes, offsets and pitches, a non-zero pitch only on a
+  // Helical joint, limits with lower <= upper, mimics only on moving joints and following a
+  // moving joint that is not itself a mimic, with the same kind of variable (angle or length),
+  // finite multiplier and offset.
   explicit Figure(std::vector<LinkSpec> specs);
 
   int linkCount() const { return static_cast<int>(names_.size()); }
@@ -80,6 +104,15 @@ class Figure {
   const std::optional<JointLimits>& limits(int link) const { return limits_[static_cast<size_t>(link)]; }
   // -1 when absent.
   int findLink(std::string_view name) const;
+  // The name of joint variable j: the joint's own name, or its link's when it has none.
+  const std::string& jointName(int j) const { return jointNames_[static_cast<size_t>(j)]; }
+  // The joint variable with this joint name; -1 when absent.
+  int findJoint(std::string_view name) const;
+  // The mimic that drives joint variable j, with Mimic::link replaced by the followed joint
+  // variable's index; nullopt for an independent joint.
+  const std::optional<Mimic>& mimic(int j) const { return mimics_[static_cast<size_t>(j)]; }
+  // The joint variables that are not mimics, in order: what a user or an animation sets.
+  std::span<const int> independentJoints() const { return independent_; }
 
  private:
   friend void forwardKinematics(const Figure& figure, const Eigen::Isometry3d& X_WR,
@@ -91,9 +124,16 @@ class Figure {
   std::vector<int> jointLink_;
   std::vector<Joint> joints_;
   std::vector<std::optional<JointLimits>> limits_;
+  std::vector<std::string> jointNames_;        // per joint variable
+  std::vector<std::optional<Mimic>> mimics_;   // per joint variable; link = the followed variable
+  std::vector<int> independent_;
   detail::FkProgram program_;  // what forwardKinematics runs
   int dof_ = 0;
 };
+
+// Sets every mimic joint's variable from the variable it follows (Figure::mimic); the others are
+// left as they are. q must hold figure.dof() values. Allocates nothing.
+void applyMimics(const Figure& figure, std::span<double> q);
 
 // The joint's motion M(q) for one joint variable value (q + offset is applied inside).
 Eigen::Isometry3d jointMotion(const Joint& joint, double q);

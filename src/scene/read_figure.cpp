@@ -366,8 +366,8 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
         } else if (std::abs(norm - 1.0) > kinematics::kAxisUnitTolerance) {
           std::ostringstream m, unit;
           m.precision(9);
-          static_assert(kinematics::kAxisUnitTolerance == 1e-6, "the message below names the tolerance");
-          m << what << " axis has length " << norm << ", not 1 (within 1e-6)";
+          static_assert(kinematics::kAxisUnitTolerance == 1e-3, "the message below names the tolerance");
+          m << what << " axis has length " << norm << ", not 1 (within 1e-3)";
           unit.precision(9);
           unit << "write the unit vector: [" << v->x() / norm << ", " << v->y() / norm << ", "
                << v->z() / norm << "]";

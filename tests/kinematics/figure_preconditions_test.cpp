@@ -3,6 +3,7 @@
 // what was built.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -61,8 +62,8 @@ TEST(FigurePreconditions, DuplicateNames) {
 
 TEST(FigurePreconditions, NonUnitAxes) {
   for (const Eigen::Vector3d& axis :
-       {Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.7071, 0.7071, 0),
-        Eigen::Vector3d(0, 0, 1 + 1e-5), Eigen::Vector3d(NAN, 0, 1)}) {
+       {Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.7, 0.7, 0),
+        Eigen::Vector3d(0, 0, 1 + 2e-3), Eigen::Vector3d(NAN, 0, 1)}) {
     SCOPED_TRACE(::testing::Message() << axis.transpose());
     Joint prismatic = revolute(axis);
     prismatic.type = JointType::Prismatic;
@@ -78,6 +79,14 @@ TEST(FigurePreconditions, AxisWithinToleranceIsAcceptedAndRenormalised) {
       {{"base", -1, {}, std::nullopt},
        {"arm", 0, revolute(Eigen::Vector3d(0, 0, 1 + 0.5 * kAxisUnitTolerance)), std::nullopt}});
   EXPECT_DOUBLE_EQ(figure.joint(1).axis.norm(), 1.0);
+}
+
+TEST(FigurePreconditions, FourDigitPublishedAxisIsAccepted) {
+  // A URDF's typical axis, 1 - 1.6e-5 long: accepted, and stored as the exact unit vector.
+  const Figure figure({{"base", -1, {}, std::nullopt},
+                       {"arm", 0, revolute(Eigen::Vector3d(0, -0.7071, 0.7071)), std::nullopt}});
+  EXPECT_DOUBLE_EQ(figure.joint(1).axis.norm(), 1.0);
+  EXPECT_DOUBLE_EQ(figure.joint(1).axis.z(), std::sqrt(0.5));
 }
 
 TEST(FigurePreconditions, FixedJointAxisIsNotChecked) {
