@@ -4,11 +4,13 @@
 // read_figure.cpp, read_animation.cpp and read_meshes.cpp.
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
 
 #include "common/fingerprint.hpp"
+#include "scene/read_urdf.hpp"
 #include "scene/reader_context.hpp"
 #include "scene/scene.hpp"
 
@@ -84,6 +86,16 @@ Scene parseScene(std::string_view text, const std::filesystem::path& fileName, c
 }
 
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".urdf") return detail::loadUrdf(file, options);
+  if (extension == ".xacro") {
+    Diagnostic xacro;
+    xacro.where.file = file.string();
+    xacro.message = "a xacro file is a macro program that makes a URDF; articula reads the URDF: " +
+                    detail::xacroAdvice(file);
+    throw SceneError({std::move(xacro)});
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     std::error_code ec;

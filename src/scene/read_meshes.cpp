@@ -33,7 +33,6 @@ class MeshReader : SectionReader {
 
  private:
   void readMesh(const YAML::Node& node, int link, const std::string& what);
-  std::optional<std::filesystem::path> resolveMeshPath(const YAML::Node& node, const std::string& value);
   std::optional<Eigen::Vector3f> readColor(const YAML::Node& node, const std::string& what);
 };
 
@@ -59,37 +58,6 @@ std::optional<Eigen::Vector3f> MeshReader::readColor(const YAML::Node& node, con
   return Eigen::Vector3f(static_cast<float>(image::srgbToLinear(srgb[0])),
                          static_cast<float>(image::srgbToLinear(srgb[1])),
                          static_cast<float>(image::srgbToLinear(srgb[2])));
-}
-
-std::optional<std::filesystem::path> MeshReader::resolveMeshPath(const YAML::Node& node, const std::string& value) {
-  namespace fs = std::filesystem;
-  const fs::path folder = fs::absolute(context_.file).parent_path();
-  const fs::path given(value);
-  const fs::path resolved = fs::weakly_canonical(given.is_absolute() ? given : folder / given);
-  auto inside = [](const fs::path& p, const fs::path& root) {
-    const fs::path r = fs::weakly_canonical(root);
-    auto pi = p.begin();
-    for (auto ri = r.begin(); ri != r.end(); ++ri, ++pi) {
-      if (ri->empty()) continue;  // trailing separator
-      if (pi == p.end() || *pi != *ri) return false;
-    }
-    return true;
-  };
-  bool allowed = inside(resolved, folder);
-  for (const fs::path& extra : context_.options.allowedPaths) allowed = allowed || inside(resolved, fs::absolute(extra));
-  if (!allowed) {
-    yaml_.error(node, "mesh file " + quote(value) + " is outside the scene's folder " + quote(folder.string()),
-             {"scenes may read files only under their own folder; to allow another, pass --allow-path " +
-              resolved.parent_path().string()});
-    return std::nullopt;
-  }
-  std::error_code ec;
-  if (!fs::is_regular_file(resolved, ec)) {
-    yaml_.error(node, "mesh file " + quote(value) + (fs::exists(resolved, ec) ? " is not a regular file" : " does not exist") +
-                       " (looked for " + resolved.string() + ")");
-    return std::nullopt;
-  }
-  return resolved;
 }
 
 void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& what) {
@@ -118,7 +86,7 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
   if (file) {
     const auto path = yaml_.string(*file, what + " file");
     if (!path) return;
-    const auto resolved = resolveMeshPath(*file, *path);
+    const auto resolved = resolveScenePath(context_, *file, *path, "mesh file");
     if (!resolved) return;
     mesh.kind = MeshSpec::Kind::File;
     mesh.file = *resolved;
@@ -264,6 +232,21 @@ void MeshReader::readCamera(const YAML::Node& node) {
 
 
 }  // namespace
+
+std::optional<std::filesystem::path> resolveScenePath(ReaderContext& context, const YAML::Node& node,
+                                                      const std::string& value, std::string_view what) {
+  const PathRules rules{.folder = std::filesystem::absolute(context.file).parent_path(),
+                        .folderName = "the scene's folder",
+                        .rule = "scenes may read files only under their own folder",
+                        .allowedPaths = context.options.allowedPaths,
+                        .packages = context.packages};
+  auto resolved = resolveFileReference(value, what, rules);
+  if (auto* problem = std::get_if<PathProblem>(&resolved)) {
+    context.yaml.error(node, problem->message, problem->notes);
+    return std::nullopt;
+  }
+  return std::get<std::filesystem::path>(resolved);
+}
 
 void readMeshes(ReaderContext& context) { MeshReader(context).readMeshes(); }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scene/link_tree.hpp"
+#include "scene/mesh_path.hpp"
 #include "scene/scene.hpp"
 #include "scene/yaml_reader.hpp"
 
@@ -39,11 +40,12 @@ struct LinkNodes {
 
 struct ReaderContext {
   ReaderContext(const std::filesystem::path& sceneFile, const LoadOptions& loadOptions)
-      : yaml(sceneFile.string()), file(sceneFile), options(loadOptions) {}
+      : yaml(sceneFile.string()), file(sceneFile), options(loadOptions), packages(loadOptions.packagePaths) {}
 
   YamlReader yaml;
   std::filesystem::path file;
   const LoadOptions& options;
+  PackageFinder packages;  // for package:// paths, searched once per load
   Units units;
   Scene scene;                   // under construction
   std::vector<LinkNodes> links;  // in declaration order
@@ -74,6 +76,10 @@ void readAnimation(ReaderContext& context, const YAML::Node& animation);
 
 // read_meshes.cpp
 void readMeshes(ReaderContext& context);
+// A file the scene names (a mesh, a URDF), resolved as mesh_path.hpp says; nullopt after
+// recording why it cannot be used at `node`. `what` names it in messages ("mesh file").
+std::optional<std::filesystem::path> resolveScenePath(ReaderContext& context, const YAML::Node& node,
+                                                      const std::string& value, std::string_view what);
 void readCamera(ReaderContext& context, const YAML::Node& camera);
 
 }  // namespace articula::scene::detail

@@ -98,7 +98,9 @@ struct Scene {
   // coordinates (clipTarget()); channels[i] says what clip.tracks()[i] drives.
   animation::Clip clip;
   std::vector<AnimatedChannel> channels;
-  std::optional<animation::RotationTrack> rootRotation;  // all three angles keyed together
+  std::optional<animation::RotationTrack> rootRotation;
+  // Per joint variable: a URDF 'continuous' joint (revolute, no limits, turns all the way round).
+  std::vector<bool> continuousJoint;  // all three angles keyed together
 
   std::vector<MeshSpec> meshes;
   // The camera as the scene gives it. With automaticCamera, position, target and up are chosen
@@ -126,13 +128,22 @@ struct Scene {
   void sample(double t, std::span<double> q, Eigen::Isometry3d& X_WR) const;
 };
 
+// Which of a URDF link's geometry is drawn: its <visual> elements, or its <collision> ones.
+enum class UrdfGeometry { Visual, Collision };
+
 struct LoadOptions {
   // Folders besides the scene's own from which mesh files may be read.
   std::vector<std::filesystem::path> allowedPaths;
+  // Folders searched (recursively) for the ROS packages that package://NAME/... mesh paths name:
+  // a folder holding a package.xml is the package its <name> says. Files under them are allowed.
+  std::vector<std::filesystem::path> packagePaths;
+  UrdfGeometry geometry = UrdfGeometry::Visual;
 };
 
-// Loads and validates a scene file. Throws SceneError (all located errors of the file, formatted)
-// for bad scene text, including a mesh path that does not exist or leaves the allowed folders.
+// Loads and validates a scene file: a YAML (or JSON) scene, or a URDF robot (`.urdf`; a `.xacro`
+// is refused, it must be expanded first). Throws SceneError (all located errors of the file,
+// formatted) for bad scene text, including a mesh path that does not exist or leaves the allowed
+// folders.
 Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = {});
 
 // The same from text in memory; fileName is used in messages and to resolve relative mesh paths.
