@@ -136,7 +136,7 @@ struct LoadOptions {
   std::vector<std::filesystem::path> allowedPaths;
   // Folders searched (recursively) for the ROS packages that package://NAME/... mesh paths name:
   // a folder holding a package.xml is the package its <name> says. Files under them are allowed.
-  std::vector<std::filesystem::path> packagePaths;
+  std::vector<std::filesystem::path> packagePaths{};
   UrdfGeometry geometry = UrdfGeometry::Visual;
 };
 
