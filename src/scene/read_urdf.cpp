@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "common/fingerprint.hpp"
@@ -77,7 +78,8 @@ std::string_view xmlErrorMessage(tinyxml2::XMLError error) {
     case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "malformed XML declaration";
     case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "malformed XML markup";
     case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the file is empty: a URDF needs a <robot> element";
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "XML closing tag does not match the element it closes";
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      return "malformed XML: this element is not closed (or is closed by a tag of another name)";
     case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: return "XML elements nested too deeply";
     default: return "malformed XML";
   }
@@ -127,7 +129,7 @@ class UrdfReader {
   }
 
   // The 1-based column of `needle` in line `line`, searched from column `from`; the line's first
-  // non-blank character when it is not there.
+  // non-blank character when it is not there ("\n" never is).
   int column(int line, std::string_view needle, int from = 1) const {
     const std::string_view text = sourceLine(text_, line);
     const std::size_t start = std::min<std::size_t>(static_cast<std::size_t>(from - 1), text.size());
@@ -247,13 +249,14 @@ class UrdfReader {
   std::vector<UrdfJoint> joints_;  // in document order
   std::map<std::string, int, std::less<>> jointByName_;
   std::map<std::string, std::optional<Eigen::Vector3f>, std::less<>> materials_;  // named ones
+  std::set<const UrdfJoint*> inMimicCycle_;  // the joints of a mimic cycle already reported
 };
 
 void UrdfReader::readRobot() {
   tinyxml2::XMLDocument doc;
   if (const tinyxml2::XMLError e = doc.Parse(text_.data(), text_.size()); e != tinyxml2::XML_SUCCESS) {
     const int line = std::max(doc.ErrorLineNum(), 0);
-    error({fileName_, line, line > 0 ? column(line, "") : 0}, std::string(xmlErrorMessage(e)));
+    error({fileName_, line, line > 0 ? column(line, "\n") : 0}, std::string(xmlErrorMessage(e)));
     return;
   }
   const XMLElement* robot = doc.RootElement();
@@ -347,8 +350,11 @@ void UrdfReader::readJoint(const XMLElement* e) {
   if (*type == "floating" || *type == "planar") {
     error(at(e, "type"), what + " is " + *type +
                              ": articula poses figures with revolute, continuous, prismatic and fixed joints",
-          {"a floating base is the scene's root placement: drop the joint (and a dummy 'world' link) and place "
-           "the root link with 'figure.root' in a YAML scene that takes its figure from this URDF"});
+          {*type == "floating"
+               ? "a floating base is the scene's root placement: drop the joint (and a dummy 'world' link) and "
+                 "place the root link with 'figure.root' in a YAML scene that takes its figure from this URDF"
+               : "a planar joint is two prismatic joints and a revolute one: write it as three joints with "
+                 "two massless links between them"});
     return;
   }
   const auto known = std::find_if(kUrdfJointTypes.begin(), kUrdfJointTypes.end(),
@@ -533,6 +539,10 @@ std::optional<kinematics::Mimic> UrdfReader::resolveMimic(
     }
     const UrdfJoint& followed = joints_[static_cast<std::size_t>(it->second)];
     if (&followed == &joint || steps > joints_.size()) {
+      // Reported once, at the first of its joints.
+      if (inMimicCycle_.count(&joint)) return std::nullopt;
+      for (const UrdfJoint* j = &joint; j->mimic && inMimicCycle_.insert(j).second;)
+        j = &joints_[static_cast<std::size_t>(jointByName_.at(j->mimicked))];
       error(at(joint.mimic, "joint"), "joint " + quote(joint.name) +
                                           " is part of a cycle of mimic joints: each follows the next, none moves");
       return std::nullopt;

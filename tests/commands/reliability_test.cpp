@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <span>
 #include <sstream>
 #include <string>
@@ -61,14 +62,15 @@ std::vector<std::string> words(const std::string& line) {
   return w;
 }
 
-std::string withPlaceholders(const std::string& text, const fs::path& out) {
+std::string withPlaceholders(const std::string& text, const fs::path& out,
+                             const fs::path& folder = corpus()) {
   return replaceAll(
-      replaceAll(replaceAll(text, out.string(), "<out>"), corpus().string(), "<corpus>"),
+      replaceAll(replaceAll(text, out.string(), "<out>"), folder.string(), "<corpus>"),
       source().string(), "<source>");
 }
 
-std::string expectedFor(const std::string& name) {
-  const fs::path file = corpus() / (name + ".expected");
+std::string expectedFor(const std::string& name, const fs::path& folder = corpus()) {
+  const fs::path file = folder / (name + ".expected");
   EXPECT_TRUE(fs::exists(file)) << "missing " << file
                                 << " (ARTICULA_UPDATE_EXPECTED=1 writes it; review it)";
   return readText(file);
@@ -77,22 +79,32 @@ std::string expectedFor(const std::string& name) {
 // ---- The bad corpus through the command line ---------------------------------------------------
 
 // One test per kind for the whole corpus (one process under CTest); each failure names its file.
-TEST(BadCorpusEndToEnd, EveryBadSceneExitsTwoWithItsMessageAndWritesNothing) {
-  for (const std::string& name : namesWithExtension(".yaml")) {
-    SCOPED_TRACE("scene: " + (corpus() / (name + ".yaml")).string());
+// Renders every NAME`extension` in `folder`: exit 2, NAME.expected on stderr, nothing written.
+void expectEveryRenderFails(const fs::path& folder, const std::string& extension,
+                            const std::set<std::string>& foundWhenMeshesLoad) {
+  for (const std::string& name : namesWithExtension(extension, folder)) {
+    SCOPED_TRACE("scene: " + (folder / (name + extension)).string());
     const fs::path out = freshDir("scene_" + name);
-    const Outcome o = runInProcess({"render", (corpus() / (name + ".yaml")).string(), "--size",
+    const Outcome o = runInProcess({"render", (folder / (name + extension)).string(), "--size",
                                     "64x48", "-q", "-o", (out / "frames" / "f_####.png").string()});
-    const std::string err = withPlaceholders(o.err, out);
-    if (updating() && kFoundWhenMeshesLoad.count(name))
-      std::ofstream(corpus() / (name + ".expected"), std::ios::binary | std::ios::trunc) << err;
+    const std::string err = withPlaceholders(o.err, out, folder);
+    if (updating() && foundWhenMeshesLoad.count(name))
+      std::ofstream(folder / (name + ".expected"), std::ios::binary | std::ios::trunc) << err;
     EXPECT_EQ(o.exitCode, kBadInput) << err;
-    EXPECT_EQ(err, expectedFor(name));
+    EXPECT_EQ(err, expectedFor(name, folder));
     EXPECT_EQ(o.out, "");
     EXPECT_EQ(listing(out), std::vector<std::string>{})
         << "a bad scene must not create the output folder";
     fs::remove_all(out);
   }
+}
+
+TEST(BadCorpusEndToEnd, EveryBadSceneExitsTwoWithItsMessageAndWritesNothing) {
+  expectEveryRenderFails(corpus(), ".yaml", kFoundWhenMeshesLoad);
+}
+
+TEST(BadCorpusEndToEnd, EveryBadUrdfExitsTwoWithItsMessageAndWritesNothing) {
+  expectEveryRenderFails(test::urdfCorpus(), ".urdf", test::kUrdfFoundWhenMeshesLoad);
 }
 
 // NAME.args: one command line (after "articula"), words separated by spaces, with <source>,

@@ -72,21 +72,21 @@ TEST(BadCorpus, EveryFileHasItsExpectationAndNothingElseIsThere) {
   EXPECT_GE(scenes.size() + cliCases.size(), 50u);
 }
 
-// One test for the whole corpus (one process under CTest, however many files there are); each
-// failure names its file.
-TEST(BadCorpus, EveryScenesMessageIsExactlyTheExpectedOne) {
-  const std::vector<std::string> names = test::namesWithExtension(".yaml");
-  for (const std::string& name : names) {
-    SCOPED_TRACE("scene: " + (corpus() / (name + ".yaml")).string());
-    const fs::path expectedFile = corpus() / (name + ".expected");
+// Loads every NAME`extension` in `folder` and compares the whole message with NAME.expected;
+// the cases in `foundWhenMeshesLoad` must load (their message is checked end to end).
+void expectEveryMessage(const fs::path& folder, const std::string& extension,
+                        const std::set<std::string>& foundWhenMeshesLoad) {
+  for (const std::string& name : test::namesWithExtension(extension, folder)) {
+    SCOPED_TRACE("file: " + (folder / (name + extension)).string());
+    const fs::path expectedFile = folder / (name + ".expected");
     std::string actual = "(the scene loaded without an error)\n";
     try {
-      loadScene(corpus() / (name + ".yaml"));
+      loadScene(folder / (name + extension));
     } catch (const SceneError& e) {
-      actual = replaceAll(replaceAll(e.what(), corpus().string(), "<corpus>"), source().string(),
+      actual = replaceAll(replaceAll(e.what(), folder.string(), "<corpus>"), source().string(),
                           "<source>");
     }
-    if (kFoundWhenMeshesLoad.count(name)) {
+    if (foundWhenMeshesLoad.count(name)) {
       // The scene itself is fine; the message is checked end to end (reliability_test.cpp).
       EXPECT_EQ(actual, "(the scene loaded without an error)\n");
       EXPECT_NE(readText(expectedFile).find(": error: cannot load mesh: "), std::string::npos)
@@ -109,6 +109,26 @@ TEST(BadCorpus, EveryScenesMessageIsExactlyTheExpectedOne) {
       EXPECT_EQ(errors, 1u) << "a corpus file should make exactly one error:\n" << actual;
     }
   }
+}
+
+// One test for the whole corpus (one process under CTest, however many files there are); each
+// failure names its file.
+TEST(BadCorpus, EveryScenesMessageIsExactlyTheExpectedOne) {
+  expectEveryMessage(corpus(), ".yaml", kFoundWhenMeshesLoad);
+}
+
+// tests/data/urdf/bad/: NAME.urdf with NAME.expected, in the same form (meshes in meshes/).
+TEST(BadCorpus, EveryUrdfsMessageIsExactlyTheExpectedOne) {
+  std::set<std::string> urdfs, expectations;
+  for (const auto& entry : fs::directory_iterator(test::urdfCorpus())) {
+    const std::string ext = entry.path().extension().string();
+    if (ext == ".urdf") urdfs.insert(entry.path().stem().string());
+    else if (ext == ".expected") expectations.insert(entry.path().stem().string());
+    else EXPECT_TRUE(entry.is_directory() || entry.path().filename() == "README.md") << entry.path();
+  }
+  EXPECT_EQ(urdfs, expectations) << "each NAME.urdf has its NAME.expected, and only those";
+  EXPECT_GE(urdfs.size(), 20u);
+  expectEveryMessage(test::urdfCorpus(), ".urdf", test::kUrdfFoundWhenMeshesLoad);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 #pragma once
-// The bad-input corpus tests/data/scenes/bad/ as its two tests see it
+// The bad-input corpora, tests/data/scenes/bad/ and tests/data/urdf/bad/, as their two tests see them
 // (tests/scene/bad_corpus_test.cpp in-process, tests/commands/reliability_test.cpp end to end):
 // where it is, which files it holds, how an expected message is read and written back, and which
 // cases only fail once meshes load. Paths come from ARTICULA_SOURCE_DIR, which every test
@@ -30,11 +30,19 @@ inline std::filesystem::path corpus() {
   return dir;
 }
 
+// The URDF corpus folder, canonical (also written <corpus> in its expected messages).
+inline std::filesystem::path urdfCorpus() {
+  static const std::filesystem::path dir =
+      std::filesystem::canonical(ARTICULA_SOURCE_DIR "/tests/data/urdf/bad");
+  return dir;
+}
+
 // The names NAME of the corpus files NAME`extension` (".yaml" for the scenes, ".args" for the
-// command lines), sorted.
-inline std::vector<std::string> namesWithExtension(const std::string& extension) {
+// command lines, ".urdf" in the URDF corpus), sorted.
+inline std::vector<std::string> namesWithExtension(const std::string& extension,
+                                                   const std::filesystem::path& folder = corpus()) {
   std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(corpus()))
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
     if (entry.path().extension() == extension) names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
@@ -68,5 +76,7 @@ inline bool updating() {
 inline const std::set<std::string> kFoundWhenMeshesLoad = {
     "mesh_empty_file",    "mesh_garbage_glb",    "mesh_nan_vertex", "mesh_no_triangles",
     "mesh_truncated_stl", "mesh_zero_triangles", "mesh_collada_array_without_count"};
+// The same in the URDF corpus.
+inline const std::set<std::string> kUrdfFoundWhenMeshesLoad = {"mesh_cannot_be_loaded"};
 
 }  // namespace articula::test

@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm"/>
+  <joint type="fixed">
+    <parent link="base"/>
+    <child link="arm"/>
+  </joint>
+</robot>
