@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/gl_choice.hpp"
+#include "cli/scene_input.hpp"
 
 namespace articula::cli {
 
@@ -15,7 +16,7 @@ struct PoseOptions {
   std::filesystem::path scene;
   double time = 0;
   std::optional<std::string> joints;  // "v1,v2,..." in the scene's units
-  std::vector<std::filesystem::path> allowedPaths;
+  SceneInput input;  // --allow-path, --package-path, --collision
 };
 int poseCommand(const PoseOptions&, std::ostream& out);
 
@@ -23,7 +24,7 @@ struct CurvesOptions {
   std::filesystem::path scene;
   std::filesystem::path output = "curves.png";
   int width = 1600, height = 900;
-  std::vector<std::filesystem::path> allowedPaths;
+  SceneInput input;  // --allow-path, --package-path, --collision
 };
 int curvesCommand(const CurvesOptions&, std::ostream& out, std::ostream& err);
 
@@ -46,7 +47,7 @@ struct RenderOptions {
   bool showFrames = false;
   bool skipExisting = false;
   bool quiet = false;
-  std::vector<std::filesystem::path> allowedPaths;
+  SceneInput input;  // --allow-path, --package-path, --collision
   std::optional<std::string> shard;   // "K/N"
   bool shardFromEnv = false;
   int shardCount = 0;                 // with --shard-from-env; needed for JOB_COMPLETION_INDEX
@@ -61,9 +62,11 @@ struct PreviewOptions {
   int cellSize = 256;                         // pixels, each view is cellSize x cellSize
   std::optional<std::filesystem::path> turntable;  // instead: DIR/<stem>/frame_####.png per asset
   int frames = 36;                            // turntable frames per asset
+  SceneInput input;                           // for a robot (.urdf) among the assets
   GlOptions gl;
 };
-// A contact sheet (or turntable sequences) of mesh files. A file that fails to load gets a cell
+// A contact sheet (or turntable sequences) of mesh files; a robot (.urdf) among them stands for the
+// mesh files on its links, labelled by link. A file that fails to load gets a cell
 // that says why; the command then returns kNegative and names the files on err.
 int previewCommand(const PreviewOptions&, std::ostream& out, std::ostream& err);
 

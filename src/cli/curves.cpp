@@ -15,7 +15,7 @@ namespace articula::cli {
 
 int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream& err) {
   (void)err;
-  const scene::Scene s = scene::loadScene(options.scene, {options.allowedPaths});
+  const scene::Scene s = scene::loadScene(options.scene, loadOptions(options.input));
   const scene::Scene::FileUnit angle = s.unitOf({.kind = scene::ChannelTarget::Kind::RootAngle});
   const double t0 = 0.0;
   const double t1 = std::max(s.timing.duration, 1.0 / s.timing.fps);

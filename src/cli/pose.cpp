@@ -43,7 +43,7 @@ std::vector<double> parseJointValues(const std::string& text, const scene::Scene
 
 int poseCommand(const PoseOptions& options, std::ostream& out) {
   if (!std::isfinite(options.time)) throw InputError("--time must be a finite number of seconds");
-  const scene::Scene s = scene::loadScene(options.scene, {options.allowedPaths});
+  const scene::Scene s = scene::loadScene(options.scene, loadOptions(options.input));
   const kinematics::Figure& figure = s.figure;
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;

@@ -20,6 +20,7 @@
 #include "io/png.hpp"
 #include "pipeline/turntable.hpp"
 #include "render/renderer.hpp"
+#include "scene/scene.hpp"
 
 namespace articula::cli {
 namespace {
@@ -28,10 +29,11 @@ namespace fs = std::filesystem;
 
 struct Asset {
   fs::path file;
+  std::string label;            // the file's name; for a URDF's mesh "LINK: file name"
   bool loaded = false;
-  std::string error;            // assimp's (or the loader's) message when !loaded
+  std::string error{};          // assimp's (or the loader's) message when !loaded
   int mesh = -1;                // Renderer::addMesh index
-  pipeline::Turntable turntable;
+  pipeline::Turntable turntable{};
 };
 
 // "0.12 x 0.08 x 0.30": the largest dimension with three significant digits, the others alike.
@@ -137,10 +139,22 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
   render::Renderer renderer(settings);
   noteSkippedGlBackends(renderer.skippedGlBackends(), err);
 
+  // A robot (.urdf) stands for the mesh files on its links, each labelled with its link; its
+  // built-in shapes have nothing to check and are left out.
   std::vector<Asset> assets;
   for (const fs::path& file : options.assets) {
-    Asset asset;
-    asset.file = file;
+    if (file.extension() != ".urdf") {
+      assets.push_back({.file = file, .label = file.filename().string()});
+      continue;
+    }
+    const scene::Scene robot = scene::loadScene(file, loadOptions(options.input));
+    for (const scene::MeshSpec& mesh : robot.meshes)
+      if (mesh.kind == scene::MeshSpec::Kind::File)
+        assets.push_back({.file = mesh.file,
+                          .label = robot.figure.name(mesh.attachment.link) + ": " + mesh.file.filename().string()});
+  }
+  for (Asset& asset : assets) {
+    const fs::path file = asset.file;
     try {
       const geometry::Mesh mesh = io::loadMesh(file);
       asset.mesh = renderer.addMesh(mesh);
@@ -151,7 +165,6 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
     } catch (const std::invalid_argument& e) {
       asset.error = e.what();
     }
-    assets.push_back(std::move(asset));
   }
 
   std::vector<const Asset*> failed;
@@ -207,7 +220,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
       const double textX = x0 + pad;
       const double nameY = y0 + options.cellSize + pad + nameM.ascent;
       const double infoY = nameY + nameM.descent + 4 + infoM.ascent;
-      const std::string name = ellipsize(font, asset.file.filename().string(), nameSize, textW);
+      const std::string name = ellipsize(font, asset.label, nameSize, textW);
       if (asset.loaded) {
         for (int v = 0; v < options.views; ++v) {
           pipeline::drawTurntableView(renderer, asset.mesh, asset.turntable, v, options.views, image);

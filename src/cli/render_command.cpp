@@ -131,7 +131,7 @@ void removeTemporaries(const std::filesystem::path& folder) {
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
   (void)out;
-  const scene::Scene scene = scene::loadScene(options.scene, {options.allowedPaths});
+  const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
   const pipeline::OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
   const int frameCount = scene.frameCount();
   std::vector<int> frames =

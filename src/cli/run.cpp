@@ -30,7 +30,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   RenderOptions render;
   std::string size = "1280x720";
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene's animation to a PNG frame sequence");
-  renderCmd->add_option("scene", render.scene, "scene file (YAML or JSON)")->required();
+  renderCmd->add_option("scene", render.scene, "scene file (YAML or JSON), or a robot (.urdf)")->required();
   renderCmd->add_option("-o,--output", render.output,
                         "output pattern; a run of # (or %04d) is the frame number [out/<scene>/frame_####.png]");
   renderCmd->add_option("--frames", render.frames, "frames to render: A-B, A-BxS, N, or a comma list [all]");
@@ -42,7 +42,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   renderCmd->add_flag("--show-frames", render.showFrames, "draw each link's body frame as an RGB axis triad");
   renderCmd->add_flag("--skip-existing", render.skipExisting, "keep frames that already exist (resume a run)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors");
-  renderCmd->add_option("--allow-path", render.allowedPaths, "also allow mesh files under DIR (repeatable)");
+  addSceneInputOptions(*renderCmd, render.input);
   auto* shardOpt = renderCmd->add_option("--shard", render.shard, "render only shard K of N (K/N, contiguous chunks)");
   renderCmd->add_flag("--shard-from-env", render.shardFromEnv,
                       "take K and N from SLURM_ARRAY_TASK_ID/COUNT or JOB_COMPLETION_INDEX")
@@ -53,18 +53,18 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
 
   PoseOptions pose;
   CLI::App* poseCmd = app.add_subcommand("pose", "print link poses and the end effector's state vector as JSON");
-  poseCmd->add_option("scene", pose.scene, "scene file")->required();
+  poseCmd->add_option("scene", pose.scene, "scene file, or a robot (.urdf)")->required();
   poseCmd->add_option("--time", pose.time, "time in seconds [0]");
   poseCmd->add_option("--joints", pose.joints, "every joint variable, comma-separated, in the scene's units");
-  poseCmd->add_option("--allow-path", pose.allowedPaths, "also allow mesh files under DIR");
+  addSceneInputOptions(*poseCmd, pose.input);
 
   CurvesOptions curves;
   std::string curvesSize = "1600x900";
   CLI::App* curvesCmd = app.add_subcommand("curves", "plot every animated channel against time into a PNG");
-  curvesCmd->add_option("scene", curves.scene, "scene file")->required();
+  curvesCmd->add_option("scene", curves.scene, "scene file, or a robot (.urdf)")->required();
   curvesCmd->add_option("-o,--output", curves.output, "PNG file [curves.png]");
   curvesCmd->add_option("--size", curvesSize, "image size WxH [1600x900]");
-  curvesCmd->add_option("--allow-path", curves.allowedPaths, "also allow mesh files under DIR");
+  addSceneInputOptions(*curvesCmd, curves.input);
 
   CompareOptions compare;
   CLI::App* compareCmd = app.add_subcommand("compare", "compare two PNG images with thresholds (exit 1 if they differ)");
@@ -78,13 +78,14 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
 
   PreviewOptions preview;
   CLI::App* previewCmd = app.add_subcommand("preview", "render a contact sheet (or turntables) of mesh files");
-  previewCmd->add_option("assets", preview.assets, "mesh files (" + io::meshFormatList(" ") + ")");
+  previewCmd->add_option("assets", preview.assets, "mesh files (" + io::meshFormatList(" ") + "), or robots (.urdf)");
   previewCmd->add_option("-o,--output", preview.output, "contact sheet PNG [preview.png]");
   previewCmd->add_option("--views", preview.views, "turntable views per file on the sheet [3]")->check(CLI::Range(1, 64));
   previewCmd->add_option("--cell-size", preview.cellSize, "pixels per square view [256]")->check(CLI::Range(32, 2048));
   previewCmd->add_option("--turntable", preview.turntable,
                          "instead of a sheet, write DIR/<file stem>/frame_####.png for each file");
   previewCmd->add_option("--frames", preview.frames, "frames per turntable [36]")->check(CLI::Range(1, 100000));
+  addSceneInputOptions(*previewCmd, preview.input);
   addGlOptions(*previewCmd, preview.gl);
 
   GlInfoOptions glInfo;

@@ -602,7 +602,15 @@ void UrdfReader::buildFigure(const LinkTree& tree) {
   scene_.figure = kinematics::Figure(std::move(specs));
   scene_.jointUnitScale.assign(static_cast<std::size_t>(scene_.figure.dof()), 1.0);  // SI, as URDF
   scene_.continuousJoint = std::move(continuous);
-  scene_.endEffectorLink = scene_.figure.linkCount() - 1;
+  // The end effector: the link farthest from the root (in joints; the first such in figure order),
+  // the tool flange of an arm.
+  std::vector<int> depth(static_cast<std::size_t>(scene_.figure.linkCount()), 0);
+  scene_.endEffectorLink = 0;
+  for (int l = 1; l < scene_.figure.linkCount(); ++l) {
+    depth[static_cast<std::size_t>(l)] = depth[static_cast<std::size_t>(scene_.figure.parent(l))] + 1;
+    if (depth[static_cast<std::size_t>(l)] > depth[static_cast<std::size_t>(scene_.endEffectorLink)])
+      scene_.endEffectorLink = l;
+  }
 }
 
 std::optional<Eigen::Vector3f> UrdfReader::readRgba(const XMLElement* color, const std::string& what) {
