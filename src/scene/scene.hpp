@@ -133,7 +133,7 @@ enum class UrdfGeometry { Visual, Collision };
 
 struct LoadOptions {
   // Folders besides the scene's own from which mesh files may be read.
-  std::vector<std::filesystem::path> allowedPaths;
+  std::vector<std::filesystem::path> allowedPaths{};
   // Folders searched (recursively) for the ROS packages that package://NAME/... mesh paths name:
   // a folder holding a package.xml is the package its <name> says. Files under them are allowed.
   std::vector<std::filesystem::path> packagePaths{};
