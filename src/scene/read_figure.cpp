@@ -141,6 +141,7 @@ std::optional<Eigen::Isometry3d> FigureReader::readFrame(const YAML::Node& node,
 }
 
 void FigureReader::readFigure(const YAML::Node& figure) {
+  if (YamlReader::child(figure, "urdf")) return readUrdfFigureSection(context_, figure);
   if (!yaml_.expectMap(figure, "'figure'", {"dh_convention", "links", "root", "end_effector"})) return;
   std::optional<DhConvention> convention;
   const std::optional<YAML::Node> conventionNode = YamlReader::child(figure, "dh_convention");

@@ -30,10 +30,10 @@ class MeshReader : SectionReader {
 
   void readMeshes();
   void readCamera(const YAML::Node& node);
+  std::optional<Eigen::Vector3f> readColor(const YAML::Node& node, const std::string& what);
 
  private:
   void readMesh(const YAML::Node& node, int link, const std::string& what);
-  std::optional<Eigen::Vector3f> readColor(const YAML::Node& node, const std::string& what);
 };
 
 std::optional<Eigen::Vector3f> MeshReader::readColor(const YAML::Node& node, const std::string& what) {
@@ -249,6 +249,10 @@ std::optional<std::filesystem::path> resolveScenePath(ReaderContext& context, co
 }
 
 void readMeshes(ReaderContext& context) { MeshReader(context).readMeshes(); }
+
+std::optional<Eigen::Vector3f> readColor(ReaderContext& context, const YAML::Node& node, const std::string& what) {
+  return MeshReader(context).readColor(node, what);
+}
 
 void readCamera(ReaderContext& context, const YAML::Node& camera) { MeshReader(context).readCamera(camera); }
 

@@ -74,8 +74,13 @@ std::optional<Eigen::Isometry3d> readFrame(ReaderContext& context, const YAML::N
 // read_animation.cpp (absent: a null node)
 void readAnimation(ReaderContext& context, const YAML::Node& animation);
 
+// read_urdf_figure.cpp: a figure that has a 'urdf' key.
+void readUrdfFigureSection(ReaderContext& context, const YAML::Node& figure);
+
 // read_meshes.cpp
 void readMeshes(ReaderContext& context);
+// A colour ('#rrggbb' or [r, g, b], sRGB) as linear RGB; nullopt after recording its error.
+std::optional<Eigen::Vector3f> readColor(ReaderContext& context, const YAML::Node& node, const std::string& what);
 // A file the scene names (a mesh, a URDF), resolved as mesh_path.hpp says; nullopt after
 // recording why it cannot be used at `node`. `what` names it in messages ("mesh file").
 std::optional<std::filesystem::path> resolveScenePath(ReaderContext& context, const YAML::Node& node,

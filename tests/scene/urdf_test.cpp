@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "image/color.hpp"
@@ -216,6 +217,67 @@ TEST(Urdf, VisualMeshesThatAreNotVendoredAreALocatedError) {
                          "'package://ur_description/meshes/ur5/visual/base.dae' does not exist"),
             std::string::npos)
       << message;
+}
+
+}  // namespace
+}  // namespace articula::scene
+
+namespace articula::scene {
+namespace {
+
+TEST(UrdfInYaml, AYamlSceneTakesItsFigureFromAUrdfAndKeepsItsAnimationAndColours) {
+  const fs::path dir = freshDir("yaml_figure");
+  fs::create_directories(dir / "robots");
+  fs::copy_file(legged(), dir / "robots/legged.urdf");
+  fs::create_directories(dir / "robots/meshes");
+  fs::copy_file(test::source() / "tests/data/urdf/meshes/foot.stl", dir / "robots/meshes/foot.stl");
+  std::ofstream(dir / "walk.yaml") << "articula: 1\n"
+                                      "units: {angle: deg}\n"
+                                      "figure:\n"
+                                      "  urdf: robots/legged.urdf\n"
+                                      "  root: {origin: [0, 0, 0.45], rpy: [0, 0, 90]}\n"
+                                      "  links: {head: {color: '#00ff00'}}\n"
+                                      "animation:\n"
+                                      "  channels:\n"
+                                      "    - {joint: thigh_rf, keys: [[0, 0], [2, 30]]}\n"
+                                      "camera: {position: [2, 2, 1], target: [0, 0, 0.3]}\n";
+  const Scene scene = loadScene(dir / "walk.yaml");
+  EXPECT_EQ(scene.figure.linkCount(), 12);
+  EXPECT_NEAR(scene.rootPosition.z(), 0.45, 1e-15);
+  EXPECT_NEAR(scene.rootRpy.z(), std::numbers::pi / 2, 1e-15);
+  EXPECT_FALSE(scene.automaticCamera);
+  EXPECT_EQ(scene.frameCount(), 61);
+  const int hip = scene.figure.findJoint("hip_rf");
+  EXPECT_NEAR(scene.jointUnitScale[static_cast<std::size_t>(hip)], std::numbers::pi / 180, 1e-18);
+  std::vector<double> q(static_cast<std::size_t>(scene.figure.dof()));
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  scene.sample(2.0, q, X_WR);
+  EXPECT_NEAR(q[static_cast<std::size_t>(hip)], std::numbers::pi / 6, 1e-12);
+  for (const MeshSpec& m : scene.meshes)
+    if (m.attachment.link == scene.figure.findLink("head")) {
+      ASSERT_TRUE(m.attachment.color);
+      EXPECT_EQ(*m.attachment.color, Eigen::Vector3f(0, 1, 0));
+    }
+}
+
+TEST(UrdfInYaml, ErrorsInTheUrdfAndInTheOverridesAreLocatedInTheirFiles) {
+  const fs::path dir = freshDir("yaml_figure_errors");
+  std::ofstream(dir / "robot.urdf") << "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"arm\"/>\n</robot>\n";
+  std::ofstream(dir / "scene.yaml") << "articula: 1\nfigure:\n  urdf: robot.urdf\n";
+  const std::string message = messageOf(dir / "scene.yaml");
+  EXPECT_NE(message.find((dir / "robot.urdf").string() + ":3:9: error: link 'arm' is a second root"), std::string::npos)
+      << message;
+
+  std::ofstream(dir / "robot.urdf", std::ios::trunc) << "<robot name=\"r\">\n  <link name=\"base\"/>\n</robot>\n";
+  std::ofstream(dir / "scene.yaml", std::ios::trunc) << "articula: 1\nfigure:\n  urdf: robot.urdf\n  links: {bsae: {color: red}}\n";
+  EXPECT_EQ(messageOf(dir / "scene.yaml"), (dir / "scene.yaml").string() +
+                                               ":4:11: error: the URDF has no link 'bsae' (did you mean 'base'?)\n"
+                                               " 4 |   links: {bsae: {color: red}}\n"
+                                               "   |           ^\n");
+  std::ofstream(dir / "scene.yaml", std::ios::trunc) << "articula: 1\nfigure:\n  urdf: missing.urdf\n";
+  EXPECT_NE(messageOf(dir / "scene.yaml").find("scene.yaml:3:9: error: URDF file 'missing.urdf' does not exist"),
+            std::string::npos)
+      << messageOf(dir / "scene.yaml");
 }
 
 }  // namespace
