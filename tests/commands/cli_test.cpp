@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/bad_corpus.hpp"
 #include "support/run_support.hpp"
 
 namespace articula::cli {
@@ -110,6 +111,22 @@ TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
   EXPECT_NE(out.find("--size '100000x100000' is outside 1x1 to 8192x8192 pixels"),
             std::string::npos)
       << out;
+}
+
+// ROS_PACKAGE_PATH is read by the command line (never by the scene module): its folders are
+// searched after --package-path's.
+TEST(Cli, RosPackagePathFindsAUrdfsPackages) {
+  const std::string robot = (test::source() / "tests/data/robots/panda_description/urdf/panda.urdf").string();
+  const test::Outcome found = test::runExecutable("pose " + robot + " --collision",
+                                                  "ROS_PACKAGE_PATH=/nonexistent:" +
+                                                      (test::source() / "tests/data").string());
+  EXPECT_EQ(found.exitCode, 0) << found.err;
+  const test::Outcome missing = test::runExecutable("pose " + robot + " --collision", "ROS_PACKAGE_PATH=");
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("unknown package 'moveit_resources_panda_description'"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("note: no package folders to search: pass --package-path DIR (or set ROS_PACKAGE_PATH)"),
+            std::string::npos)
+      << missing.err;
 }
 
 }  // namespace
