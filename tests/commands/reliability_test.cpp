@@ -139,6 +139,12 @@ TEST(Reliability, TheExecutableGivesTheSameMessagesAndExitCodes) {
     EXPECT_EQ(o.exitCode, 2) << name;
     EXPECT_EQ(withPlaceholders(o.err, out), expectedFor(name)) << name;
   }
+  for (const char* name : {"unknown_parent", "mesh_cannot_be_loaded", "xacro_macro"}) {
+    const Outcome o = runExecutable("render " + (test::urdfCorpus() / (std::string(name) + ".urdf")).string() +
+                                    " -q -o " + (out / "frames" / "f_####.png").string());
+    EXPECT_EQ(o.exitCode, 2) << name;
+    EXPECT_EQ(withPlaceholders(o.err, out, test::urdfCorpus()), expectedFor(name, test::urdfCorpus())) << name;
+  }
   const Outcome o = runExecutable("render " + arm().string() + " --size 100000x100000 -o " +
                                   (out / "frames" / "f_####.png").string());
   EXPECT_EQ(o.exitCode, 2);

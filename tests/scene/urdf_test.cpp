@@ -100,6 +100,12 @@ TEST(Urdf, TheLeggedFigureKeepsItsJointKindsMimicsShapesAndMaterials) {
   EXPECT_EQ(lr->link, f.findJoint("knee_lf"));
   EXPECT_DOUBLE_EQ(lr->multiplier, -1.0);
   EXPECT_DOUBLE_EQ(lr->offset, 0.2);
+  // Sampling the scene sets the mimics from what they follow (the zero pose: their offsets).
+  std::vector<double> q(static_cast<std::size_t>(f.dof()), 1.0);
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  scene.sample(0.0, q, X_WR);
+  EXPECT_DOUBLE_EQ(q[static_cast<std::size_t>(f.findJoint("knee_rr"))], 0.1);
+  EXPECT_DOUBLE_EQ(q[static_cast<std::size_t>(f.findJoint("knee_lr"))], 0.2);
   // The 4-digit axis is renormalised.
   EXPECT_NEAR(f.joint(f.findLink("thigh_lf")).axis.norm(), 1.0, 1e-15);
 
