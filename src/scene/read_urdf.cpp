@@ -284,17 +284,17 @@ void UrdfReader::readRobot() {
 // Whether the element or one below it uses xacro (recorded as the one error); declaring the
 // namespace alone is fine, as expanded files often keep it.
 bool UrdfReader::refuseXacro(const XMLElement* element) {
-  const std::string advice = "articula reads plain URDF: " + xacroAdvice(file_);
+  const auto advice = [&] { return "articula reads plain URDF: " + xacroAdvice(file_); };
   const std::string_view name = element->Name();
   if (name.starts_with("xacro:")) {
-    error(at(element), "<" + std::string(name) + "> is a xacro macro element", {advice});
+    error(at(element), "<" + std::string(name) + "> is a xacro macro element", {advice()});
     return true;
   }
   for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next()) {
     const std::string_view value = a->Value();
     if (value.find("${") != std::string_view::npos || value.find("$(") != std::string_view::npos) {
       error(at(element, a->Name()), "attribute '" + std::string(a->Name()) + "' holds a xacro expression " +
-                                        quote(value), {advice});
+                                        quote(value), {advice()});
       return true;
     }
   }
