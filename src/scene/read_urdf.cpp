@@ -150,7 +150,12 @@ class UrdfReader {
     if (!a) return at(element);
     const SourceLocation e = at(element);
     const int line = a->GetLineNum();
-    return {fileName_, line, column(line, std::string(attribute) + "=", line == e.line ? e.column : 1)};
+    const int from = line == e.line ? e.column : 1;
+    // After a blank, so that 'name=' is not found inside 'joint_name='.
+    const std::string_view text = sourceLine(text_, line);
+    const std::size_t blank = text.find(" " + std::string(attribute) + "=", static_cast<std::size_t>(from - 1));
+    if (blank != std::string_view::npos) return {fileName_, line, static_cast<int>(blank) + 2};
+    return {fileName_, line, column(line, std::string(attribute) + "=", from)};
   }
 
   std::optional<std::string> required(const XMLElement* element, const char* attribute, const std::string& what) {
