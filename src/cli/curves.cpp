@@ -42,6 +42,24 @@ int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream&
     }
     series.push_back(std::move(line));
   }
+  // A mimic joint is no channel of its own: it is drawn following its source, as it renders.
+  std::vector<double> q(static_cast<std::size_t>(s.figure.dof()));
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  for (int j = 0; j < s.figure.dof(); ++j) {
+    const auto& mimic = s.figure.mimic(j);
+    if (!mimic) continue;
+    canvas::Series line;
+    line.name = s.figure.jointName(j) + " (mimic of " + s.figure.jointName(mimic->link) + ")";
+    const scene::Scene::FileUnit unit = s.unitOf({.kind = scene::ChannelTarget::Kind::Joint, .index = j});
+    line.unit = unit.name;
+    for (int i = 0; i < samples; ++i) {
+      const double t = t0 + (t1 - t0) * i / (samples - 1);
+      s.sample(t, q, X_WR);
+      line.t.push_back(t);
+      line.v.push_back(q[static_cast<std::size_t>(j)] * unit.perInternal);
+    }
+    series.push_back(std::move(line));
+  }
   if (s.rootRotation) {
     const char* names[] = {"root.rotation.psi_x", "root.rotation.theta_y", "root.rotation.phi_z"};
     for (int a = 0; a < 3; ++a) {

@@ -21,7 +21,9 @@ void poseWithJoints(const scene::Scene& scene, double t, std::span<const double>
   X_WL.resize(static_cast<std::size_t>(scene.figure.linkCount()), Eigen::Isometry3d::Identity());
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
   scene.sample(t, animated, X_WR);
-  kinematics::forwardKinematics(scene.figure, X_WR, q, X_WL);
+  std::vector<double> given(q.begin(), q.end());
+  kinematics::applyMimics(scene.figure, given);
+  kinematics::forwardKinematics(scene.figure, X_WR, given, X_WL);
 }
 
 Stage buildStage(const scene::Scene& scene) {

@@ -25,8 +25,9 @@ Stage buildStage(const scene::Scene& scene);
 // the joint variables (radians, metres); both vectors are resized.
 void poseAt(const scene::Scene& scene, double t, std::vector<double>& q, std::vector<Eigen::Isometry3d>& X_WL);
 
-// The link poses for the joint variables q (one per joint, radians, metres) instead of the
-// animation's, with the root where the animation has it at time t. X_WL is resized.
+// The link poses for the joint variables q (one per joint, radians, metres; a mimic joint's entry
+// is ignored: it follows its source) instead of the animation's, with the root where the
+// animation has it at time t. X_WL is resized.
 void poseWithJoints(const scene::Scene& scene, double t, std::span<const double> q,
                     std::vector<Eigen::Isometry3d>& X_WL);
 

@@ -55,10 +55,14 @@ constexpr std::array<std::string_view, N> namesOf(const std::array<Entry, N>& ta
   return names;
 }
 
+// 'joint.type' takes the kinematics core's types and, last, URDF's 'continuous': a revolute joint
+// that turns without limits.
+inline constexpr std::string_view kContinuousJointName = "continuous";
 inline constexpr std::array kJointTypeNames = [] {
-  std::array<std::string_view, kinematics::kAllJointTypes.size()> names{};
-  for (std::size_t i = 0; i < names.size(); ++i)
+  std::array<std::string_view, kinematics::kAllJointTypes.size() + 1> names{};
+  for (std::size_t i = 0; i < kinematics::kAllJointTypes.size(); ++i)
     names[i] = kinematics::jointTraits(kinematics::kAllJointTypes[i]).name;
+  names.back() = kContinuousJointName;
   return names;
 }();
 

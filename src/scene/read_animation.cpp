@@ -45,6 +45,8 @@ class AnimationReader : SectionReader {
   std::optional<animation::Extrapolation> readExtrapolation(const YAML::Node& node, const std::string& what);
   std::optional<ChannelTarget> readTarget(const YAML::Node& node, std::string_view name, std::string_view what);
   double targetScale(const ChannelTarget& target) const;
+  // Whether the value at node, of target, has its unit (angles need 'units.angle').
+  bool unitKnown(const ChannelTarget& target, const YAML::Node& node, const std::string& what);
   std::optional<animation::Key> readKey(const YAML::Node& node, double valueScale, const std::string& what);
   void readChannels(const YAML::Node& channels);
   void readKeyframes(const YAML::Node& keyframes);
@@ -89,23 +91,36 @@ std::optional<ChannelTarget> AnimationReader::readTarget(const YAML::Node& node,
     if (!index) return std::nullopt;
     return kRootComponents[*index].target;
   }
-  const int link = scene_.figure.findLink(n);
-  if (link < 0) {
-    std::vector<std::string> names;
-    for (int i = 1; i < scene_.figure.linkCount(); ++i)
-      if (scene_.figure.jointIndex(i) >= 0) names.push_back(scene_.figure.name(i));
-    yaml_.error(node, std::string(what) + " names an unknown joint " + quote(n) + didYouMean(n, names),
-                {"a joint is named by the link it moves; the root placement by root.position.x|y|z or "
-                 "root.rotation.psi_x|theta_y|phi_z"});
+  const kinematics::Figure& figure = scene_.figure;
+  const int joint = figure.findJoint(n);
+  const int link = figure.findLink(n);
+  if (joint < 0 && link > 0 && figure.jointIndex(link) >= 0) {
+    yaml_.error(node, std::string(what) + " names link " + quote(n) + ", whose joint is named " +
+                          quote(figure.jointName(figure.jointIndex(link))),
+                {"key a joint by its joint name: " + figure.jointName(figure.jointIndex(link))});
     return std::nullopt;
   }
-  if (scene_.figure.jointIndex(link) < 0) {
+  if (joint < 0 && link < 0) {
+    std::vector<std::string> names;
+    for (int j = 0; j < figure.dof(); ++j) names.push_back(figure.jointName(j));
+    yaml_.error(node, std::string(what) + " names an unknown joint " + quote(n) + didYouMean(n, names),
+                {"a joint is named by its 'name', or by the link it moves when it has none; the root "
+                 "placement by root.position.x|y|z or root.rotation.psi_x|theta_y|phi_z"});
+    return std::nullopt;
+  }
+  if (joint < 0) {
     yaml_.error(node, std::string(what) + " names link " + quote(n) +
                           (link == 0 ? ", the root, which has no joint (animate root.position.x etc.)"
                                      : ", whose joint is fixed: it has no variable to animate"));
     return std::nullopt;
   }
-  return ChannelTarget{ChannelTarget::Kind::Joint, scene_.figure.jointIndex(link)};
+  if (const auto& mimic = figure.mimic(joint)) {
+    const std::string& source = figure.jointName(mimic->link);
+    yaml_.error(node, std::string(what) + " keys " + quote(n) + ", which is a mimic of " + quote(source),
+                {"a mimic joint follows its source: key " + source});
+    return std::nullopt;
+  }
+  return ChannelTarget{ChannelTarget::Kind::Joint, joint};
 }
 
 double AnimationReader::targetScale(const ChannelTarget& target) const {
@@ -115,6 +130,14 @@ double AnimationReader::targetScale(const ChannelTarget& target) const {
     case ChannelTarget::Kind::RootAngle: return units_.angle;
   }
   return 1.0;
+}
+
+bool AnimationReader::unitKnown(const ChannelTarget& target, const YAML::Node& node, const std::string& what) {
+  const bool angle = target.kind == ChannelTarget::Kind::RootAngle ||
+                     (target.kind == ChannelTarget::Kind::Joint &&
+                      kinematics::jointTraits(scene_.figure.joint(scene_.figure.linkOfJoint(target.index)).type).variable ==
+                          kinematics::JointVariable::Angle);
+  return !angle || angleHasUnit(node, what);
 }
 
 std::optional<animation::Key> AnimationReader::readKey(const YAML::Node& node, double valueScale, const std::string& what) {
@@ -263,6 +286,7 @@ void AnimationReader::readChannels(const YAML::Node& channels) {
       rc.keyNodes.push_back(keyNode);
       rc.valueNodes.push_back(keyNode.IsSequence() ? keyNode[1] : keyNode["v"]);
     }
+    if (!rc.valueNodes.empty() && !unitKnown(rc.target, rc.valueNodes.front(), "the value of " + rc.name)) continue;
     byTarget_.emplace(targetKey(rc.target), raw_.size());
     raw_.push_back(std::move(rc));
   }
@@ -295,7 +319,7 @@ void AnimationReader::readKeyframes(const YAML::Node& keyframes) {
       const auto target = readTarget(entry.first, *name, what);
       if (!target) continue;
       const auto value = yaml_.number(entry.second, what + " value of " + *name);
-      if (!value) continue;
+      if (!value || !unitKnown(*target, entry.second, what + " value of " + *name)) continue;
       auto it = byTarget_.find(targetKey(*target));
       if (const auto channel = firstChannel_.find(targetKey(*target)); channel != firstChannel_.end()) {
         yaml_.error(entry.first, *name + " is keyed both in 'channels' and in 'keyframes'",

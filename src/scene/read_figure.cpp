@@ -1,6 +1,7 @@
 // The figure section: units, frames (origin, axes, rpy), the links as a tree, their joints and
 // the end effector.
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "kinematics/dh.hpp"
@@ -12,6 +13,16 @@ namespace articula::scene::detail {
 namespace {
 
 using kinematics::JointType;
+
+// A joint as read, with what the figure reader resolves once every joint is known.
+struct ReadJoint {
+  kinematics::LinkSpec spec;
+  bool continuous = false;
+  std::optional<YAML::Node> nameNode;
+  // The mimic's 'joint' node and the name it gives; spec.mimic holds multiplier and offset.
+  std::optional<YAML::Node> mimicNode;
+  std::string mimicOf;
+};
 
 class FigureReader : SectionReader {
  public:
@@ -26,9 +37,14 @@ class FigureReader : SectionReader {
   // The links' names and parents, in declaration order, checked by the link tree; whether the
   // tree was built (into context_.tree, the nodes into context_.links).
   bool readLinkTree(const YAML::Node& links);
-  std::optional<kinematics::LinkSpec> readJoint(const LinkNodes& link, const YAML::Node& joint,
-                                                std::optional<DhConvention> convention,
-                                                const std::optional<YAML::Node>& conventionNode);
+  std::optional<ReadJoint> readJoint(const LinkNodes& link, const YAML::Node& joint,
+                                     std::optional<DhConvention> convention,
+                                     const std::optional<YAML::Node>& conventionNode);
+  // Reads 'mimic: {joint, multiplier, offset}' into joint (the followed joint by name, resolved
+  // later by resolveJointNames); whether it was well formed.
+  bool readMimic(const std::string& what, const YAML::Node& node, JointType type, ReadJoint& joint);
+  // Checks that joint names are unique and points each mimic at the joint it follows.
+  void resolveJointNames(std::vector<ReadJoint>& joints);
   void readEndEffector(const YAML::Node& node);
 
   // Metres or radians per file unit of the type's joint variable (1 for a fixed joint: none).
@@ -39,6 +55,11 @@ class FigureReader : SectionReader {
       case kinematics::JointVariable::Length: return units_.length;
     }
     return 1.0;  // unreachable: every kind is listed above
+  }
+
+  // Whether a value in the type's joint units has its unit (angles need 'units.angle').
+  bool unitKnown(JointType type, const YAML::Node& node, const std::string& what) {
+    return kinematics::jointTraits(type).variable != kinematics::JointVariable::Angle || angleHasUnit(node, what);
   }
 
   // The motion a DH row or paired coordinates describe for the type; a fixed joint is read as a
@@ -65,6 +86,7 @@ void FigureReader::readUnits(const YAML::Node& root) {
     }
   }
   if (const auto angle = YamlReader::child(*node, "angle")) {
+    units_.angleStated = true;
     constexpr auto kNames = namesOf(kAngleUnits);
     if (const auto unit = yaml_.oneOf(*angle, {.what = "angle unit", .label = "'units.angle'"}, kNames)) {
       units_.angle = kAngleUnits[*unit].radians;
@@ -133,6 +155,7 @@ std::optional<Eigen::Isometry3d> FigureReader::readFrame(const YAML::Node& node,
     ok = ok && R.has_value();
   } else if (rpy) {
     const auto a = yaml_.vector3(*rpy, what + " rpy");
+    if (a && !angleHasUnit(*rpy, what + " rpy")) return std::nullopt;
     if (a) X.linear() = kinematics::rpyRotation(a->x() * units_.angle, a->y() * units_.angle, a->z() * units_.angle);
     ok = ok && a.has_value();
   }
@@ -171,7 +194,7 @@ void FigureReader::readFigure(const YAML::Node& figure) {
   const std::vector<int>& parentOf = context_.tree.parent;
   const std::vector<int>& figureIndex = context_.tree.figureIndex;
 
-  std::vector<kinematics::LinkSpec> specs;
+  std::vector<ReadJoint> joints;
   for (const int d : context_.tree.order) {
     const LinkNodes& l = context_.links[static_cast<std::size_t>(d)];
     const int parent = parentOf[static_cast<std::size_t>(d)];
@@ -186,18 +209,28 @@ void FigureReader::readFigure(const YAML::Node& figure) {
       yaml_.error(l.node, "link " + quote(l.name) + " needs a 'joint' to its parent " +
                            quote(context_.links[static_cast<std::size_t>(parent)].name) + " (use type: fixed for a rigid attachment)");
     } else if (auto joint = readJoint(l, *l.jointNode, convention, conventionNode)) {
-      joint->name = spec.name;
-      joint->parent = spec.parent;
-      spec = std::move(*joint);
+      joint->spec.name = spec.name;
+      joint->spec.parent = spec.parent;
+      joints.push_back(std::move(*joint));
+      continue;
     }
-    specs.push_back(std::move(spec));
+    ReadJoint fixedOrRoot;
+    fixedOrRoot.spec = std::move(spec);
+    joints.push_back(std::move(fixedOrRoot));
   }
   if (yaml_.failed()) return;
+  resolveJointNames(joints);
+  if (yaml_.failed()) return;
+  std::vector<kinematics::LinkSpec> specs;
+  for (const ReadJoint& joint : joints) specs.push_back(joint.spec);
   scene_.figure = kinematics::Figure(std::move(specs));
   scene_.jointUnitScale.resize(static_cast<std::size_t>(scene_.figure.dof()));
-  for (int j = 0; j < scene_.figure.dof(); ++j)
-    scene_.jointUnitScale[static_cast<std::size_t>(j)] =
-        unitScale(scene_.figure.joint(scene_.figure.linkOfJoint(j)).type);
+  scene_.continuousJoint.assign(static_cast<std::size_t>(scene_.figure.dof()), false);
+  for (int j = 0; j < scene_.figure.dof(); ++j) {
+    const int link = scene_.figure.linkOfJoint(j);
+    scene_.jointUnitScale[static_cast<std::size_t>(j)] = unitScale(scene_.figure.joint(link).type);
+    scene_.continuousJoint[static_cast<std::size_t>(j)] = joints[static_cast<std::size_t>(link)].continuous;
+  }
   scene_.endEffectorLink = figureIndex.back();
   if (const auto ee = YamlReader::child(figure, "end_effector")) readEndEffector(*ee);
 }
@@ -240,21 +273,41 @@ bool FigureReader::readLinkTree(const YAML::Node& links) {
   return true;
 }
 
-std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& link, const YAML::Node& joint,
-                                                      std::optional<DhConvention> convention,
-                                                      const std::optional<YAML::Node>& conventionNode) {
+std::optional<ReadJoint> FigureReader::readJoint(const LinkNodes& link, const YAML::Node& joint,
+                                                 std::optional<DhConvention> convention,
+                                                 const std::optional<YAML::Node>& conventionNode) {
   const std::string what = "the joint of link " + quote(link.name);
-  if (!yaml_.expectMap(joint, what, {"type", "dh", "axis", "outer_frame", "inner_frame", "offset", "limits", "pitch"}))
+  if (!yaml_.expectMap(joint, what,
+                       {"name", "type", "dh", "axis", "outer_frame", "inner_frame", "offset", "limits", "pitch", "mimic"}))
     return std::nullopt;
-  kinematics::LinkSpec spec;
+  ReadJoint result;
+  kinematics::LinkSpec& spec = result.spec;
+  if (const auto name = YamlReader::child(joint, "name")) {
+    const auto s = yaml_.string(*name, what + " name");
+    if (!s) return std::nullopt;
+    if (s->empty()) {
+      yaml_.error(*name, what + " has an empty name");
+      return std::nullopt;
+    }
+    spec.jointName = *s;
+    result.nameNode = *name;
+  }
   const auto typeNode = yaml_.required(joint, "type", what);
   if (!typeNode) return std::nullopt;
   const auto typeIndex = yaml_.oneOf(
       *typeNode, {.what = "joint type", .label = what + " type", .context = " in " + what}, kJointTypeNames);
   if (!typeIndex) return std::nullopt;
-  const JointType type = kinematics::kAllJointTypes[*typeIndex];
+  result.continuous = kJointTypeNames[*typeIndex] == kContinuousJointName;
+  const JointType type = result.continuous ? JointType::Revolute : kinematics::kAllJointTypes[*typeIndex];
   const bool hasVariable = kinematics::jointTraits(type).variable != kinematics::JointVariable::None;
   const double jointScale = unitScale(type);
+  if (const auto mimic = YamlReader::child(joint, "mimic")) {
+    if (!hasVariable) {
+      yaml_.error(*mimic, what + " is fixed: it has no joint variable to follow another joint");
+      return std::nullopt;
+    }
+    if (!readMimic(what, *mimic, type, result)) return std::nullopt;
+  }
   double offset = 0;
   if (const auto o = YamlReader::child(joint, "offset")) {
     if (!hasVariable) {
@@ -262,7 +315,7 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
       return std::nullopt;
     }
     const auto v = yaml_.number(*o, what + " offset");
-    if (!v) return std::nullopt;
+    if (!v || !unitKnown(type, *o, what + " offset")) return std::nullopt;
     offset = *v * jointScale;
   }
   // A screw's pitch is written in the file's units, length per angle (mm/deg with those units):
@@ -277,7 +330,7 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
         return std::nullopt;
       }
       const auto v = yaml_.number(*pitchNode, what + " pitch");
-      if (!v) return std::nullopt;
+      if (!v || !angleHasUnit(*pitchNode, what + " pitch (length per angle)")) return std::nullopt;
       pitch = *v * units_.length / units_.angle;
       break;
     }
@@ -292,12 +345,17 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
       break;
   }
   if (const auto limits = YamlReader::child(joint, "limits")) {
+    if (result.continuous) {
+      yaml_.error(*limits, what + " is continuous: it turns without limits",
+                  {"use 'type: revolute' for a joint with limits"});
+      return std::nullopt;
+    }
     if (!hasVariable) {
       yaml_.error(*limits, what + " is fixed: it has no joint variable to limit");
       return std::nullopt;
     }
     const auto v = yaml_.numbers(*limits, 2, what + " limits [lower, upper]");
-    if (!v) return std::nullopt;
+    if (!v || !unitKnown(type, *limits, what + " limits")) return std::nullopt;
     if ((*v)[0] >= (*v)[1]) {
       yaml_.error(*limits, what + " limits: the lower limit must be below the upper one");
       return std::nullopt;
@@ -329,7 +387,7 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
       if (const auto n = YamlReader::child(*dh, key)) {
         const auto v = yaml_.number(*n, what + " dh " + key);
         if (v) out = *v * scale;
-        ok = ok && v.has_value();
+        ok = ok && v.has_value() && (scale != units_.angle || angleHasUnit(*n, what + " dh " + key));
       }
     };
     read("a", units_.length, row.a);
@@ -392,7 +450,93 @@ std::optional<kinematics::LinkSpec> FigureReader::readJoint(const LinkNodes& lin
     spec.joint.offset = 0;
     spec.joint.type = JointType::Fixed;
   }
-  return spec;
+  return result;
+}
+
+bool FigureReader::readMimic(const std::string& what, const YAML::Node& node, JointType type, ReadJoint& joint) {
+  if (!yaml_.expectMap(node, what + " mimic", {"joint", "multiplier", "offset"})) return false;
+  const auto source = yaml_.required(node, "joint", what + " mimic");
+  if (!source) return false;
+  const auto name = yaml_.string(*source, what + " mimic joint");
+  if (!name) return false;
+  kinematics::Mimic mimic;
+  bool ok = true;
+  if (const auto m = YamlReader::child(node, "multiplier")) {
+    const auto v = yaml_.number(*m, what + " mimic multiplier");
+    ok = ok && v.has_value();
+    mimic.multiplier = v.value_or(1.0);
+  }
+  if (const auto o = YamlReader::child(node, "offset")) {
+    const auto v = yaml_.number(*o, what + " mimic offset");
+    ok = ok && v.has_value() && unitKnown(type, *o, what + " mimic offset");
+    mimic.offset = v.value_or(0.0) * unitScale(type);
+  }
+  joint.spec.mimic = mimic;
+  joint.mimicNode = *source;
+  joint.mimicOf = *name;
+  return ok;
+}
+
+void FigureReader::resolveJointNames(std::vector<ReadJoint>& joints) {
+  auto nameOf = [](const ReadJoint& j) -> const std::string& {
+    return j.spec.jointName.empty() ? j.spec.name : j.spec.jointName;
+  };
+  auto moves = [](const ReadJoint& j) {
+    return kinematics::jointTraits(j.spec.joint.type).variable != kinematics::JointVariable::None;
+  };
+  std::map<std::string, std::size_t> byName;  // moving joints only: fixed ones are never keyed
+  for (std::size_t i = 1; i < joints.size(); ++i) {
+    if (!moves(joints[i])) continue;
+    const auto [it, inserted] = byName.emplace(nameOf(joints[i]), i);
+    if (!inserted) {
+      const ReadJoint& first = joints[it->second];
+      yaml_.error(joints[i].nameNode ? *joints[i].nameNode : context_.links[static_cast<std::size_t>(context_.tree.order[i])].node,
+                  "two joints are named " + quote(nameOf(joints[i])) + " (the joints of links " +
+                      quote(first.spec.name) + " and " + quote(joints[i].spec.name) + ")",
+                  {"a joint without a 'name' is named by its link"});
+    }
+  }
+  if (yaml_.failed()) return;
+  for (std::size_t i = 1; i < joints.size(); ++i) {
+    ReadJoint& joint = joints[i];
+    if (!joint.mimicNode) continue;
+    const std::string what = "the joint of link " + quote(joint.spec.name);
+    const auto found = byName.find(joint.mimicOf);
+    if (found == byName.end()) {
+      std::string fixedLink;
+      for (std::size_t k = 1; k < joints.size() && fixedLink.empty(); ++k)
+        if (!moves(joints[k]) && nameOf(joints[k]) == joint.mimicOf) fixedLink = joints[k].spec.name;
+      if (!fixedLink.empty()) {
+        yaml_.error(*joint.mimicNode, what + " mimics " + quote(joint.mimicOf) + ", the fixed joint of link " +
+                                          quote(fixedLink) + ": it has no variable to follow");
+        continue;
+      }
+      std::vector<std::string> names;
+      for (const auto& entry : byName) names.push_back(entry.first);
+      yaml_.error(*joint.mimicNode, what + " mimics an unknown joint " + quote(joint.mimicOf) +
+                                        didYouMean(joint.mimicOf, names));
+      continue;
+    }
+    const ReadJoint& source = joints[found->second];
+    if (found->second == i) {
+      yaml_.error(*joint.mimicNode, what + " mimics itself");
+    } else if (source.spec.mimic) {
+      yaml_.error(*joint.mimicNode, what + " mimics " + quote(joint.mimicOf) + ", which is a mimic itself",
+                  {"follow the joint " + quote(source.mimicOf) + " that " + quote(joint.mimicOf) +
+                   " follows, with the multipliers and offsets combined"});
+    } else if (kinematics::jointTraits(source.spec.joint.type).variable !=
+               kinematics::jointTraits(joint.spec.joint.type).variable) {
+      auto kind = [](const ReadJoint& j) {
+        return kinematics::jointTraits(j.spec.joint.type).variable == kinematics::JointVariable::Angle
+                   ? "an angle" : "a length";
+      };
+      yaml_.error(*joint.mimicNode, what + " mimics " + quote(joint.mimicOf) + ", whose variable is " +
+                                        kind(source) + " while its own is " + kind(joint) +
+                                        ": a mimic follows a joint of its own kind");
+    } else {
+      joint.spec.mimic->link = static_cast<int>(found->second);
+    }
+  }
 }
 
 void FigureReader::readEndEffector(const YAML::Node& node) {

@@ -246,7 +246,8 @@ void MeshReader::readCamera(const YAML::Node& node) {
     }
   }
   if (const auto f = YamlReader::child(node, "fov")) {
-    const auto v = yaml_.number(*f, "'camera.fov'");
+    auto v = yaml_.number(*f, "'camera.fov'");
+    if (v && !angleHasUnit(*f, "'camera.fov'")) v.reset();
     const double deg = v.value_or(40) * units_.angle * 180.0 / std::numbers::pi;
     if (v && (deg <= 1 || deg >= 170)) yaml_.error(*f, "'camera.fov' must lie between 1 and 170 degrees");
     c.fovYDegrees = deg;

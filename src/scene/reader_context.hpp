@@ -27,6 +27,10 @@ struct Units {
   double angle = std::numbers::pi / 180.0;  // radians per file unit
   std::string lengthName = "m";
   std::string angleName = "deg";
+  // Whether the file says 'units.angle': a file with any angle must (angles are never assumed to
+  // be degrees or radians); the first angle of a file that does not is the one error about it.
+  bool angleStated = false;
+  bool angleUnstatedReported = false;
 };
 
 // One link's nodes as declared, for the readers after the link tree (joints, meshes).
@@ -55,6 +59,18 @@ class SectionReader {
  protected:
   explicit SectionReader(ReaderContext& context)
       : context_(context), yaml_(context.yaml), units_(context.units), scene_(context.scene) {}
+
+  // Whether node, an angle described by what ("'figure.root' rpy"), has a unit: records the one
+  // "state the angle unit" error of the file at the first angle that has none.
+  bool angleHasUnit(const YAML::Node& node, const std::string& what) {
+    if (units_.angleStated) return true;
+    if (!units_.angleUnstatedReported) {
+      units_.angleUnstatedReported = true;
+      yaml_.error(node, what + " is an angle, but the file does not say in which unit",
+                  {"add 'units: {angle: deg}' (or rad) at the top of the file"});
+    }
+    return false;
+  }
 
   ReaderContext& context_;
   YamlReader& yaml_;

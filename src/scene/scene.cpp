@@ -22,6 +22,7 @@ int Scene::clipTarget(const ChannelTarget& target) const {
 void Scene::sample(double t, std::span<double> q, Eigen::Isometry3d& X_WR) const {
   std::fill(q.begin(), q.end(), 0.0);
   clip.sampleRange(t, 0, q.first(static_cast<std::size_t>(figure.dof())));
+  kinematics::applyMimics(figure, q);
   // The root's position and angles, where no channel drives them as placed by 'figure.root'.
   std::array<double, 6> root{rootPosition[0], rootPosition[1], rootPosition[2],
                              rootRpy[0],      rootRpy[1],      rootRpy[2]};

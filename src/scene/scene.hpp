@@ -69,7 +69,7 @@ inline constexpr std::array kRootComponents = {
 // What one track of the scene's clip drives, and how the scene names it.
 struct AnimatedChannel {
   ChannelTarget target;
-  std::string name;  // as the scene names it: the joint's link name, or "root.position.x"
+  std::string name;  // as the scene names it: the joint's name (Figure::jointName), or "root.position.x"
 };
 
 struct Scene {
@@ -92,6 +92,9 @@ struct Scene {
   // The scene's joint units per joint variable: multiply a value in the file's units by this to
   // get metres or radians (for --joints, which takes the scene's units).
   std::vector<double> jointUnitScale;
+  // Per joint variable: written 'type: continuous' (a revolute joint without limits), which a
+  // sweep turns through one full turn.
+  std::vector<bool> continuousJoint;
 
   animation::Timing timing;
   // The scalar channels. The clip's targets number joint variables first, then the root's six
@@ -121,8 +124,8 @@ struct Scene {
   int frameCount() const { return animation::frameCount(timing); }
   double frameTime(int frame) const { return animation::frameTime(timing, frame); }
 
-  // The pose at time t: joint variables (radians, metres; unkeyed joints are 0) and the root's
-  // placement in the world. q must hold figure.dof() values.
+  // The pose at time t: joint variables (radians, metres; unkeyed joints are 0, mimic joints
+  // follow their source) and the root's placement in the world. q must hold figure.dof() values.
   void sample(double t, std::span<double> q, Eigen::Isometry3d& X_WR) const;
 };
 

@@ -111,6 +111,7 @@ figure:
     - name: base
     - name: nut
       joint: {type: helical, axis: [0, 0, 1]}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )"),
             "scene.yaml:6:21: error: the joint of link 'nut' is helical: it needs a 'pitch' (length per angle, "
             "in the file's units)\n"
@@ -122,6 +123,7 @@ figure:
     - name: base
     - name: arm
       joint: {type: revolute, axis: [0, 0, 1], pitch: 0.1}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )"),
             "scene.yaml:6:55: error: the joint of link 'arm' is revolute: 'pitch' belongs to a helical joint\n"
             " 6 |       joint: {type: revolute, axis: [0, 0, 1], pitch: 0.1}\n"

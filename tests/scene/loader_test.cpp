@@ -83,7 +83,7 @@ TEST(SceneLoader, LoadsTheContractExample) {
 }
 
 TEST(SceneLoader, JsonIsValidYaml) {
-  const char* json = R"({"articula": 1, "figure": {"dh_convention": "standard", "links": [
+  const char* json = R"({"articula": 1, "units": {"angle": "deg"}, "figure": {"dh_convention": "standard", "links": [
       {"name": "base"},
       {"name": "l1", "joint": {"type": "revolute", "dh": {"a": 0.5, "alpha": 0, "d": 0, "theta": 0}}},
       {"name": "l2", "joint": {"type": "revolute", "dh": {"a": 0.25, "alpha": 0, "d": 0, "theta": 0}}}]}})";
@@ -121,6 +121,7 @@ figure:
     - name: hand
       parent: forarm
       joint: {type: fixed}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   EXPECT_EQ(errorsOf(text),
             "scene.yaml:8:15: error: unknown parent link 'forarm' of link 'hand' (did you mean 'forearm'?)\n"
@@ -137,6 +138,7 @@ figure:
       joint: {type: revolute, axis: [0, 0, 2]}
     - name: b
       jiont: {type: fixed}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   EXPECT_EQ(errorsOf(text),
             "scene.yaml:8:7: error: unknown key 'jiont' in link 3 (did you mean 'joint'?)\n"
@@ -151,6 +153,7 @@ figure:
     - name: base
     - name: a
       joint: {type: revolute, dh: {a: 1}}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   EXPECT_EQ(errorsOf(text),
             "scene.yaml:6:35: error: the joint of link 'a' uses 'dh' but the figure names no DH convention\n"
@@ -165,6 +168,7 @@ TEST(SceneLoader, RejectsNonOrthonormalAxes) {
 figure:
   root: {axes: [[1, 0, 0], [0.6, 0.8, 0], [0, 0, 1]]}
   links: [{name: base}]
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   const std::string e = errorsOf(text);
   EXPECT_NE(e.find("scene.yaml:3:16: error: 'figure.root' axes are not orthogonal (i.j = 0.6"), std::string::npos) << e;
@@ -193,6 +197,7 @@ figure:
     - name: base
     - {name: a, parent: b, joint: {type: fixed}}
     - {name: b, parent: a, joint: {type: fixed}}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   const std::string e = errorsOf(text);
   EXPECT_NE(e.find("scene.yaml:5:25: error: link 'a' is part of a cycle of parents"), std::string::npos) << e;
@@ -211,6 +216,7 @@ animation:
   keyframes:
     - {t: 0, pose: {a: 0, b: 10}}
     - {t: 2, pose: {a: 90}}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   const Scene s = parseScene(text, "kf.yaml");
   ASSERT_EQ(s.channels.size(), 2u);
@@ -236,6 +242,7 @@ animation:
     - {root: position.x, keys: [[0, 0], [2, 1]]}
     - {joint: b, keys: [[0, 0], [2, 0.4]]}
     - {root: rotation.phi_z, keys: [[0, 0], [2, 90]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   const Scene s = parseScene(text, "clip.yaml");
   // One clip track per channel, in the file's order; root targets follow the joint variables.
@@ -266,6 +273,7 @@ animation:
     - {joint: a, keys: [[0, 0], [1, 1]]}
   keyframes:
     - {t: 0, pose: {a: 0}}
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   EXPECT_EQ(errorsOf(text),
             "scene.yaml:10:21: error: a is keyed both in 'channels' and in 'keyframes'\n"
@@ -284,6 +292,7 @@ animation:
   channels:
     - joint: a
       keys: [[0, 0], [1, 100], [1, 0]]
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   EXPECT_EQ(errorsOf(text),
             "scene.yaml:9:32: error: key times of a must increase: t = 1 repeats t = 1\n"
@@ -301,6 +310,7 @@ figure:
   links:
     - name: base
       meshes: [{file: ../../etc/passwd}]
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   const std::string e = errorsOf(text, ARTICULA_SOURCE_DIR "/scenes/x.yaml");
   EXPECT_NE(e.find("x.yaml:5:23: error: mesh file '../../etc/passwd' is outside the scene's folder"), std::string::npos) << e;
@@ -314,6 +324,7 @@ figure:
   links:
     - name: base
       meshes: [{shape: cylinder, radius: 0.1, from: [0, 0, 0], to: [1, 0, 0]}]
+units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
   const Scene s = parseScene(text, "c.yaml");
   ASSERT_EQ(s.meshes.size(), 1u);

@@ -1,6 +1,7 @@
 # A small valid scene for tests/cli/reliability_test.cpp and the command lines of the bad corpus
 # (bad/*.args): built-in shapes only, 2 s at 30 fps, not looping: frames 0-60.
 articula: 1
+units: {angle: deg}
 figure:
   links:
     - name: base

@@ -7,3 +7,4 @@ figure:
     - name: elbow
       joint: {type: revolute, axis: [0, 1, 0], outer_frame: {origin: [0, 0, 0.3]}}
 camera: {position: [0, 0, 5], target: [0, 0, 0]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

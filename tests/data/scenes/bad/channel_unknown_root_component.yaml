@@ -9,3 +9,4 @@ figure:
 animation:
   channels:
     - {root: position.w, keys: [[0, 0], [1, 1]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

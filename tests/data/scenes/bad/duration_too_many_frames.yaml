@@ -11,3 +11,4 @@ animation:
   duration: 1e9
   channels:
     - {joint: shoulder, keys: [[0, 0], [1, 45]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -13,3 +13,4 @@ animation:
       keys:
         - {t: 0, v: 0, out: [0.3, .inf]}
         - {t: 1, v: 45}
+units: {angle: deg}  # last, so that the lines above keep their numbers

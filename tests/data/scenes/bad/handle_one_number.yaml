@@ -13,3 +13,4 @@ animation:
       keys:
         - {t: 0, v: 0}
         - {t: 1, v: 45, in: [-0.3]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

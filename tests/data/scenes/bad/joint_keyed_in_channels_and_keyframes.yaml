@@ -11,3 +11,4 @@ animation:
     - {joint: shoulder, keys: [[0, 0], [1, 45]]}
   keyframes:
     - {t: 0, pose: {elbow: 0, shoulder: 10}}
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -11,3 +11,4 @@ animation:
     - {joint: shoulder, keys: [[0, 0], [1, 45]]}
     - {joint: elbow, keys: [[0, 0], [1, 45]]}
     - {joint: shoulder, keys: [[2, 0], [3, 45]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

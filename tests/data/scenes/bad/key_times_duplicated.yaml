@@ -13,3 +13,4 @@ animation:
         - [0, 0]
         - [1, 45]
         - [1, 30]
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -10,3 +10,4 @@ animation:
   channels:
     - joint: shoulder
       keys: [[0, 0], [2, 45], [1, 30]]
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -9,3 +9,4 @@ figure:
 animation:
   keyframes:
     - {t: 0, pose: [0, 10]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -9,3 +9,4 @@ animation:
   channels:
     - joint: shoulder
       keys: [[0, 0], [1, 45], [1e8, 0]]
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -10,3 +10,4 @@ animation:
   loop: true
   channels:
     - {joint: shoulder, keys: [[0, 10]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

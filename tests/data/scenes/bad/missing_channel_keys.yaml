@@ -9,3 +9,4 @@ figure:
 animation:
   channels:
     - {joint: shoulder, interpolation: linear}
+units: {angle: deg}  # last, so that the lines above keep their numbers

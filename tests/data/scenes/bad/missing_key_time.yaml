@@ -10,3 +10,4 @@ animation:
   channels:
     - joint: shoulder
       keys: [{t: 0, v: 0}, {v: 45}]
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -9,3 +9,4 @@ figure:
 animation:
   channels:
     - {joint: elbow, keys: [[0, 0], [.NaN, 10]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

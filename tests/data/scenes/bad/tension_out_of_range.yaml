@@ -11,3 +11,4 @@ animation:
     - joint: shoulder
       interpolation: tcb
       keys: [{t: 0, v: 0, tension: 2}, [1, 45]]
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -8,3 +8,4 @@ animation:
   extrapolation: pingpong
   channels:
     - {joint: shoulder, keys: [[0, 0], [1, 45]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -7,3 +7,4 @@ figure:
 animation:
   channels:
     - {joint: shoulder, interpolation: catmul-rom, keys: [[0, 0], [1, 45]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -8,3 +8,4 @@ animation:
   channels:
     - joint: shoulder
       keys: [[0, 0], {t: 1, v: 45, interpolation: linaer}, [2, 0]]
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -9,3 +9,4 @@ figure:
 animation:
   channels:
     - {joint: shoulder, extrapolation: repeat, keys: [[0, 0], [1, 45]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

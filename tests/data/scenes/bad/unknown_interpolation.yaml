@@ -10,3 +10,4 @@ animation:
   interpolation: cubic
   channels:
     - {joint: shoulder, keys: [[0, 0], [1, 45]]}
+units: {angle: deg}  # last, so that the lines above keep their numbers

@@ -1,0 +1,9 @@
+articula: 1
+units: {angle: deg}
+figure:
+  links:
+    - name: base
+    - name: left_finger
+      joint: {name: finger_joint, type: prismatic, axis: [0, 1, 0]}
+    - name: cap
+      joint: {type: fixed, mimic: {joint: finger_joint}}
