@@ -1,6 +1,10 @@
 // `articula pose`: the link poses and the end effector's state vector at one time, as JSON, from
-// the scene's animation or from joint values given on the command line.
+// the scene's animation or from joint values given on the command line (by name or in order, in
+// the scene's units, within the joints' limits; mimic joints follow their source).
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <sstream>
 #include <ostream>
 
 #include "cli/commands.hpp"
@@ -9,34 +13,112 @@
 #include "common/error.hpp"
 #include "pipeline/readings.hpp"
 #include "pipeline/stage.hpp"
+#include "kinematics/figure.hpp"
+#include "scene/diagnostics.hpp"
 #include "scene/scene.hpp"
 
 namespace articula::cli {
 namespace {
 
-std::vector<double> parseJointValues(const std::string& text, const scene::Scene& s) {
-  std::vector<double> values;
+double parseValue(const std::string& part) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+  if (ec != std::errc() || end != part.data() + part.size() || !std::isfinite(v))
+    throw InputError("--joints: '" + part + "' is not a finite number");
+  return v;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
   std::size_t start = 0;
   while (start <= text.size() && !text.empty()) {
     std::size_t comma = text.find(',', start);
     if (comma == std::string::npos) comma = text.size();
-    const std::string part = text.substr(start, comma - start);
-    double v = 0;
-    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
-    if (ec != std::errc() || end != part.data() + part.size() || !std::isfinite(v))
-      throw InputError("--joints: '" + part + "' is not a finite number");
-    values.push_back(v);
+    parts.push_back(text.substr(start, comma - start));
     start = comma + 1;
   }
-  const int dof = s.figure.dof();
-  if (static_cast<int>(values.size()) != dof) {
-    std::string names;
-    for (int j = 0; j < dof; ++j) names += (j ? ", " : "") + s.figure.name(s.figure.linkOfJoint(j));
-    throw InputError("--joints: expected " + std::to_string(dof) + " values, one per joint in declaration order (" +
-                     names + "), got " + std::to_string(values.size()));
+  return parts;
+}
+
+// The joint variable a '--joints name=value' names, with the scene reader's rules: a joint by
+// its own name, or by its link's when it has none; never a mimic.
+int namedJoint(const std::string& name, const scene::Scene& s) {
+  const kinematics::Figure& figure = s.figure;
+  const int joint = figure.findJoint(name);
+  if (joint < 0) {
+    const int link = figure.findLink(name);
+    if (link > 0 && figure.jointIndex(link) >= 0)
+      throw InputError("--joints: " + scene::quote(name) + " is a link whose joint is named " +
+                       scene::quote(figure.jointName(figure.jointIndex(link))));
+    std::vector<std::string> names;
+    for (int j = 0; j < figure.dof(); ++j) names.push_back(figure.jointName(j));
+    throw InputError("--joints: unknown joint " + scene::quote(name) + scene::didYouMean(name, names));
   }
-  for (std::size_t j = 0; j < values.size(); ++j) values[j] *= s.jointUnitScale[j];
-  return values;
+  if (const auto& mimic = figure.mimic(joint))
+    throw InputError("--joints: " + scene::quote(name) + " is a mimic of " +
+                     scene::quote(figure.jointName(mimic->link)) + ": give that joint instead");
+  return joint;
+}
+
+// The joint variables --joints gives, over q (the animation's at --time, radians and metres):
+// either 'name=value,...' (the joints not named keep the animation's values) or one value per
+// independent joint in order. Values are in the scene's units; mimics are set later.
+void applyJointValues(const std::string& text, const scene::Scene& s, std::vector<double>& q) {
+  const kinematics::Figure& figure = s.figure;
+  const std::vector<std::string> parts = splitList(text);
+  std::vector<std::pair<int, double>> given;  // joint variable, value in the scene's units
+  if (text.find('=') != std::string::npos) {
+    for (const std::string& part : parts) {
+      const std::size_t equals = part.find('=');
+      if (equals == std::string::npos)
+        throw InputError("--joints: '" + part + "' is not name=value (give every joint by name, or none)");
+      const int joint = namedJoint(part.substr(0, equals), s);
+      for (const auto& [j, v] : given)
+        if (j == joint) throw InputError("--joints: " + scene::quote(figure.jointName(joint)) + " is given twice");
+      given.emplace_back(joint, parseValue(part.substr(equals + 1)));
+    }
+  } else {
+    std::vector<double> values;
+    for (const std::string& part : parts) values.push_back(parseValue(part));
+    const std::span<const int> independent = figure.independentJoints();
+    if (values.size() != independent.size()) {
+      std::string names, mimics;
+      for (const int j : independent) names += (names.empty() ? "" : ", ") + figure.jointName(j);
+      for (int j = 0; j < figure.dof(); ++j)
+        if (figure.mimic(j)) mimics += (mimics.empty() ? "" : ", ") + figure.jointName(j);
+      throw InputError("--joints: expected " + std::to_string(independent.size()) +
+                       " values, one per joint in declaration order (" + names +
+                       (mimics.empty() ? "" : "; mimic joints follow their source: " + mimics) + "), got " +
+                       std::to_string(values.size()));
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) given.emplace_back(independent[i], values[i]);
+  }
+  for (const auto& [j, value] : given) {
+    const std::size_t index = static_cast<std::size_t>(j);
+    const double internal = value * s.jointUnitScale[index];
+    // The animation's rule (a key outside a joint's limits is an error), with its slack.
+    if (const auto& limits = figure.limits(figure.linkOfJoint(j))) {
+      const double slack = 1e-9 * std::max(1.0, std::abs(limits->upper - limits->lower));
+      if (internal < limits->lower - slack || internal > limits->upper + slack) {
+        const scene::Scene::FileUnit unit = s.unitOf({.kind = scene::ChannelTarget::Kind::Joint, .index = j});
+        std::ostringstream m;
+        m.precision(15);
+        m << "--joints: " << figure.jointName(j) << " = " << value << " " << unit.name
+          << " is outside its limits [" << limits->lower * unit.perInternal << ", "
+          << limits->upper * unit.perInternal << "] " << unit.name;
+        throw InputError(m.str());
+      }
+    }
+    q[index] = internal;
+  }
+}
+
+void unitsObject(std::ostream& out, const std::string& length, const std::string& angle) {
+  out << "{\"length\": ";
+  json::string(out, length);
+  out << ", \"angle\": ";
+  json::string(out, angle);
+  out << '}';
 }
 
 }  // namespace
@@ -49,18 +131,40 @@ int poseCommand(const PoseOptions& options, std::ostream& out) {
   std::vector<Eigen::Isometry3d> X_WL;
   pipeline::poseAt(s, options.time, q, X_WL);
   if (options.joints) {
-    q = parseJointValues(*options.joints, s);
+    applyJointValues(*options.joints, s, q);
+    kinematics::applyMimics(figure, q);
     pipeline::poseWithJoints(s, options.time, q, X_WL);
   }
 
+  // What the numbers below are in (always SI), and the scene's units, which --joints takes.
   out << "{\"time\": ";
   json::number(out, options.time);
+  out << ",\n \"units\": ";
+  unitsObject(out, "m", "rad");
+  out << ", \"scene_units\": ";
+  unitsObject(out, s.lengthUnit, s.angleUnit);
   out << ",\n \"joints\": {";
   for (int j = 0; j < figure.dof(); ++j) {
     out << (j ? ", " : "");
-    json::string(out, figure.name(figure.linkOfJoint(j)));
+    json::string(out, figure.jointName(j));
     out << ": ";
     json::number(out, q[static_cast<std::size_t>(j)]);
+  }
+  out << "},\n \"mimics\": {";
+  bool first = true;
+  for (int j = 0; j < figure.dof(); ++j) {
+    if (const auto& mimic = figure.mimic(j)) {
+      out << (first ? "" : ", ");
+      first = false;
+      json::string(out, figure.jointName(j));
+      out << ": {\"of\": ";
+      json::string(out, figure.jointName(mimic->link));
+      out << ", \"multiplier\": ";
+      json::number(out, mimic->multiplier);
+      out << ", \"offset\": ";
+      json::number(out, mimic->offset);
+      out << '}';
+    }
   }
   out << "},\n \"links\": [";
   for (int l = 0; l < figure.linkCount(); ++l) {

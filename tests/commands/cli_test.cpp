@@ -78,6 +78,43 @@ TEST(Cli, PoseSaysHowManyJointValuesItExpects) {
             std::string::npos) << r.output;
 }
 
+// The text between `"key": ` and the next line's start: one line of pose's JSON.
+std::string jsonLine(const std::string& output, const std::string& key) {
+  const std::size_t at = output.find("\"" + key + "\": ");
+  if (at == std::string::npos) return "(no " + key + ")";
+  return output.substr(at, output.find('\n', at) - at);
+}
+
+TEST(Cli, PoseNamesItsUnitsJointsAndMimics) {
+  const std::string scene = ARTICULA_SOURCE_DIR "/tests/data/scenes/gripper.yaml";
+  const test::ShellResult r = runArticula("pose " + scene + " --time 1");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(jsonLine(r.output, "units"),
+            "\"units\": {\"length\": \"m\", \"angle\": \"rad\"}, \"scene_units\": {\"length\": \"m\", \"angle\": \"deg\"},");
+  // Halfway through the clip: 30 degrees, half a turn, the fingers 0.02 m apart each.
+  EXPECT_EQ(jsonLine(r.output, "joints"),
+            "\"joints\": {\"shoulder_pan_joint\": 0.5235987755982988, \"wrist_joint\": 3.141592653589793, "
+            "\"finger_joint\": 0.02, \"right_finger_joint\": 0.02},");
+  EXPECT_EQ(jsonLine(r.output, "mimics"),
+            "\"mimics\": {\"right_finger_joint\": {\"of\": \"finger_joint\", \"multiplier\": 1, \"offset\": 0}},");
+}
+
+TEST(Cli, PoseTakesJointsByNameOrInOrderAndMimicsFollow) {
+  const std::string scene = ARTICULA_SOURCE_DIR "/tests/data/scenes/gripper.yaml";
+  const test::ShellResult inOrder = runArticula("pose " + scene + " --joints 30,90,0.01");
+  const test::ShellResult byName =
+      runArticula("pose " + scene + " --joints finger_joint=0.01,wrist_joint=90,shoulder_pan_joint=30");
+  ASSERT_EQ(inOrder.exitCode, 0) << inOrder.output;
+  ASSERT_EQ(byName.exitCode, 0) << byName.output;
+  EXPECT_EQ(inOrder.output, byName.output);
+  EXPECT_NE(inOrder.output.find("\"finger_joint\": 0.01, \"right_finger_joint\": 0.01}"), std::string::npos)
+      << inOrder.output;
+  // A joint not named keeps the animation's value at --time.
+  const test::ShellResult some = runArticula("pose " + scene + " --time 2 --joints finger_joint=0.01");
+  ASSERT_EQ(some.exitCode, 0) << some.output;
+  EXPECT_NE(some.output.find("\"shoulder_pan_joint\": 1.047197551196597"), std::string::npos) << some.output;
+}
+
 TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
   const std::filesystem::path dir = std::filesystem::path(ARTICULA_BINARY_DIR) / "cli_test";
   std::filesystem::create_directories(dir);
