@@ -11,6 +11,7 @@
 
 #include "kinematics/state_vector.hpp"
 #include "scene/names.hpp"
+#include "scene/read_trajectory.hpp"
 #include "scene/reader_context.hpp"
 
 namespace articula::scene::detail {
@@ -44,6 +45,9 @@ class AnimationReader : SectionReader {
   std::optional<animation::Interpolation> readInterpolation(const YAML::Node& node, const std::string& what);
   std::optional<animation::Extrapolation> readExtrapolation(const YAML::Node& node, const std::string& what);
   std::optional<ChannelTarget> readTarget(const YAML::Node& node, std::string_view name, std::string_view what);
+  // The joint variable a joint name keys, or nullopt with the message and notes that say why not.
+  std::optional<int> keyedJoint(std::string_view name, std::string_view what, Diagnostic& why) const;
+  void readTrajectory(const YAML::Node& node);
   double targetScale(const ChannelTarget& target) const;
   // Whether the value at node, of target, has its unit (angles need 'units.angle').
   bool unitKnown(const ChannelTarget& target, const YAML::Node& node, const std::string& what);
@@ -91,36 +95,47 @@ std::optional<ChannelTarget> AnimationReader::readTarget(const YAML::Node& node,
     if (!index) return std::nullopt;
     return kRootComponents[*index].target;
   }
+  Diagnostic why;
+  const auto joint = keyedJoint(n, what, why);
+  if (!joint) {
+    yaml_.error(node, std::move(why.message), std::move(why.notes));
+    return std::nullopt;
+  }
+  return ChannelTarget{ChannelTarget::Kind::Joint, *joint};
+}
+
+std::optional<int> AnimationReader::keyedJoint(std::string_view name, std::string_view what, Diagnostic& why) const {
+  const std::string n(name);
   const kinematics::Figure& figure = scene_.figure;
   const int joint = figure.findJoint(n);
   const int link = figure.findLink(n);
   if (joint < 0 && link > 0 && figure.jointIndex(link) >= 0) {
-    yaml_.error(node, std::string(what) + " names link " + quote(n) + ", whose joint is named " +
-                          quote(figure.jointName(figure.jointIndex(link))),
-                {"key a joint by its joint name: " + figure.jointName(figure.jointIndex(link))});
+    why.message = std::string(what) + " names link " + quote(n) + ", whose joint is named " +
+                  quote(figure.jointName(figure.jointIndex(link)));
+    why.notes = {"key a joint by its joint name: " + figure.jointName(figure.jointIndex(link))};
     return std::nullopt;
   }
   if (joint < 0 && link < 0) {
     std::vector<std::string> names;
     for (int j = 0; j < figure.dof(); ++j) names.push_back(figure.jointName(j));
-    yaml_.error(node, std::string(what) + " names an unknown joint " + quote(n) + didYouMean(n, names),
-                {"a joint is named by its 'name', or by the link it moves when it has none; the root "
-                 "placement by root.position.x|y|z or root.rotation.psi_x|theta_y|phi_z"});
+    why.message = std::string(what) + " names an unknown joint " + quote(n) + didYouMean(n, names);
+    why.notes = {"a joint is named by its 'name', or by the link it moves when it has none; the root "
+                 "placement by root.position.x|y|z or root.rotation.psi_x|theta_y|phi_z"};
     return std::nullopt;
   }
   if (joint < 0) {
-    yaml_.error(node, std::string(what) + " names link " + quote(n) +
-                          (link == 0 ? ", the root, which has no joint (animate root.position.x etc.)"
-                                     : ", whose joint is fixed: it has no variable to animate"));
+    why.message = std::string(what) + " names link " + quote(n) +
+                  (link == 0 ? ", the root, which has no joint (animate root.position.x etc.)"
+                             : ", whose joint is fixed: it has no variable to animate");
     return std::nullopt;
   }
   if (const auto& mimic = figure.mimic(joint)) {
     const std::string& source = figure.jointName(mimic->link);
-    yaml_.error(node, std::string(what) + " keys " + quote(n) + ", which is a mimic of " + quote(source),
-                {"a mimic joint follows its source: key " + source});
+    why.message = std::string(what) + " keys " + quote(n) + ", which is a mimic of " + quote(source);
+    why.notes = {"a mimic joint follows its source: key " + source};
     return std::nullopt;
   }
-  return ChannelTarget{ChannelTarget::Kind::Joint, joint};
+  return joint;
 }
 
 double AnimationReader::targetScale(const ChannelTarget& target) const {
@@ -209,7 +224,7 @@ std::optional<animation::Key> AnimationReader::readKey(const YAML::Node& node, d
 void AnimationReader::readAnimation(const YAML::Node& node) {
   if (node.IsDefined() && !node.IsNull()) {
     if (!yaml_.expectMap(node, "'animation'",
-                         {"fps", "duration", "loop", "interpolation", "extrapolation", "channels", "keyframes"}))
+                         {"fps", "duration", "loop", "interpolation", "extrapolation", "channels", "keyframes", "trajectory"}))
       return;
     if (const auto fps = YamlReader::child(node, "fps")) {
       const auto v = yaml_.number(*fps, "'animation.fps'");
@@ -227,6 +242,7 @@ void AnimationReader::readAnimation(const YAML::Node& node) {
     if (const auto keyframes = YamlReader::child(node, "keyframes");
         keyframes && yaml_.expectSequence(*keyframes, "'animation.keyframes'"))
       readKeyframes(*keyframes);
+    if (const auto trajectory = YamlReader::child(node, "trajectory")) readTrajectory(*trajectory);
     finishChannels();
     if (yaml_.failed()) return;
     readTiming(node);
@@ -346,6 +362,83 @@ void AnimationReader::readKeyframes(const YAML::Node& keyframes) {
       raw_[it->second].keyNodes.push_back(entry.second);
       raw_[it->second].valueNodes.push_back(entry.second);
     }
+  }
+}
+
+void AnimationReader::readTrajectory(const YAML::Node& node) {
+  const std::string what = "'animation.trajectory'";
+  animation::Interpolation interpolation = animation::Interpolation::Linear;
+  YAML::Node fileNode = node;  // reset(), never '=': yaml-cpp's assignment writes into the tree
+  if (node.IsMap()) {
+    if (!yaml_.expectMap(node, what, {"file", "interpolation"})) return;
+    const auto file = yaml_.required(node, "file", what);
+    if (!file) return;
+    fileNode.reset(*file);
+    if (const auto i = YamlReader::child(node, "interpolation")) {
+      const auto kind = readInterpolation(*i, what + " interpolation");
+      if (!kind) return;
+      interpolation = *kind;
+    }
+  }
+  const auto value = yaml_.string(fileNode, what + " file");
+  if (!value) return;
+  const auto path = resolveInputFile(context_, fileNode, *value, "trajectory file");
+  if (!path) return;
+  std::vector<Diagnostic> found;
+  const std::string shown = (context_.file.parent_path() / *value).string();
+  const std::optional<Trajectory> t = readTrajectoryFile(*path, shown, found);
+  yaml_.report(std::move(found));
+  if (!t) return;
+  for (std::size_t j = 0; j < t->joints.size(); ++j) {
+    const std::string& name = t->joints[j];
+    Diagnostic why;
+    const auto joint = keyedJoint(name, "the trajectory", why);
+    if (!joint) {
+      yaml_.error(t->jointWhere[j], std::move(why.message), std::move(why.notes));
+      continue;
+    }
+    const ChannelTarget target{ChannelTarget::Kind::Joint, *joint};
+    std::optional<YAML::Node> keyed;
+    if (const auto channel = firstChannel_.find(targetKey(target)); channel != firstChannel_.end()) keyed = channel->second;
+    else if (const auto raw = byTarget_.find(targetKey(target)); raw != byTarget_.end()) keyed = raw_[raw->second].where;
+    if (keyed) {
+      yaml_.error(t->jointWhere[j], quote(name) + " is both in the trajectory and keyed in the scene",
+                  {"it is keyed at " + yaml_.at(*keyed).file + ":" + std::to_string(yaml_.at(*keyed).line) +
+                   "; give each joint one source"});
+      continue;
+    }
+    // Recorded values outside a joint's limits are errors, as keys outside them are.
+    const int link = scene_.figure.linkOfJoint(*joint);
+    const auto& limits = scene_.figure.limits(link);
+    const double slack = limits ? 1e-9 * std::max(1.0, std::abs(limits->upper - limits->lower)) : 0.0;
+    RawChannel rc;
+    rc.target = target;
+    rc.name = name;
+    rc.where = fileNode;
+    rc.spec.interpolation = interpolation;
+    rc.spec.extrapolation = animation::Extrapolation::Hold;
+    bool ok = true;
+    for (std::size_t k = 0; k < t->times.size(); ++k) {
+      const double v = t->values[j][k];
+      if (limits && ok && (v < limits->lower - slack || v > limits->upper + slack)) {
+        std::ostringstream m;
+        m.precision(15);
+        m << t->label(k, j) << " at t = " << t->times[k] << " s is " << v << ", outside its joint limits ["
+          << limits->lower << ", " << limits->upper << "] "
+          << (kinematics::jointTraits(scene_.figure.joint(link).type).variable == kinematics::JointVariable::Angle ? "rad" : "m");
+        yaml_.error(t->where(k, j), m.str());
+        ok = false;
+      }
+      rc.spec.keys.push_back({.t = t->times[k], .v = v});
+      // Later checks of key order and limits point at the scene's 'trajectory' entry: this
+      // reader has checked both already, in the trajectory's own file.
+      rc.keyNodes.push_back(fileNode);
+      rc.valueNodes.push_back(fileNode);
+    }
+    if (!ok) continue;
+    firstChannel_.emplace(targetKey(target), fileNode);
+    byTarget_.emplace(targetKey(target), raw_.size());
+    raw_.push_back(std::move(rc));
   }
 }
 

@@ -88,6 +88,12 @@ std::optional<Eigen::Isometry3d> readFrame(ReaderContext& context, const YAML::N
 // read_animation.cpp (absent: a null node)
 void readAnimation(ReaderContext& context, const YAML::Node& animation);
 
+// read_trajectory.cpp: a file the scene names (value, at node), resolved against the scene's
+// folder and confined to it and the allowed paths; nullopt after recording why not. `what` names
+// it in messages ("trajectory file").
+std::optional<std::filesystem::path> resolveInputFile(ReaderContext& context, const YAML::Node& node,
+                                                      const std::string& value, const std::string& what);
+
 // read_meshes.cpp
 void readMeshes(ReaderContext& context);
 void readCamera(ReaderContext& context, const YAML::Node& camera);

@@ -115,6 +115,16 @@ TEST(Cli, PoseTakesJointsByNameOrInOrderAndMimicsFollow) {
   EXPECT_NE(some.output.find("\"shoulder_pan_joint\": 1.047197551196597"), std::string::npos) << some.output;
 }
 
+TEST(Cli, PosePlaysBackTheRecordedUr5Trajectory) {
+  // scenes/ur5_recorded.json at 2 s (a sample): the shoulder pan at its 1.2 rad peak; the keyed
+  // wrist_3 channel half way through its turn.
+  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5_recorded.yaml --allow-path " ARTICULA_SOURCE_DIR
+                                          "/assets --time 2");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("\"shoulder_pan_joint\": 1.2, "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"wrist_3_joint\": 3.141592653589793}"), std::string::npos) << r.output;
+}
+
 TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
   const std::filesystem::path dir = std::filesystem::path(ARTICULA_BINARY_DIR) / "cli_test";
   std::filesystem::create_directories(dir);

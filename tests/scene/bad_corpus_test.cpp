@@ -44,7 +44,7 @@ TEST(BadCorpus, EveryFileHasItsExpectationAndNothingElseIsThere) {
     const std::string ext = entry.path().extension().string();
     const std::string stem = entry.path().stem().string();
     if (entry.is_directory()) {
-      EXPECT_EQ(file, "meshes") << "unexpected folder in the corpus: " << file;
+      EXPECT_TRUE(file == "meshes" || file == "trajectories") << "unexpected folder in the corpus: " << file;
     } else if (ext == ".yaml") {
       scenes.insert(stem);
     } else if (ext == ".args") {
