@@ -62,34 +62,7 @@ std::optional<Eigen::Vector3f> MeshReader::readColor(const YAML::Node& node, con
 }
 
 std::optional<std::filesystem::path> MeshReader::resolveMeshPath(const YAML::Node& node, const std::string& value) {
-  namespace fs = std::filesystem;
-  const fs::path folder = fs::absolute(context_.file).parent_path();
-  const fs::path given(value);
-  const fs::path resolved = fs::weakly_canonical(given.is_absolute() ? given : folder / given);
-  auto inside = [](const fs::path& p, const fs::path& root) {
-    const fs::path r = fs::weakly_canonical(root);
-    auto pi = p.begin();
-    for (auto ri = r.begin(); ri != r.end(); ++ri, ++pi) {
-      if (ri->empty()) continue;  // trailing separator
-      if (pi == p.end() || *pi != *ri) return false;
-    }
-    return true;
-  };
-  bool allowed = inside(resolved, folder);
-  for (const fs::path& extra : context_.options.allowedPaths) allowed = allowed || inside(resolved, fs::absolute(extra));
-  if (!allowed) {
-    yaml_.error(node, "mesh file " + quote(value) + " is outside the scene's folder " + quote(folder.string()),
-             {"scenes may read files only under their own folder; to allow another, pass --allow-path " +
-              resolved.parent_path().string()});
-    return std::nullopt;
-  }
-  std::error_code ec;
-  if (!fs::is_regular_file(resolved, ec)) {
-    yaml_.error(node, "mesh file " + quote(value) + (fs::exists(resolved, ec) ? " is not a regular file" : " does not exist") +
-                       " (looked for " + resolved.string() + ")");
-    return std::nullopt;
-  }
-  return resolved;
+  return resolveInputFile(context_, node, value, "mesh file");
 }
 
 void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& what) {
