@@ -184,9 +184,10 @@ void checkPly(const std::filesystem::path& file, const std::string& text) {
         bad("malformed property");
       }
       elements.back().properties.push_back(p);
-    } else {
-      bad(inQuotes(w[0]) + " is no PLY header keyword");
     }
+    // Any other line is a comment: assimp's header parser skips what it does not know (old
+    // exporters, Blender 2.47 among them, wrote free text there), and the checks above and below
+    // see every line that decides how the body is read.
   }
   if (!ended) refuse(file, "PLY header has no 'end_header' line");
   if (!format) refuse(file, "PLY header has no 'format' line");

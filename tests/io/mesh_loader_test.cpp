@@ -280,6 +280,13 @@ TEST(LoadMesh, IndexedFileWithoutNormalsGetsFlatBoxNormals) {
   EXPECT_TRUE(closedAndOutward(mesh));
 }
 
+TEST(LoadMesh, PlyHeaderLineWithoutKeywordIsAComment) {
+  // As Blender 2.47 wrote it (assimp's PLY/Wuson.ply): assimp reads the file, and so does io.
+  const Mesh mesh = loadMesh(kMeshes / "ply_blender_247_header.ply");
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_TRUE(boundsAre(mesh, {0, 0, 0}, {1, 2, 3}, 0.0));
+}
+
 TEST(LoadMesh, GltfWithoutNormalsGetsFlatBoxNormals) {
   const Mesh mesh = loadMesh(kMeshes / "box_no_normals.gltf");
   EXPECT_EQ(vertices(mesh), 24u);
