@@ -86,7 +86,7 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
   if (file) {
     const auto path = yaml_.string(*file, what + " file");
     if (!path) return;
-    const auto resolved = resolveScenePath(context_, *file, *path, "mesh file");
+    const auto resolved = resolveInputFile(context_, *file, *path, "mesh file");
     if (!resolved) return;
     mesh.kind = MeshSpec::Kind::File;
     mesh.file = *resolved;
@@ -214,7 +214,8 @@ void MeshReader::readCamera(const YAML::Node& node) {
     }
   }
   if (const auto f = YamlReader::child(node, "fov")) {
-    const auto v = yaml_.number(*f, "'camera.fov'");
+    auto v = yaml_.number(*f, "'camera.fov'");
+    if (v && !angleHasUnit(*f, "'camera.fov'")) v.reset();
     const double deg = v.value_or(40) * units_.angle * 180.0 / std::numbers::pi;
     if (v && (deg <= 1 || deg >= 170)) yaml_.error(*f, "'camera.fov' must lie between 1 and 170 degrees");
     c.fovYDegrees = deg;
@@ -233,8 +234,8 @@ void MeshReader::readCamera(const YAML::Node& node) {
 
 }  // namespace
 
-std::optional<std::filesystem::path> resolveScenePath(ReaderContext& context, const YAML::Node& node,
-                                                      const std::string& value, std::string_view what) {
+std::optional<std::filesystem::path> resolveInputFile(ReaderContext& context, const YAML::Node& node,
+                                                      const std::string& value, const std::string& what) {
   const PathRules rules{.folder = std::filesystem::absolute(context.file).parent_path(),
                         .folderName = "the scene's folder",
                         .rule = "scenes may read files only under their own folder",

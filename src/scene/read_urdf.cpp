@@ -15,6 +15,7 @@
 #include "common/fingerprint.hpp"
 #include "image/color.hpp"
 #include "kinematics/state_vector.hpp"
+#include "scene/joint_sweep.hpp"
 #include "scene/link_tree.hpp"
 
 namespace articula::scene::detail {
@@ -751,12 +752,7 @@ bool readUrdfFigure(const fs::path& file, std::string_view text, const LoadOptio
   return UrdfReader(file, text, options, packages, scene, diagnostics).read();
 }
 
-void makeDefaultClip(Scene& scene) {
-  // The joint sweep (issue 13, item 6) goes here; until then the zero pose, one frame.
-  scene.timing = animation::Timing{};
-  scene.clip = animation::Clip();
-  scene.channels.clear();
-}
+void makeDefaultClip(Scene& scene) { setJointSweep(scene); }
 
 std::string xacroAdvice(const fs::path& file) {
   fs::path expanded = file.filename();

@@ -27,11 +27,11 @@ namespace articula::scene::detail {
 bool readUrdfFigure(const std::filesystem::path& file, std::string_view text, const LoadOptions& options,
                     PackageFinder& packages, Scene& scene, std::vector<Diagnostic>& diagnostics);
 
-// The clip of a scene that has none of its own (a URDF alone): for now the zero pose, one frame.
+// The clip of a scene that has none of its own (a URDF alone): the joint sweep (joint_sweep.hpp).
 void makeDefaultClip(Scene& scene);
 
-// A whole scene from a URDF file: its figure and meshes, the automatic camera, the default clip,
-// named after the file's stem. Throws SceneError as loadScene does.
+// A whole scene from a URDF file: its figure and meshes, the automatic camera, the default clip
+// (the joint sweep), named after the file's stem. Throws SceneError as loadScene does.
 Scene loadUrdf(const std::filesystem::path& file, const LoadOptions& options);
 
 // The error for a `.xacro` file named as a scene or a figure: it must be expanded first.

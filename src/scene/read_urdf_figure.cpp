@@ -22,7 +22,7 @@ void readUrdfFigureSection(ReaderContext& context, const YAML::Node& figure) {
                          xacroAdvice(*value) + ", and name the URDF");
     return;
   }
-  const auto resolved = resolveScenePath(context, urdf, *value, "URDF file");
+  const auto resolved = resolveInputFile(context, urdf, *value, "URDF file");
   if (!resolved) return;
   // Messages name the URDF as the scene does, relative to where the scene was named from.
   const bool plainPath = value->find("://") == std::string::npos && !fs::path(*value).is_absolute();

@@ -28,6 +28,10 @@ struct Units {
   double angle = std::numbers::pi / 180.0;  // radians per file unit
   std::string lengthName = "m";
   std::string angleName = "deg";
+  // Whether the file says 'units.angle': a file with any angle must (angles are never assumed to
+  // be degrees or radians); the first angle of a file that does not is the one error about it.
+  bool angleStated = false;
+  bool angleUnstatedReported = false;
 };
 
 // One link's nodes as declared, for the readers after the link tree (joints, meshes).
@@ -58,6 +62,18 @@ class SectionReader {
   explicit SectionReader(ReaderContext& context)
       : context_(context), yaml_(context.yaml), units_(context.units), scene_(context.scene) {}
 
+  // Whether node, an angle described by what ("'figure.root' rpy"), has a unit: records the one
+  // "state the angle unit" error of the file at the first angle that has none.
+  bool angleHasUnit(const YAML::Node& node, const std::string& what) {
+    if (units_.angleStated) return true;
+    if (!units_.angleUnstatedReported) {
+      units_.angleUnstatedReported = true;
+      yaml_.error(node, what + " is an angle, but the file does not say in which unit",
+                  {"add 'units: {angle: deg}' (or rad) at the top of the file"});
+    }
+    return false;
+  }
+
   ReaderContext& context_;
   YamlReader& yaml_;
   Units& units_;
@@ -81,10 +97,12 @@ void readUrdfFigureSection(ReaderContext& context, const YAML::Node& figure);
 void readMeshes(ReaderContext& context);
 // A colour ('#rrggbb' or [r, g, b], sRGB) as linear RGB; nullopt after recording its error.
 std::optional<Eigen::Vector3f> readColor(ReaderContext& context, const YAML::Node& node, const std::string& what);
-// A file the scene names (a mesh, a URDF), resolved as mesh_path.hpp says; nullopt after
-// recording why it cannot be used at `node`. `what` names it in messages ("mesh file").
-std::optional<std::filesystem::path> resolveScenePath(ReaderContext& context, const YAML::Node& node,
-                                                      const std::string& value, std::string_view what);
+// A file the scene names (a mesh, a URDF, a trajectory: value, at node), resolved as
+// mesh_path.hpp says (relative to the scene's folder, file://, package://) and confined to the
+// scene's folder, the allowed paths and the package folders; nullopt after recording why not.
+// `what` names it in messages ("mesh file", "trajectory file").
+std::optional<std::filesystem::path> resolveInputFile(ReaderContext& context, const YAML::Node& node,
+                                                      const std::string& value, const std::string& what);
 void readCamera(ReaderContext& context, const YAML::Node& camera);
 
 }  // namespace articula::scene::detail

@@ -26,22 +26,24 @@ int pixelsUnlikeTheCorner(const articula::image::Image& image) {
   return count;
 }
 
-TEST(RenderUrdf, TheLeggedRobotRendersItsZeroPose) {
+TEST(RenderUrdf, TheLeggedRobotRendersItsJointSweep) {
   const fs::path out = articula::test::freshDir("urdf_test", "legged");
   const auto o = runExecutable("render " + (source() / "tests/data/urdf/legged.urdf").string() +
-                               " --size 160x120 -q -o " + (out / "f_####.png").string());
+                               " --size 160x120 -q --frames 0,15 -o " + (out / "f_####.png").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
-  EXPECT_EQ(articula::test::listing(out), std::vector<std::string>{"f_0000.png"});  // one frame, for now
-  const articula::image::Image image = articula::io::readPng(out / "f_0000.png");
-  EXPECT_EQ(image.width, 160);
-  EXPECT_GT(pixelsUnlikeTheCorner(image), 1000);
+  EXPECT_EQ(articula::test::listing(out), (std::vector<std::string>{"f_0000.png", "f_0015.png"}));
+  const articula::image::Image rest = articula::io::readPng(out / "f_0000.png");
+  const articula::image::Image swept = articula::io::readPng(out / "f_0015.png");
+  EXPECT_EQ(rest.width, 160);
+  EXPECT_GT(pixelsUnlikeTheCorner(rest), 1000);
+  EXPECT_NE(rest.rgba, swept.rgba) << "frame 15 is a quarter of the way through the first joint's sweep, at its limit";
 }
 
 TEST(RenderUrdf, TheUr5RendersItsCollisionMeshesFromPackages) {
   const fs::path out = articula::test::freshDir("urdf_test", "ur5");
   const std::string robot = (source() / "tests/data/robots/ur_description/urdf/ur5.urdf").string();
   const auto o = runExecutable("render " + robot + " --collision --package-path " +
-                               (source() / "tests/data/robots").string() + " --size 160x120 -q -o " +
+                               (source() / "tests/data/robots").string() + " --size 160x120 -q --frames 0 -o " +
                                (out / "f_####.png").string());
   ASSERT_EQ(o.exitCode, 0) << o.err;
   EXPECT_GT(pixelsUnlikeTheCorner(articula::io::readPng(out / "f_0000.png")), 1000);

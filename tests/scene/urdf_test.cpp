@@ -50,7 +50,8 @@ TEST(Urdf, EveryVendoredRobotLoadsWithItsCollisionMeshes) {
     }
     EXPECT_EQ(scene.angleUnit, "rad");
     EXPECT_EQ(scene.lengthUnit, "m");
-    EXPECT_EQ(scene.frameCount(), 1);  // a robot alone: the zero pose, for now
+    // A robot alone gets the joint sweep: 2 s at 30 fps per joint, looping.
+    EXPECT_EQ(scene.frameCount(), 60 * static_cast<int>(scene.figure.independentJoints().size()));
     EXPECT_TRUE(scene.automaticCamera);
   }
 }
@@ -245,7 +246,7 @@ TEST(UrdfInYaml, AYamlSceneTakesItsFigureFromAUrdfAndKeepsItsAnimationAndColours
                                       "  links: {head: {color: '#00ff00'}}\n"
                                       "animation:\n"
                                       "  channels:\n"
-                                      "    - {joint: thigh_rf, keys: [[0, 0], [2, 30]]}\n"
+                                      "    - {joint: hip_rf, keys: [[0, 0], [2, 30]]}\n"
                                       "camera: {position: [2, 2, 1], target: [0, 0, 0.3]}\n";
   const Scene scene = loadScene(dir / "walk.yaml");
   EXPECT_EQ(scene.figure.linkCount(), 12);
