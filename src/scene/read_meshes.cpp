@@ -30,11 +30,10 @@ class MeshReader : SectionReader {
 
   void readMeshes();
   void readCamera(const YAML::Node& node);
+  std::optional<Eigen::Vector3f> readColor(const YAML::Node& node, const std::string& what);
 
  private:
   void readMesh(const YAML::Node& node, int link, const std::string& what);
-  std::optional<std::filesystem::path> resolveMeshPath(const YAML::Node& node, const std::string& value);
-  std::optional<Eigen::Vector3f> readColor(const YAML::Node& node, const std::string& what);
 };
 
 std::optional<Eigen::Vector3f> MeshReader::readColor(const YAML::Node& node, const std::string& what) {
@@ -59,10 +58,6 @@ std::optional<Eigen::Vector3f> MeshReader::readColor(const YAML::Node& node, con
   return Eigen::Vector3f(static_cast<float>(image::srgbToLinear(srgb[0])),
                          static_cast<float>(image::srgbToLinear(srgb[1])),
                          static_cast<float>(image::srgbToLinear(srgb[2])));
-}
-
-std::optional<std::filesystem::path> MeshReader::resolveMeshPath(const YAML::Node& node, const std::string& value) {
-  return resolveInputFile(context_, node, value, "mesh file");
 }
 
 void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& what) {
@@ -91,7 +86,7 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
   if (file) {
     const auto path = yaml_.string(*file, what + " file");
     if (!path) return;
-    const auto resolved = resolveMeshPath(*file, *path);
+    const auto resolved = resolveInputFile(context_, *file, *path, "mesh file");
     if (!resolved) return;
     mesh.kind = MeshSpec::Kind::File;
     mesh.file = *resolved;
@@ -239,7 +234,26 @@ void MeshReader::readCamera(const YAML::Node& node) {
 
 }  // namespace
 
+std::optional<std::filesystem::path> resolveInputFile(ReaderContext& context, const YAML::Node& node,
+                                                      const std::string& value, const std::string& what) {
+  const PathRules rules{.folder = std::filesystem::absolute(context.file).parent_path(),
+                        .folderName = "the scene's folder",
+                        .rule = "scenes may read files only under their own folder",
+                        .allowedPaths = context.options.allowedPaths,
+                        .packages = context.packages};
+  auto resolved = resolveFileReference(value, what, rules);
+  if (auto* problem = std::get_if<PathProblem>(&resolved)) {
+    context.yaml.error(node, problem->message, problem->notes);
+    return std::nullopt;
+  }
+  return std::get<std::filesystem::path>(resolved);
+}
+
 void readMeshes(ReaderContext& context) { MeshReader(context).readMeshes(); }
+
+std::optional<Eigen::Vector3f> readColor(ReaderContext& context, const YAML::Node& node, const std::string& what) {
+  return MeshReader(context).readColor(node, what);
+}
 
 void readCamera(ReaderContext& context, const YAML::Node& camera) { MeshReader(context).readCamera(camera); }
 

@@ -287,37 +287,4 @@ std::optional<Trajectory> readTrajectoryFile(const std::filesystem::path& path, 
   return t;
 }
 
-std::optional<std::filesystem::path> resolveInputFile(ReaderContext& context, const YAML::Node& node,
-                                                      const std::string& value, const std::string& what) {
-  namespace fs = std::filesystem;
-  const fs::path folder = fs::absolute(context.file).parent_path();
-  const fs::path given(value);
-  const fs::path resolved = fs::weakly_canonical(given.is_absolute() ? given : folder / given);
-  auto inside = [](const fs::path& p, const fs::path& root) {
-    const fs::path r = fs::weakly_canonical(root);
-    auto pi = p.begin();
-    for (auto ri = r.begin(); ri != r.end(); ++ri, ++pi) {
-      if (ri->empty()) continue;  // trailing separator
-      if (pi == p.end() || *pi != *ri) return false;
-    }
-    return true;
-  };
-  bool allowed = inside(resolved, folder);
-  for (const fs::path& extra : context.options.allowedPaths) allowed = allowed || inside(resolved, fs::absolute(extra));
-  if (!allowed) {
-    context.yaml.error(node, what + " " + quote(value) + " is outside the scene's folder " + quote(folder.string()),
-                       {"scenes may read files only under their own folder; to allow another, pass --allow-path " +
-                        resolved.parent_path().string()});
-    return std::nullopt;
-  }
-  std::error_code ec;
-  if (!fs::is_regular_file(resolved, ec)) {
-    context.yaml.error(node, what + " " + quote(value) +
-                                 (fs::exists(resolved, ec) ? " is not a regular file" : " does not exist") +
-                                 " (looked for " + resolved.string() + ")");
-    return std::nullopt;
-  }
-  return resolved;
-}
-
 }  // namespace articula::scene::detail

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scene/link_tree.hpp"
+#include "scene/mesh_path.hpp"
 #include "scene/scene.hpp"
 #include "scene/yaml_reader.hpp"
 
@@ -43,11 +44,12 @@ struct LinkNodes {
 
 struct ReaderContext {
   ReaderContext(const std::filesystem::path& sceneFile, const LoadOptions& loadOptions)
-      : yaml(sceneFile.string()), file(sceneFile), options(loadOptions) {}
+      : yaml(sceneFile.string()), file(sceneFile), options(loadOptions), packages(loadOptions.packagePaths) {}
 
   YamlReader yaml;
   std::filesystem::path file;
   const LoadOptions& options;
+  PackageFinder packages;  // for package:// paths, searched once per load
   Units units;
   Scene scene;                   // under construction
   std::vector<LinkNodes> links;  // in declaration order
@@ -88,14 +90,19 @@ std::optional<Eigen::Isometry3d> readFrame(ReaderContext& context, const YAML::N
 // read_animation.cpp (absent: a null node)
 void readAnimation(ReaderContext& context, const YAML::Node& animation);
 
-// read_trajectory.cpp: a file the scene names (value, at node), resolved against the scene's
-// folder and confined to it and the allowed paths; nullopt after recording why not. `what` names
-// it in messages ("trajectory file").
-std::optional<std::filesystem::path> resolveInputFile(ReaderContext& context, const YAML::Node& node,
-                                                      const std::string& value, const std::string& what);
+// read_urdf_figure.cpp: a figure that has a 'urdf' key.
+void readUrdfFigureSection(ReaderContext& context, const YAML::Node& figure);
 
 // read_meshes.cpp
 void readMeshes(ReaderContext& context);
+// A colour ('#rrggbb' or [r, g, b], sRGB) as linear RGB; nullopt after recording its error.
+std::optional<Eigen::Vector3f> readColor(ReaderContext& context, const YAML::Node& node, const std::string& what);
+// A file the scene names (a mesh, a URDF, a trajectory: value, at node), resolved as
+// mesh_path.hpp says (relative to the scene's folder, file://, package://) and confined to the
+// scene's folder, the allowed paths and the package folders; nullopt after recording why not.
+// `what` names it in messages ("mesh file", "trajectory file").
+std::optional<std::filesystem::path> resolveInputFile(ReaderContext& context, const YAML::Node& node,
+                                                      const std::string& value, const std::string& what);
 void readCamera(ReaderContext& context, const YAML::Node& camera);
 
 }  // namespace articula::scene::detail
