@@ -14,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "image/compare.hpp"
@@ -48,8 +49,12 @@ struct Rig {
   geometry::Camera camera;
 
   explicit Rig(const std::string& name, const render::GlRequest& gl = render::test::requestedGl())
-      : scene(scene::loadScene(fs::path(ARTICULA_SOURCE_DIR) / "scenes" / (name + ".yaml"),
-                               {{fs::path(ARTICULA_SOURCE_DIR "/assets")}})),
+      : Rig(scene::loadScene(fs::path(ARTICULA_SOURCE_DIR) / "scenes" / (name + ".yaml"),
+                             {{fs::path(ARTICULA_SOURCE_DIR "/assets")}}),
+            gl) {}
+
+  Rig(scene::Scene loaded, const render::GlRequest& gl)
+      : scene(std::move(loaded)),
         stage(pipeline::buildStage(scene)),
         renderer(pipeline::makeRenderer(scene, stage, settings(gl))),
         camera(pipeline::cameraFor(scene, stage, kWidth, kHeight)) {}
@@ -124,6 +129,41 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                            name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
                            return name;
                          });
+
+// Robots from their URDF files, with no animation of their own: the joint sweep, at the first
+// joint's upper limit (frame 15) and a third and two thirds into the sweep. The vendored robots
+// carry only their collision meshes (tests/data/robots/README.md).
+struct RobotGolden {
+  const char* name;
+  const char* urdf;  // under tests/data
+  scene::UrdfGeometry geometry;
+};
+
+class GoldenRobot : public testing::TestWithParam<RobotGolden> {};
+
+TEST_P(GoldenRobot, SweepFramesMatchTheGoldens) {
+  const fs::path data = fs::path(ARTICULA_SOURCE_DIR) / "tests" / "data";
+  scene::LoadOptions options;
+  options.packagePaths = {data / "robots"};
+  options.geometry = GetParam().geometry;
+  Rig rig(scene::loadScene(data / GetParam().urdf, options), render::test::requestedGl());
+  const int n = rig.scene.frameCount();
+  for (const int f : {15, n / 3, (2 * n) / 3})
+    checkGolden(std::string(GetParam().name) + "_" + std::to_string(f), rig.frame(f));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Urdf, GoldenRobot,
+    testing::Values(RobotGolden{"legged", "urdf/legged.urdf", scene::UrdfGeometry::Visual},
+                    RobotGolden{"ur5_urdf_collision", "robots/ur_description/urdf/ur5.urdf",
+                                scene::UrdfGeometry::Collision},
+                    RobotGolden{"panda_collision", "robots/panda_description/urdf/panda.urdf",
+                                scene::UrdfGeometry::Collision}),
+    [](const testing::TestParamInfo<RobotGolden>& p) {
+      std::string name = p.param.name;
+      name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
+      return name;
+    });
 
 // On llvmpipe every back end runs the same rasteriser: the goldens' frames are byte-identical
 // through each back end this build has (egl-device where its device is Mesa's software one).
