@@ -55,7 +55,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   CLI::App* poseCmd = app.add_subcommand("pose", "print link poses and the end effector's state vector as JSON");
   poseCmd->add_option("scene", pose.scene, "scene file, or a robot (.urdf)")->required();
   poseCmd->add_option("--time", pose.time, "time in seconds [0]");
-  poseCmd->add_option("--joints", pose.joints, "every joint variable, comma-separated, in the scene's units");
+  poseCmd->add_option("--joints", pose.joints, "NAME=V,... or one value per joint that is not a mimic, in order; in the scene's units (a URDF: rad, m)");
   addSceneInputOptions(*poseCmd, pose.input);
 
   CurvesOptions curves;
