@@ -28,6 +28,16 @@ struct CurvesOptions {
 };
 int curvesCommand(const CurvesOptions&, std::ostream& out, std::ostream& err);
 
+struct ImportOptions {
+  std::filesystem::path robot;                 // a .urdf
+  std::optional<std::filesystem::path> output;  // the YAML scene; none: stdout
+  SceneInput input;  // --allow-path, --package-path, --collision
+};
+// Writes the URDF robot as the equivalent YAML scene (scene::sceneYaml) to the output,
+// atomically, creating its folder, and says on `out` what it wrote; without an output, prints the
+// scene on `out`. Nothing is written when the URDF does not load.
+int importCommand(const ImportOptions&, std::ostream& out);
+
 struct CompareOptions {
   std::filesystem::path reference, actual;
   std::optional<std::filesystem::path> diff;

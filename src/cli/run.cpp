@@ -66,6 +66,12 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   curvesCmd->add_option("--size", curvesSize, "image size WxH [1600x900]");
   addSceneInputOptions(*curvesCmd, curves.input);
 
+  ImportOptions import;
+  CLI::App* importCmd = app.add_subcommand("import", "write a URDF robot as the equivalent, editable YAML scene");
+  importCmd->add_option("robot", import.robot, "robot file (.urdf)")->required();
+  importCmd->add_option("-o,--output", import.output, "YAML scene to write [stdout]");
+  addSceneInputOptions(*importCmd, import.input);
+
   CompareOptions compare;
   CLI::App* compareCmd = app.add_subcommand("compare", "compare two PNG images with thresholds (exit 1 if they differ)");
   compareCmd->add_option("reference", compare.reference, "reference PNG")->required();
@@ -138,6 +144,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       pipeline::parseSize(curvesSize, curves.width, curves.height);
       return curvesCommand(curves, out, err);
     }
+    if (importCmd->parsed()) return importCommand(import, out);
     if (compareCmd->parsed()) return compareCommand(compare, out);
     if (previewCmd->parsed()) {
       if (preview.assets.empty()) {

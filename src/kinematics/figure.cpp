@@ -1,6 +1,7 @@
 #include "kinematics/figure.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <unordered_set>
 #include <utility>
@@ -271,7 +272,10 @@ Figure::Figure(std::vector<LinkSpec> specs) {
     if (jointTraits(spec.joint.type).variable == JointVariable::None) {
       jointIndex_.push_back(-1);
     } else {
-      spec.joint.axis.normalize();
+      // Only when not unit already, so that an axis written out as Figure stored it (articula
+      // import) reads back bit for bit: normalize() need not return a unit vector unchanged.
+      if (std::abs(spec.joint.axis.squaredNorm() - 1.0) > 4 * std::numeric_limits<double>::epsilon())
+        spec.joint.axis.normalize();
       jointIndex_.push_back(dof_);
       jointLink_.push_back(static_cast<int>(i));
       ++dof_;

@@ -357,8 +357,9 @@ std::optional<ReadJoint> FigureReader::readJoint(const LinkNodes& link, const YA
     }
     const auto v = yaml_.numbers(*limits, 2, what + " limits [lower, upper]");
     if (!v || !unitKnown(type, *limits, what + " limits")) return std::nullopt;
-    if ((*v)[0] >= (*v)[1]) {
-      yaml_.error(*limits, what + " limits: the lower limit must be below the upper one");
+    // Equal limits are allowed, as URDF allows them (a joint held at one value).
+    if ((*v)[0] > (*v)[1]) {
+      yaml_.error(*limits, what + " limits: the lower limit must not be above the upper one");
       return std::nullopt;
     }
     spec.limits = kinematics::JointLimits{(*v)[0] * jointScale, (*v)[1] * jointScale};

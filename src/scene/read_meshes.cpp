@@ -90,6 +90,7 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
     if (!resolved) return;
     mesh.kind = MeshSpec::Kind::File;
     mesh.file = *resolved;
+    mesh.reference = *path;
     mesh.where = yaml_.at(*file);
   } else {
     const auto index = yaml_.oneOf(*shape, {.what = "shape", .label = what + " shape"}, kShapeNames);

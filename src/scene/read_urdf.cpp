@@ -720,6 +720,7 @@ void UrdfReader::readShape(const XMLElement* element, int figureIndex, const std
     }
     mesh.kind = MeshSpec::Kind::File;
     mesh.file = std::get<fs::path>(resolved);
+    mesh.reference = *filename;
     mesh.where = at(shape, "filename");
     mesh.attachment.X_LM.linear() = mesh.attachment.X_LM.linear() * scale->asDiagonal();
   } else if (kind == "box") {

@@ -28,6 +28,9 @@ struct MeshSpec {
   enum class Kind { File, Box, Cylinder, Sphere, Capsule };
   Kind kind = Kind::File;
   std::filesystem::path file;  // Kind::File: absolute, resolved against the scene's folder
+  // Kind::File: the path as the file wrote it (relative, package://, file://), so that a scene
+  // written from this one (articula import) can name the file the same way.
+  std::string reference;
   SourceLocation where;        // the mesh entry, for errors found when loading the file
   Eigen::Vector3d size = Eigen::Vector3d::Ones();  // box edge lengths, m
   double radius = 0.05;                            // cylinder, sphere, capsule, m
