@@ -26,11 +26,18 @@ std::string number(double value) {
   return std::string(buffer, result.ptr);
 }
 
-// A colour component as the float it is, shortest: 0.8, not 0.800000011920929.
-std::string number(float value) {
+// A colour component, linear RGB, as the shortest sRGB value that the reader turns back into the
+// same float (0.2, where the float inverse gives 0.19999999).
+std::string srgbComponent(float linear) {
+  const double encoded = image::linearToSrgb(linear);
   char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  for (int digits = 1; digits <= 17; ++digits) {
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, encoded, std::chars_format::general, digits);
+    double parsed = 0;
+    std::from_chars(buffer, result.ptr, parsed);
+    if (static_cast<float>(image::srgbToLinear(parsed)) == linear) return std::string(buffer, result.ptr);
+  }
+  return number(encoded);
 }
 
 std::string list(std::initializer_list<double> values) {
@@ -210,8 +217,7 @@ void SceneWriter::writeMesh(const MeshSpec& mesh) {
   if (scale != Eigen::Vector3d::Ones())
     text += ", scale: " + (scale.x() == scale.y() && scale.y() == scale.z() ? number(scale.x()) : vector3(scale));
   if (const auto& c = mesh.attachment.color)
-    text += ", color: [" + number(image::linearToSrgb(c->x())) + ", " + number(image::linearToSrgb(c->y())) + ", " +
-            number(image::linearToSrgb(c->z())) + "]";
+    text += ", color: [" + srgbComponent(c->x()) + ", " + srgbComponent(c->y()) + ", " + srgbComponent(c->z()) + "]";
   out_ << "        - {" << text << "}\n";
 }
 

@@ -25,7 +25,7 @@ test::ShellResult runArticula(const std::string& args, bool mergeStderr = false)
 TEST(Cli, HelpListsEveryCommand) {
   const test::ShellResult r = runArticula("--help");
   EXPECT_EQ(r.exitCode, 0);
-  for (const char* command : {"render", "pose", "curves", "compare", "preview"})
+  for (const char* command : {"render", "pose", "curves", "import", "compare", "preview"})
     EXPECT_NE(r.output.find(std::string("  ") + command), std::string::npos) << command << " missing from\n" << r.output;
 }
 

@@ -88,7 +88,7 @@ void checkImport(const fs::path& urdf, const LoadOptions& options) {
     EXPECT_EQ(y.length, x.length);
     ASSERT_EQ(y.attachment.color.has_value(), x.attachment.color.has_value()) << m;
     if (x.attachment.color) {
-      EXPECT_LE((*y.attachment.color - *x.attachment.color).cwiseAbs().maxCoeff(), 1e-6f) << m;
+      EXPECT_EQ(*y.attachment.color, *x.attachment.color) << m;
     }
   }
 
