@@ -149,5 +149,14 @@ TEST(Import, KeepsPackageReferencesAndTheJointForm) {
   EXPECT_NE(text.find("outer_frame: {origin: [0, 0, 0.089159]}"), std::string::npos) << text;
 }
 
+TEST(Import, EqualLimitsReadBackAsURDFAllowsThem) {
+  const Scene s = parseScene("articula: 1\nunits: {angle: rad}\nfigure:\n  links:\n    - name: base\n"
+                             "    - {name: arm, joint: {type: revolute, axis: [0, 0, 1], limits: [0.5, 0.5]}}\n",
+                             "equal_limits.yaml");
+  ASSERT_TRUE(s.figure.limits(1).has_value());
+  EXPECT_EQ(s.figure.limits(1)->lower, 0.5);
+  EXPECT_EQ(s.figure.limits(1)->upper, 0.5);
+}
+
 }  // namespace
 }  // namespace articula::scene
