@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <numbers>
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -138,6 +139,9 @@ struct RobotGolden {
   const char* urdf;  // under tests/data
   scene::UrdfGeometry geometry;
 };
+
+// For test listings: the name, not the struct's bytes.
+void PrintTo(const RobotGolden& robot, std::ostream* out) { *out << robot.urdf; }
 
 class GoldenRobot : public testing::TestWithParam<RobotGolden> {};
 
