@@ -30,7 +30,10 @@ target_compile_options(articula_warnings INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-error=array-bounds -Wno-error=stringop-overflow -Wno-error=restrict>)
 
 if(ARTICULA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Without UBSan's vptr check (the dynamic type behind a polymorphic pointer or reference): it
+  # costs a quarter of the sanitizer build's compile time (measured on tests/kinematics), and
+  # articula's own code has almost no virtual calls or downcasts for it to check.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
