@@ -1,5 +1,6 @@
 #include "cli/scene_input.hpp"
 
+#include <CLI/CLI.hpp>
 #include <string>
 
 namespace articula::cli {

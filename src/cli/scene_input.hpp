@@ -2,12 +2,17 @@
 // What every command that loads a scene takes besides the scene: the folders mesh files may come
 // from (--allow-path), the folders ROS packages are found under (--package-path, then
 // ROS_PACKAGE_PATH) and which geometry a URDF draws (--collision).
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <vector>
 
 #include "cli/gl_choice.hpp"
 #include "scene/scene.hpp"
+
+// CLI11 costs about 7 s of compile time per file that includes it: only the files that add options
+// do (run.cpp, scene_input.cpp, gl_choice.cpp).
+namespace CLI {
+class App;
+}
 
 namespace articula::cli {
 
