@@ -15,9 +15,13 @@ target_precompile_headers(articula_test_pch PRIVATE
 # per folder tests/MODULE/, built from its .cpp files, every test labelled MODULE (so `ctest -L
 # MODULE` runs that module alone) and LABELS (`gl`: the tests that need an OSMesa context, so that
 # `ctest -LE gl` runs every test that needs none). RUNS_ARTICULA: end-to-end tests that run the
-# real executable, whose path they get as ARTICULA_EXE.
-# ARTICULA_SOURCE_DIR and ARTICULA_BINARY_DIR let tests find files in the repository and write
-# into the build tree.
+# real executable (built before them).
+# Tests find the repository, the build tree and the executable through support/paths.hpp, which
+# reads test_paths.txt (written below) beside the test executables: no path is compiled into a
+# test, so their objects are the same in every checkout and a compiler cache shares them.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_paths.txt
+  CONTENT "${PROJECT_SOURCE_DIR}\n${PROJECT_BINARY_DIR}\n$<TARGET_FILE:articula>\n")
+
 function(articula_test module)
   cmake_parse_arguments(ARG "RUNS_ARTICULA" "" "LIBS;LABELS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
@@ -29,10 +33,7 @@ function(articula_test module)
   target_link_libraries(test_${module} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main articula::warnings)
   target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_${module} PRIVATE articula::test_support)
-  target_compile_definitions(test_${module} PRIVATE
-    ARTICULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ARTICULA_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(ARG_RUNS_ARTICULA)
-    target_compile_definitions(test_${module} PRIVATE ARTICULA_EXE="$<TARGET_FILE:articula>")
     add_dependencies(test_${module} articula)
   endif()
   gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 TEST_LIST test_${module}_TESTS

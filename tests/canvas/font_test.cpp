@@ -8,6 +8,7 @@
 
 #include "canvas/draw.hpp"
 #include "common/error.hpp"
+#include "support/paths.hpp"
 
 namespace articula::canvas {
 namespace {
@@ -71,7 +72,7 @@ TEST(Font, MissingFileThrowsEnvironmentErrorNamingIt) {
 
 TEST(Font, NotAFontThrows) {
   // This very source file is no font.
-  EXPECT_THROW(Font(std::string(ARTICULA_SOURCE_DIR) + "/tests/canvas/font_test.cpp"),
+  EXPECT_THROW(Font(test::sourcePath("tests/canvas/font_test.cpp").string()),
                EnvironmentError);
 }
 

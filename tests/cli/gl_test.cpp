@@ -13,6 +13,7 @@
 
 #include "render/gl_context.hpp"
 #include "support/bad_corpus.hpp"
+#include "support/paths.hpp"
 #include "support/run_support.hpp"
 
 namespace articula::test {
@@ -119,7 +120,7 @@ TEST(GlOnTheCommandLine, PreviewTakesTheBackEndToo) {
 }
 
 std::string glInfo(const std::string& options, int* exitCode) {
-  const ShellResult r = capture(kClean + " " ARTICULA_EXE " gl-info " + options + " 2>&1");
+  const ShellResult r = capture(kClean + " " + articulaExe() + " gl-info " + options + " 2>&1");
   *exitCode = r.exitCode;
   return r.output;
 }

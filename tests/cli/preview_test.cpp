@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/png.hpp"
+#include "support/paths.hpp"
 #include "support/run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -19,7 +20,7 @@ namespace {
 
 using articula::test::runShell;
 
-std::string mesh(const char* name) { return std::string(ARTICULA_SOURCE_DIR) + "/tests/data/meshes/" + name; }
+std::string mesh(const char* name) { return (articula::test::sourcePath("tests/data/meshes") / name).string(); }
 
 fs::path freshDir(const std::string& name) { return articula::test::freshDir("preview_test", name); }
 
@@ -41,7 +42,7 @@ TEST(Preview, EveryFormatGivesASheetAndExitsZero) {
   const fs::path dir = freshDir("every_format");
   const fs::path sheet = dir / "sheet.png";
   std::string out;
-  const int code = runShell(std::string(ARTICULA_EXE) + " preview" + files(kEveryFormat) + " -o " + sheet.string(), &out);
+  const int code = runShell(articula::test::articulaExe() + " preview" + files(kEveryFormat) + " -o " + sheet.string(), &out);
   EXPECT_EQ(code, 0) << out;
   EXPECT_EQ(out.find("cannot load"), std::string::npos) << out;
   ASSERT_TRUE(fs::exists(sheet)) << out;
@@ -56,7 +57,7 @@ TEST(Preview, ACorruptFileGetsACellExitsOneAndIsNamed) {
   const fs::path dir = freshDir("corrupt");
   const fs::path sheet = dir / "sub" / "sheet.png";  // the folder is created
   std::string out;
-  const int code = runShell(std::string(ARTICULA_EXE) + " preview" + files({"box_ascii.stl", "truncated.stl", "garbage.glb"}) +
+  const int code = runShell(articula::test::articulaExe() + " preview" + files({"box_ascii.stl", "truncated.stl", "garbage.glb"}) +
                                 " --views 2 --cell-size 128 -o " + sheet.string(),
                             &out);
   EXPECT_EQ(code, 1) << out;
@@ -71,7 +72,7 @@ TEST(Preview, ACorruptFileGetsACellExitsOneAndIsNamed) {
 TEST(Preview, AMissingFileIsAFailedCellToo) {
   const fs::path dir = freshDir("missing");
   std::string out;
-  const int code = runShell(std::string(ARTICULA_EXE) + " preview " + mesh("box_ascii.stl") + " " + (dir / "nope.stl").string() +
+  const int code = runShell(articula::test::articulaExe() + " preview " + mesh("box_ascii.stl") + " " + (dir / "nope.stl").string() +
                                 " --cell-size 64 -o " + (dir / "sheet.png").string(),
                             &out);
   EXPECT_EQ(code, 1) << out;
@@ -82,7 +83,7 @@ TEST(Preview, AMissingFileIsAFailedCellToo) {
 TEST(Preview, TurntableWritesAFrameSequencePerFile) {
   const fs::path dir = freshDir("turntable");
   std::string out;
-  const int code = runShell(std::string(ARTICULA_EXE) + " preview" + files({"box_ascii.stl", "box_y_up.glb"}) +
+  const int code = runShell(articula::test::articulaExe() + " preview" + files({"box_ascii.stl", "box_y_up.glb"}) +
                                 " --turntable " + dir.string() + " --frames 4 --cell-size 64",
                             &out);
   ASSERT_EQ(code, 0) << out;
@@ -101,7 +102,7 @@ TEST(Preview, TurntableWritesAFrameSequencePerFile) {
 TEST(Preview, TurntableWithACorruptFileExitsOne) {
   const fs::path dir = freshDir("turntable_corrupt");
   std::string out;
-  const int code = runShell(std::string(ARTICULA_EXE) + " preview" + files({"box_ascii.stl", "garbage.glb"}) + " --turntable " +
+  const int code = runShell(articula::test::articulaExe() + " preview" + files({"box_ascii.stl", "garbage.glb"}) + " --turntable " +
                                 dir.string() + " --frames 2 --cell-size 64",
                             &out);
   EXPECT_EQ(code, 1) << out;

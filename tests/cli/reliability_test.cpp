@@ -25,6 +25,7 @@
 
 #include "io/png.hpp"
 #include "support/bad_corpus.hpp"
+#include "support/paths.hpp"
 #include "support/run_support.hpp"
 
 namespace articula::cli {
@@ -153,11 +154,12 @@ TEST(Reliability, SigintStopsBetweenFramesAndKeepsEveryWrittenFrameWhole) {
   const fs::path cut = freshDir("sigint");
   const std::string pattern = (cut / "f_####.png").string();
   const std::string scene = arm().string();
+  const std::string& exe = test::articulaExe();  // read before the fork: the child may only exec
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    ::execl(ARTICULA_EXE, ARTICULA_EXE, "render", scene.c_str(), "--size", "320x240", "--frames",
-            "0-59", "-q", "-o", pattern.c_str(), static_cast<char*>(nullptr));
+    ::execl(exe.c_str(), exe.c_str(), "render", scene.c_str(), "--size", "320x240", "--frames", "0-59", "-q",
+            "-o", pattern.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   for (int i = 0; i < 400 && listing(cut).size() < 2; ++i)

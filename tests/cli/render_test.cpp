@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "io/png.hpp"
+#include "support/paths.hpp"
 #include "support/run_support.hpp"
 
 namespace fs = std::filesystem;
@@ -23,9 +24,9 @@ namespace {
 
 using articula::test::runShell;
 
-std::string articula() { return std::string(ARTICULA_EXE) + " "; }
-std::string allow() { return " --allow-path " ARTICULA_SOURCE_DIR "/assets "; }
-std::string scene(const char* name) { return std::string(ARTICULA_SOURCE_DIR) + "/scenes/" + name; }
+std::string articula() { return articula::test::articulaExe() + " "; }
+std::string allow() { return " --allow-path " + articula::test::sourcePath("assets").string() + " "; }
+std::string scene(const char* name) { return (articula::test::sourcePath("scenes") / name).string(); }
 
 fs::path freshDir(const std::string& name) { return articula::test::freshDir("render_test", name); }
 
@@ -118,13 +119,16 @@ TEST(Render, ASignalStopsCleanlyAndARerunCompletesTheSameSequence) {
   const std::string common = "render " + scene("walker.yaml") + allow() + "--size 320x240 --frames 0-39 -q -o ";
   ASSERT_EQ(runShell(articula() + common + (full / "f_####.png").string(), &out), 0) << out;
 
+  // Everything the child needs is made before the fork: a forked child of a threaded process may
+  // only exec.
+  const std::string exe = articula::test::articulaExe(), walker = scene("walker.yaml");
+  const std::string assets = articula::test::sourcePath("assets").string();
+  const std::string pattern = (cut / "f_####.png").string();
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    const std::string pattern = (cut / "f_####.png").string();
-    ::execl(ARTICULA_EXE, ARTICULA_EXE, "render", scene("walker.yaml").c_str(), "--allow-path",
-            ARTICULA_SOURCE_DIR "/assets", "--size", "320x240", "--frames", "0-39", "-q", "-o", pattern.c_str(),
-            static_cast<char*>(nullptr));
+    ::execl(exe.c_str(), exe.c_str(), "render", walker.c_str(), "--allow-path", assets.c_str(), "--size",
+            "320x240", "--frames", "0-39", "-q", "-o", pattern.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Wait until a few frames are written, then interrupt.

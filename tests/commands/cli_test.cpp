@@ -12,14 +12,18 @@
 #include <string>
 
 #include "support/bad_corpus.hpp"
+#include "support/paths.hpp"
 #include "support/run_support.hpp"
 
 namespace articula::cli {
 namespace {
 
+// A file in the repository, for a command line.
+std::string source(const char* relative) { return test::sourcePath(relative).string(); }
+
 // Runs the articula executable through the shell; `args` is appended verbatim.
 test::ShellResult runArticula(const std::string& args, bool mergeStderr = false) {
-  return test::capture(std::string(ARTICULA_EXE) + " " + args + (mergeStderr ? " 2>&1" : " 2>/dev/null"));
+  return test::capture(test::articulaExe() + " " + args + (mergeStderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 TEST(Cli, HelpListsEveryCommand) {
@@ -51,8 +55,7 @@ TEST(Cli, AnUnknownOptionExitsTwoWithUsage) {
 TEST(Cli, NoCommandExitsTwo) { EXPECT_EQ(runArticula("").exitCode, 2); }
 
 TEST(Cli, PosePrintsJsonThatReadsBackExactly) {
-  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
-                               "/assets --joints 0,0,0,0,0,0");
+  const test::ShellResult r = runArticula("pose " + source("scenes/ur5.yaml") + " --allow-path " + source("assets") + " --joints 0,0,0,0,0,0");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.rfind("{\"time\": 0,", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("\"end_effector\": {\"link\": \"wrist_3\""), std::string::npos) << r.output;
@@ -71,8 +74,7 @@ TEST(Cli, PosePrintsJsonThatReadsBackExactly) {
 }
 
 TEST(Cli, PoseSaysHowManyJointValuesItExpects) {
-  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
-                               "/assets --joints 1,2", true);
+  const test::ShellResult r = runArticula("pose " + source("scenes/ur5.yaml") + " --allow-path " + source("assets") + " --joints 1,2", true);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("--joints: expected 6 values, one per joint in declaration order (shoulder_pan, "
                        "shoulder_lift, elbow, wrist_1, wrist_2, wrist_3), got 2"),
@@ -87,7 +89,7 @@ std::string jsonLine(const std::string& output, const std::string& key) {
 }
 
 TEST(Cli, PoseNamesItsUnitsJointsAndMimics) {
-  const std::string scene = ARTICULA_SOURCE_DIR "/tests/data/scenes/gripper.yaml";
+  const std::string scene = source("tests/data/scenes/gripper.yaml");
   const test::ShellResult r = runArticula("pose " + scene + " --time 1");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(jsonLine(r.output, "units"),
@@ -101,7 +103,7 @@ TEST(Cli, PoseNamesItsUnitsJointsAndMimics) {
 }
 
 TEST(Cli, PoseTakesJointsByNameOrInOrderAndMimicsFollow) {
-  const std::string scene = ARTICULA_SOURCE_DIR "/tests/data/scenes/gripper.yaml";
+  const std::string scene = source("tests/data/scenes/gripper.yaml");
   const test::ShellResult inOrder = runArticula("pose " + scene + " --joints 30,90,0.01");
   const test::ShellResult byName =
       runArticula("pose " + scene + " --joints finger_joint=0.01,wrist_joint=90,shoulder_pan_joint=30");
@@ -119,15 +121,14 @@ TEST(Cli, PoseTakesJointsByNameOrInOrderAndMimicsFollow) {
 TEST(Cli, PosePlaysBackTheRecordedUr5Trajectory) {
   // scenes/ur5_recorded.json at 2 s (a sample): the shoulder pan at its 1.2 rad peak; the keyed
   // wrist_3 channel half way through its turn.
-  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5_recorded.yaml --allow-path " ARTICULA_SOURCE_DIR
-                                          "/assets --time 2");
+  const test::ShellResult r = runArticula("pose " + source("scenes/ur5_recorded.yaml") + " --allow-path " + source("assets") + " --time 2");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("\"shoulder_pan_joint\": 1.2, "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"wrist_3_joint\": 3.141592653589793}"), std::string::npos) << r.output;
 }
 
 TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
-  const std::filesystem::path dir = std::filesystem::path(ARTICULA_BINARY_DIR) / "cli_test";
+  const std::filesystem::path dir = test::binaryPath("cli_test");
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "bad.yaml") << "articula: 1\nfigure:\n  links: [{name: base, colour: red}]\n";
   const test::ShellResult r = runArticula("pose " + (dir / "bad.yaml").string(), true);
@@ -138,20 +139,19 @@ TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
 // ---- Usage errors of the commands that draw: refused before a context is made ----------------
 
 TEST(Preview, NoFilesIsAUsageError) {
-  const std::string mesh = ARTICULA_SOURCE_DIR "/tests/data/meshes/box_ascii.stl";
+  const std::string mesh = source("tests/data/meshes/box_ascii.stl");
   std::string out;
-  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " preview", &out), 2) << out;
+  EXPECT_EQ(test::runShell(test::articulaExe() + " preview", &out), 2) << out;
   EXPECT_NE(out.find("usage"), std::string::npos) << out;
-  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) + " preview " + mesh + " --views 0", &out), 2)
+  EXPECT_EQ(test::runShell(test::articulaExe() + " preview " + mesh + " --views 0", &out), 2)
       << out;
 }
 
 TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
   std::string out;
-  EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) +
-                               " render " ARTICULA_SOURCE_DIR
-                               "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
-                               "/assets --size 100000x100000",
+  EXPECT_EQ(test::runShell(test::articulaExe() +
+                               " render " + source("scenes/ur5.yaml") + " --allow-path " + source("assets") +
+                               " --size 100000x100000",
                            &out),
             2)
       << out;

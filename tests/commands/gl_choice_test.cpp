@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "render/gl_context.hpp"
+#include "support/paths.hpp"
 #include "support/run_support.hpp"
 
 namespace articula::test {
@@ -154,7 +155,7 @@ TEST(GlChoice, OsmesaInABuildWithoutItExitsThreeSayingSo) {
 
 TEST(GlChoice, GlInfoWithNoBackEndWorkingExitsThreeAndSaysWhyForEach) {
   const std::string env = "env -u ARTICULA_GL_DEVICE " + kNoDriver + " " + kRefused;
-  const ShellResult listed = capture(env + " " ARTICULA_EXE " gl-info 2>/dev/null");
+  const ShellResult listed = capture(env + " " + articulaExe() + " gl-info 2>/dev/null");
   EXPECT_EQ(listed.exitCode, 3);
   std::string expected =
       "egl-device       fails: " + kNoDriverDevice + "\negl-surfaceless  fails: " + kNoDriverSurfaceless + "\n";

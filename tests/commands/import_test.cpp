@@ -8,6 +8,7 @@
 #include <string>
 
 #include "support/bad_corpus.hpp"
+#include "support/paths.hpp"
 #include "support/run_support.hpp"
 
 namespace articula::cli {
@@ -19,7 +20,7 @@ std::string robots() { return (test::source() / "tests/data/robots").string(); }
 
 // stdout alone, and the exit code.
 test::ShellResult run(const std::string& args) {
-  return test::capture(std::string(ARTICULA_EXE) + " " + args + " 2>/dev/null");
+  return test::capture(test::articulaExe() + " " + args + " 2>/dev/null");
 }
 
 void expectSamePose(const std::string& urdf, const std::string& options, const std::string& joints) {

@@ -27,6 +27,7 @@
 #include "render/render_test_support.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
+#include "support/paths.hpp"
 
 namespace fs = std::filesystem;
 using namespace articula;
@@ -40,8 +41,8 @@ bool updating() {
   return v != nullptr && std::string(v) == "1";
 }
 
-fs::path goldenDir() { return fs::path(ARTICULA_SOURCE_DIR) / "tests" / "golden"; }
-fs::path outputDir() { return fs::path(ARTICULA_BINARY_DIR) / "golden"; }
+fs::path goldenDir() { return test::sourcePath("tests/golden"); }
+fs::path outputDir() { return test::binaryPath("golden"); }
 
 struct Rig {
   scene::Scene scene;
@@ -50,8 +51,8 @@ struct Rig {
   geometry::Camera camera;
 
   explicit Rig(const std::string& name, const render::GlRequest& gl = render::test::requestedGl())
-      : Rig(scene::loadScene(fs::path(ARTICULA_SOURCE_DIR) / "scenes" / (name + ".yaml"),
-                             {{fs::path(ARTICULA_SOURCE_DIR "/assets")}}),
+      : Rig(scene::loadScene(test::sourcePath("scenes") / (name + ".yaml"),
+                             {{test::sourcePath("assets")}}),
             gl) {}
 
   Rig(scene::Scene loaded, const render::GlRequest& gl)
@@ -146,7 +147,7 @@ void PrintTo(const RobotGolden& robot, std::ostream* out) { *out << robot.urdf; 
 class GoldenRobot : public testing::TestWithParam<RobotGolden> {};
 
 TEST_P(GoldenRobot, SweepFramesMatchTheGoldens) {
-  const fs::path data = fs::path(ARTICULA_SOURCE_DIR) / "tests" / "data";
+  const fs::path data = test::sourcePath("tests/data");
   scene::LoadOptions options;
   options.packagePaths = {data / "robots"};
   options.geometry = GetParam().geometry;

@@ -8,12 +8,13 @@
 #include <string>
 
 #include "io/mesh_loader.hpp"
+#include "support/paths.hpp"
 
 namespace articula::io {
 namespace {
 
 TEST(MeshFormats, TheCliDocsNameEveryFormat) {
-  std::ifstream file(std::filesystem::path(ARTICULA_SOURCE_DIR) / "docs" / "cli.md");
+  std::ifstream file(test::sourcePath("docs/cli.md"));
   ASSERT_TRUE(file) << "cannot read docs/cli.md";
   std::stringstream text;
   text << file.rdbuf();

@@ -16,6 +16,7 @@
 
 #include "common/error.hpp"
 #include "io/mesh_loader.hpp"
+#include "support/paths.hpp"
 
 // assimp 5.2.5 leaks on some of its error paths (FBX, glTF, PLY, STL readers); that is not ours to
 // fix, and it must not fail the sanitizer run. Only used when LeakSanitizer is linked in.
@@ -35,7 +36,7 @@ std::vector<std::filesystem::path> inputs() {
   std::vector<std::filesystem::path> files;
   for (const char* folder : {"tests/data/meshes", "assets"})
     for (const auto& entry :
-         std::filesystem::directory_iterator(std::filesystem::path(ARTICULA_SOURCE_DIR) / folder)) {
+         std::filesystem::directory_iterator(test::sourcePath(folder))) {
       const std::string ext = entry.path().extension().string();
       if (ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".gltf" || ext == ".glb" ||
           ext == ".dae" || ext == ".fbx")

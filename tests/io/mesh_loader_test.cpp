@@ -16,6 +16,7 @@
 
 #include "common/error.hpp"
 #include "image/color.hpp"
+#include "support/paths.hpp"
 
 namespace articula::io {
 namespace {
@@ -25,9 +26,8 @@ using geometry::MeshPart;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-const std::filesystem::path kMeshes =
-    std::filesystem::path(ARTICULA_SOURCE_DIR) / "tests" / "data" / "meshes";
-const std::filesystem::path kAssets = std::filesystem::path(ARTICULA_SOURCE_DIR) / "assets";
+const std::filesystem::path kMeshes = test::sourcePath("tests/data/meshes");
+const std::filesystem::path kAssets = test::sourcePath("assets");
 
 // ---- Helpers that need no geometry .cpp (io tests link articula::io only)
 // ----------------------------

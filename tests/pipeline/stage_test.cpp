@@ -13,12 +13,13 @@
 #include "common/fingerprint.hpp"
 #include "pipeline/readings.hpp"
 #include "pipeline/render_stamp.hpp"
+#include "support/paths.hpp"
 
 namespace articula::pipeline {
 namespace {
 
 const std::filesystem::path kScene =
-    std::filesystem::path(ARTICULA_SOURCE_DIR) / "tests" / "data" / "scenes" / "reliability_arm.yaml";
+    test::sourcePath("tests/data/scenes/reliability_arm.yaml");
 
 TEST(Stage, BoundsCoverEveryPosedMeshOfTheClip) {
   const scene::Scene scene = scene::loadScene(kScene);

@@ -14,6 +14,7 @@
 
 #include "image/image.hpp"
 #include "render/gl_context.hpp"
+#include "support/paths.hpp"
 
 namespace articula::render::test {
 
@@ -27,10 +28,10 @@ inline GlRequest requestedGl() {
   return {.backend = backend, .device = std::nullopt};
 }
 
-// Writes the image to ARTICULA_BINARY_DIR/test_output/render/NAME.pam and returns the path.
+// Writes the image to <build>/test_output/render/NAME.pam and returns the path.
 inline std::string writeImage(const image::Image& image, const std::string& name) {
   const std::filesystem::path dir =
-      std::filesystem::path(ARTICULA_BINARY_DIR) / "test_output" / "render";
+      articula::test::binaryPath("test_output/render");
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / (name + ".pam");
   if (std::FILE* f = std::fopen(path.c_str(), "wb")) {

@@ -14,6 +14,7 @@
 
 #include "common/error.hpp"
 #include "render/render_test_support.hpp"
+#include "support/paths.hpp"
 
 namespace articula::render {
 namespace {
@@ -383,7 +384,7 @@ TEST(Renderer, SameFrameGivesSameBytesWithAnotherRasterizerThreadCount) {
   }
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
   const std::filesystem::path out =
-      std::filesystem::path(ARTICULA_BINARY_DIR) / "test_output" / "render" / "child.rgba";
+      articula::test::binaryPath("test_output/render/child.rgba");
   std::filesystem::create_directories(out.parent_path());
   std::filesystem::remove(out);
   const char* parentThreads = std::getenv("LP_NUM_THREADS");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scene/diagnostics.hpp"
+#include "support/paths.hpp"
 
 namespace articula::scene {
 namespace {
@@ -38,7 +39,7 @@ TEST(Diagnostics, QuoteTheTextInMemoryForTheFileBeingParsed) {
 }
 
 TEST(Diagnostics, QuoteAnotherFileFromDisk) {
-  const fs::path file = fs::path(ARTICULA_BINARY_DIR) / "diagnostics_test_other.yaml";
+  const fs::path file = test::binaryPath("diagnostics_test_other.yaml");
   std::ofstream(file, std::ios::binary | std::ios::trunc) << "first\n  second line\n";
   const std::vector<Diagnostic> d = one(file.string(), 2, 3, "cannot load mesh: broken");
   EXPECT_EQ(formatDiagnostics(d, SourceText{"scene.yaml", "unrelated\nlines\n"}),

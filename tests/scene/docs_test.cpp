@@ -9,12 +9,13 @@
 #include <string_view>
 
 #include "scene/names.hpp"
+#include "support/paths.hpp"
 
 namespace articula::scene {
 namespace {
 
 std::string sceneFormatPage() {
-  std::ifstream in(ARTICULA_SOURCE_DIR "/docs/scene-format.md", std::ios::binary);
+  std::ifstream in(test::sourcePath("docs/scene-format.md"), std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();

@@ -7,6 +7,7 @@
 #include "kinematics/figure.hpp"
 #include "kinematics/state_vector.hpp"
 #include "scene/scene.hpp"
+#include "support/paths.hpp"
 
 namespace articula::scene {
 namespace {
@@ -312,7 +313,7 @@ figure:
       meshes: [{file: ../../etc/passwd}]
 units: {angle: deg}  # last, so that the lines above keep their numbers
 )";
-  const std::string e = errorsOf(text, ARTICULA_SOURCE_DIR "/scenes/x.yaml");
+  const std::string e = errorsOf(text, test::sourcePath("scenes/x.yaml").string());
   EXPECT_NE(e.find("x.yaml:5:23: error: mesh file '../../etc/passwd' is outside the scene's folder"), std::string::npos) << e;
   EXPECT_NE(e.find("note: scenes may read files only under their own folder; to allow another, pass --allow-path"),
             std::string::npos) << e;

@@ -8,6 +8,7 @@
 
 #include "kinematics/figure.hpp"
 #include "scene/scene.hpp"
+#include "support/paths.hpp"
 
 namespace articula::scene {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 Scene load(const char* name) {
-  return loadScene(std::string(ARTICULA_SOURCE_DIR) + "/scenes/" + name, {{std::string(ARTICULA_SOURCE_DIR) + "/assets"}});
+  return loadScene(test::sourcePath("scenes") / name, {{test::sourcePath("assets")}});
 }
 
 Eigen::Matrix4d endEffector(const Scene& s, const std::vector<double>& q) {

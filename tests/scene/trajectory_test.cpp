@@ -7,13 +7,14 @@
 #include <string>
 
 #include "scene/scene.hpp"
+#include "support/paths.hpp"
 
 namespace articula::scene {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const std::filesystem::path kFolder = std::filesystem::path(ARTICULA_SOURCE_DIR) / "tests/data/trajectories";
+const std::filesystem::path kFolder = test::sourcePath("tests/data/trajectories");
 
 // The gripper of tests/data/scenes/gripper.yaml, without meshes, with `animation` appended.
 Scene gripper(const std::string& animation) {

@@ -12,6 +12,7 @@
 #include "image/color.hpp"
 #include "scene/scene.hpp"
 #include "support/bad_corpus.hpp"
+#include "support/paths.hpp"
 
 namespace articula::scene {
 namespace {
@@ -23,7 +24,7 @@ fs::path legged() { return test::source() / "tests/data/urdf/legged.urdf"; }
 
 // A fresh folder in the build tree.
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(ARTICULA_BINARY_DIR) / "urdf_test" / name;
+  const fs::path dir = test::binaryPath("urdf_test") / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -1,6 +1,6 @@
 # What the tests (and the benchmarks) share: headers included as "support/xxx.hpp".
 # eigen_compare.hpp also needs GoogleTest, which every test links and the benchmarks do not use;
-# bad_corpus.hpp reads ARTICULA_SOURCE_DIR, which every test defines.
+# paths.hpp reads the test_paths.txt that tests/CMakeLists.txt writes beside the tests.
 add_library(articula_test_support INTERFACE)
 add_library(articula::test_support ALIAS articula_test_support)
 target_include_directories(articula_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)

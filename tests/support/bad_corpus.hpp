@@ -2,8 +2,7 @@
 // The bad-input corpora, tests/data/scenes/bad/ and tests/data/urdf/bad/, as their two tests see them
 // (tests/scene/bad_corpus_test.cpp in-process, tests/commands/reliability_test.cpp end to end):
 // where it is, which files it holds, how an expected message is read and written back, and which
-// cases only fail once meshes load. Paths come from ARTICULA_SOURCE_DIR, which every test
-// executable defines.
+// cases only fail once meshes load.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -13,27 +12,26 @@
 #include <string>
 #include <vector>
 
+#include "support/paths.hpp"
+
 namespace articula::test {
 
 // The repository, canonical, so that it matches the paths articula prints (written <source> in
 // the expected messages).
-inline std::filesystem::path source() {
-  static const std::filesystem::path dir = std::filesystem::canonical(ARTICULA_SOURCE_DIR);
-  return dir;
-}
+inline std::filesystem::path source() { return testPaths().source; }
 
 // The corpus folder, canonical, because the loader reports mesh paths and folders canonically
 // (written <corpus> in the expected messages).
 inline std::filesystem::path corpus() {
   static const std::filesystem::path dir =
-      std::filesystem::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/bad");
+      std::filesystem::canonical(sourcePath("tests/data/scenes/bad"));
   return dir;
 }
 
 // The URDF corpus folder, canonical (also written <corpus> in its expected messages).
 inline std::filesystem::path urdfCorpus() {
   static const std::filesystem::path dir =
-      std::filesystem::canonical(ARTICULA_SOURCE_DIR "/tests/data/urdf/bad");
+      std::filesystem::canonical(sourcePath("tests/data/urdf/bad"));
   return dir;
 }
 

@@ -1,8 +1,7 @@
 #pragma once
 // What the end-to-end tests share (tests/commands without a GL context, tests/cli with one):
 // running a shell command or the real articula executable, a fresh folder in the build tree for
-// its output, and the reliability tests' scene and render command line. runExecutable needs
-// ARTICULA_EXE, which articula_test(... RUNS_ARTICULA) defines.
+// its output, and the reliability tests' scene and render command line (paths from paths.hpp).
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -12,6 +11,8 @@
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "support/paths.hpp"
 
 namespace articula::test {
 
@@ -41,10 +42,10 @@ inline int runShell(const std::string& command, std::string* output = nullptr) {
   return r.exitCode;
 }
 
-// An empty folder ARTICULA_BINARY_DIR/<group>/<name> (removed first if it exists), canonical so
+// An empty folder <build>/<group>/<name> (removed first if it exists), canonical so
 // that it matches the paths articula prints.
 inline std::filesystem::path freshDir(const std::string& group, const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(ARTICULA_BINARY_DIR) / group / name;
+  const std::filesystem::path dir = binaryPath(group) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return std::filesystem::canonical(dir);
@@ -72,7 +73,7 @@ struct Outcome {
 inline Outcome runExecutable(const std::string& args, const std::string& env = "") {
   const ShellResult r =
       capture("LSAN_OPTIONS=\"${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0\" " + env +
-              " " ARTICULA_EXE " " + args + " 2>&1 >/dev/null");
+              " " + articulaExe() + " " + args + " 2>&1 >/dev/null");
   Outcome o;
   o.exitCode = r.exitCode;
   o.err = r.output;
@@ -83,7 +84,7 @@ inline Outcome runExecutable(const std::string& args, const std::string& env = "
 // in scenes/ can change without changing those tests.
 inline std::filesystem::path arm() {
   static const std::filesystem::path file =
-      std::filesystem::canonical(ARTICULA_SOURCE_DIR "/tests/data/scenes/reliability_arm.yaml");
+      std::filesystem::canonical(sourcePath("tests/data/scenes/reliability_arm.yaml"));
   return file;
 }
 
