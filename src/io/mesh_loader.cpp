@@ -521,6 +521,11 @@ Mesh loadMesh(const std::filesystem::path& file) {
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
+  // FindDegenerates' area check removes every triangle under 1e-6 square units (assimp's
+  // ai_epsilon), which in a file in metres is every triangle under about 1.4 mm on a side: CAD
+  // meshes lost their fine detail and showed holes (the UR5 wrist lost 7,700 of its 10,700).
+  // Triangles of zero area are dropped in addInstance instead.
+  importer.SetPropertyBool(AI_CONFIG_PP_FD_CHECKAREA, false);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ANIMATIONS, false);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_CAMERAS, false);

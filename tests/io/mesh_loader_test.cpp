@@ -270,6 +270,14 @@ TEST(LoadMesh, AsciiStl) {
   EXPECT_TRUE(closedAndOutward(mesh));
 }
 
+TEST(LoadMesh, TinyTrianglesInAFileInMetresAreKept) {
+  // assimp's area check would drop all twelve (each under 1e-6 square units): holes in CAD meshes.
+  const Mesh mesh = loadMesh(kMeshes / "box_tenth_mm.obj");
+  EXPECT_EQ(triangles(mesh), 12u);
+  EXPECT_TRUE(boundsAre(mesh, {0, 0, 0}, {1e-4, 2e-4, 3e-4}, 1e-10));  // float positions
+  EXPECT_TRUE(closedAndOutward(mesh));
+}
+
 TEST(LoadMesh, IndexedFileWithoutNormalsGetsFlatBoxNormals) {
   // 8 shared corners: assimp's own GenSmoothNormals would give each corner one face's normal.
   const Mesh mesh = loadMesh(kMeshes / "box_indexed_no_normals.ply");
