@@ -48,8 +48,11 @@ struct MeshAttachment {
   // point p_M in the mesh's own coordinates, is in L, in metres.
   Eigen::Affine3d X_LM = Eigen::Affine3d::Identity();
   // Linear RGB in [0, 1] (scene files give sRGB; the scene converts). If empty, each mesh part's
-  // own colour, else the link's palette colour (image::paletteColor).
+  // own colour, else defaultColor, else the link's palette colour (image::paletteColor).
   std::optional<Eigen::Vector3f> color;
+  // The colour of the parts that have none of their own. A URDF visual's material is one: as in
+  // RViz, a Collada or glTF file's own materials take precedence over it.
+  std::optional<Eigen::Vector3f> defaultColor;
 };
 
 // Built-in shapes, centred on the origin; cylinder and capsule along +z. Smooth normals on curved

@@ -32,7 +32,7 @@ Turntable placeOnTurntable(const geometry::Mesh& mesh) {
 void drawTurntableView(render::Renderer& renderer, int mesh, const Turntable& turntable, int view, int views,
                        image::Image& image) {
   // The mesh stands on link 0, which the turntable turns.
-  renderer.setInstances({{.mesh = mesh, .attachment = {.link = 0, .X_LM = turntable.X_LM, .color = std::nullopt}}});
+  renderer.setInstances({{.mesh = mesh, .attachment = {.link = 0, .X_LM = turntable.X_LM, .color = std::nullopt, .defaultColor = std::nullopt}}});
   renderer.setStageBounds(turntable.bounds);
   const geometry::Camera camera = geometry::frameBounds(turntable.bounds, 1.0);
   const double angle = 2 * std::numbers::pi * view / views;

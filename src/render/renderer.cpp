@@ -171,9 +171,10 @@ struct Renderer::Impl {
         item.link = attachment.link;
         item.X_LM = attachment.X_LM.matrix();
         item.normal_LM = A.inverse().transpose();
-        item.color = attachment.color ? *attachment.color
-                     : part.color     ? *part.color
-                                      : paletteColor(attachment.link);
+        item.color = attachment.color          ? *attachment.color
+                     : part.color              ? *part.color
+                     : attachment.defaultColor ? *attachment.defaultColor
+                                               : paletteColor(attachment.link);
         item.mirrored = A.determinant() < 0;
         items.push_back(item);
       }

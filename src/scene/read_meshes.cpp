@@ -34,6 +34,8 @@ class MeshReader : SectionReader {
 
  private:
   void readMesh(const YAML::Node& node, int link, const std::string& what);
+  // `color` and `default_color`; false after an error.
+  bool readColors(const YAML::Node& node, geometry::MeshAttachment& attachment, const std::string& what);
 };
 
 std::optional<Eigen::Vector3f> MeshReader::readColor(const YAML::Node& node, const std::string& what) {
@@ -60,8 +62,17 @@ std::optional<Eigen::Vector3f> MeshReader::readColor(const YAML::Node& node, con
                          static_cast<float>(image::srgbToLinear(srgb[2])));
 }
 
+bool MeshReader::readColors(const YAML::Node& node, geometry::MeshAttachment& attachment, const std::string& what) {
+  for (const auto& [key, color] : {std::pair{"color", &attachment.color}, std::pair{"default_color", &attachment.defaultColor}})
+    if (const auto c = YamlReader::child(node, key)) {
+      *color = readColor(*c, what + " " + key);
+      if (!*color) return false;
+    }
+  return true;
+}
+
 void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& what) {
-  if (!yaml_.expectMap(node, what, {"file", "shape", "size", "radius", "length", "from", "to", "origin", "rpy", "axes", "scale", "color"}))
+  if (!yaml_.expectMap(node, what, {"file", "shape", "size", "radius", "length", "from", "to", "origin", "rpy", "axes", "scale", "color", "default_color"}))
     return;
   MeshSpec mesh;
   mesh.attachment.link = link;
@@ -130,10 +141,7 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
     mesh.attachment.X_LM = Eigen::Affine3d::Identity();
     mesh.attachment.X_LM.translation() = 0.5 * (*a + *b) * units_.length;
     mesh.attachment.X_LM.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d).toRotationMatrix();
-    if (const auto c = YamlReader::child(node, "color")) {
-      mesh.attachment.color = readColor(*c, what + " color");
-      if (!mesh.attachment.color) return;
-    }
+    if (!readColors(node, mesh.attachment, what)) return;
     if (const auto sc = YamlReader::child(node, "scale")) {
       yaml_.error(*sc, what + ": 'scale' applies to mesh files");
       return;
@@ -171,10 +179,7 @@ void MeshReader::readMesh(const YAML::Node& node, int link, const std::string& w
   if (mesh.kind == MeshSpec::Kind::File) scale *= units_.length;
   mesh.attachment.X_LM = Eigen::Affine3d(X.matrix());
   mesh.attachment.X_LM.linear() = mesh.attachment.X_LM.linear() * scale.asDiagonal();
-  if (const auto c = YamlReader::child(node, "color")) {
-    mesh.attachment.color = readColor(*c, what + " color");
-    if (!mesh.attachment.color) return;
-  }
+  if (!readColors(node, mesh.attachment, what)) return;
   scene_.meshes.push_back(std::move(mesh));
 }
 

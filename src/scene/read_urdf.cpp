@@ -654,8 +654,9 @@ void UrdfReader::readGeometry(const UrdfLink& link, int figureIndex) {
     const std::size_t before = scene_.meshes.size();
     readShape(e, figureIndex, what);
     if (!visual || scene_.meshes.size() == before) continue;
-    // A visual's colour: its material's, inline or named at the robot level; with none, a mesh
-    // file's own materials (or the palette).
+    // A visual's colour: its material's, inline or named at the robot level, for a shape and for
+    // the parts of a mesh file that have no material of their own (as RViz: a Collada or glTF
+    // file's own materials win); with none, the palette.
     const XMLElement* material = e->FirstChildElement("material");
     if (!material) continue;
     auto color = readMaterial(material, what + " material");
@@ -674,7 +675,7 @@ void UrdfReader::readGeometry(const UrdfLink& link, int figureIndex) {
     } else if (name && *color) {
       materials_.try_emplace(name, *color);  // as in ROS: later links may name it
     }
-    scene_.meshes.back().attachment.color = *color;
+    scene_.meshes.back().attachment.defaultColor = *color;
   }
 }
 

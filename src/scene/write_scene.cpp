@@ -216,8 +216,10 @@ void SceneWriter::writeMesh(const MeshSpec& mesh) {
   if (!placement.empty()) text += ", " + placement;
   if (scale != Eigen::Vector3d::Ones())
     text += ", scale: " + (scale.x() == scale.y() && scale.y() == scale.z() ? number(scale.x()) : vector3(scale));
-  if (const auto& c = mesh.attachment.color)
-    text += ", color: [" + srgbComponent(c->x()) + ", " + srgbComponent(c->y()) + ", " + srgbComponent(c->z()) + "]";
+  for (const auto& [key, color] : {std::pair{"color", mesh.attachment.color}, std::pair{"default_color", mesh.attachment.defaultColor}})
+    if (color)
+      text += std::string(", ") + key + ": [" + srgbComponent(color->x()) + ", " + srgbComponent(color->y()) + ", " +
+              srgbComponent(color->z()) + "]";
   out_ << "        - {" << text << "}\n";
 }
 

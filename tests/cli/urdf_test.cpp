@@ -56,4 +56,23 @@ TEST(RenderUrdf, TheUr5RendersItsCollisionMeshesFromPackages) {
   EXPECT_FALSE(fs::exists(out / "visual_0000.png"));
 }
 
+TEST(RenderUrdf, AMaterialColoursWhatHasNoneOfItsOwnAsInRviz) {
+  // Both boxes name the red material; the glTF keeps its own blue-grey, the STL takes the red.
+  const fs::path out = articula::test::freshDir("urdf_test", "materials");
+  const auto o = runExecutable("render " + (source() / "tests/data/urdf/materials.urdf").string() + " --allow-path " +
+                               (source() / "tests/data/meshes").string() + " --size 160x120 -q --frames 0 -o " +
+                               (out / "f_####.png").string());
+  ASSERT_EQ(o.exitCode, 0) << o.err;
+  const articula::image::Image image = articula::io::readPng(out / "f_0000.png");
+  int red = 0, blue = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      if (p[0] > p[2] + 80) ++red;
+      if (p[2] > p[0] + 40) ++blue;
+    }
+  EXPECT_GT(red, 300) << "the STL in the material's red";
+  EXPECT_GT(blue, 300) << "the glTF in its own colour";
+}
+
 }  // namespace

@@ -297,7 +297,7 @@ TEST(Renderer, OrientationPlusXIsRightAndUpIsUp) {
   EXPECT_GT(low.y, kHeight / 2 + 30);
 }
 
-TEST(Renderer, ColourComesFromTheInstanceThenThePartThenThePalette) {
+TEST(Renderer, ColourComesFromTheInstanceThenThePartThenTheDefaultThenThePalette) {
   const Settings s = smallSettings();
   const Eigen::Vector3f red(0.8f, 0.05f, 0.05f);
   const image::Image byInstance = renderBox(s, red);
@@ -311,6 +311,14 @@ TEST(Renderer, ColourComesFromTheInstanceThenThePartThenThePalette) {
   r.setInstances({instance});
   r.setStageBounds(scene.stage);
   EXPECT_TRUE(r.draw(scene.X_WL, scene.camera) == byInstance) << "part colour";
+  instance.attachment.defaultColor = Eigen::Vector3f(0.1f, 0.1f, 0.8f);
+  r.setInstances({instance});
+  EXPECT_TRUE(r.draw(scene.X_WL, scene.camera) == byInstance) << "the part's own colour wins over the default";
+  box.parts[0].color.reset();
+  instance.mesh = r.addMesh(box);
+  r.setInstances({instance});
+  EXPECT_TRUE(r.draw(scene.X_WL, scene.camera) == renderBox(s, Eigen::Vector3f(0.1f, 0.1f, 0.8f)))
+      << "a part without a colour takes the default";
   instance.attachment.color = Eigen::Vector3f(0.1f, 0.8f, 0.1f);
   r.setInstances({instance});
   EXPECT_FALSE(r.draw(scene.X_WL, scene.camera) == byInstance) << "instance colour wins";

@@ -86,10 +86,8 @@ void checkImport(const fs::path& urdf, const LoadOptions& options) {
     EXPECT_EQ(y.size, x.size);
     EXPECT_EQ(y.radius, x.radius);
     EXPECT_EQ(y.length, x.length);
-    ASSERT_EQ(y.attachment.color.has_value(), x.attachment.color.has_value()) << m;
-    if (x.attachment.color) {
-      EXPECT_EQ(*y.attachment.color, *x.attachment.color) << m;
-    }
+    EXPECT_EQ(y.attachment.color, x.attachment.color) << m;
+    EXPECT_EQ(y.attachment.defaultColor, x.attachment.defaultColor) << m;
   }
 
   std::mt19937 random(13);

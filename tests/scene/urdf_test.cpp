@@ -132,16 +132,19 @@ TEST(Urdf, TheLeggedFigureKeepsItsJointKindsMimicsShapesAndMaterials) {
   };
   // Robot-level named materials, an inline one named and reused by a later link, sRGB -> linear.
   const MeshSpec body = onLink("body", MeshSpec::Kind::Box);
-  ASSERT_TRUE(body.attachment.color);
-  EXPECT_FLOAT_EQ(body.attachment.color->z(), static_cast<float>(image::srgbToLinear(0.8)));
+  // A material is the colour of what has none of its own (a shape; a file's parts without one).
+  EXPECT_FALSE(body.attachment.color);
+  ASSERT_TRUE(body.attachment.defaultColor);
+  EXPECT_FLOAT_EQ(body.attachment.defaultColor->z(), static_cast<float>(image::srgbToLinear(0.8)));
   EXPECT_EQ(body.size, Eigen::Vector3d(0.6, 0.3, 0.1));
   const MeshSpec head = onLink("head", MeshSpec::Kind::Sphere);
-  ASSERT_TRUE(head.attachment.color);
-  EXPECT_FLOAT_EQ(head.attachment.color->x(), static_cast<float>(image::srgbToLinear(0.9)));
+  ASSERT_TRUE(head.attachment.defaultColor);
+  EXPECT_FLOAT_EQ(head.attachment.defaultColor->x(), static_cast<float>(image::srgbToLinear(0.9)));
   EXPECT_DOUBLE_EQ(head.radius, 0.07);
   // A mesh file without a material keeps its own colours; its scale is in X_LM.
   const MeshSpec foot = onLink("shin_lf", MeshSpec::Kind::File);
   EXPECT_FALSE(foot.attachment.color);
+  EXPECT_FALSE(foot.attachment.defaultColor);
   EXPECT_NEAR(foot.attachment.X_LM.linear().col(0).norm(), 0.04, 1e-15);
   EXPECT_NEAR(foot.attachment.X_LM.translation().z(), -0.2, 1e-15);
 }
@@ -151,7 +154,7 @@ TEST(Urdf, CollisionGeometryReplacesTheVisuals) {
   const Scene collision = loadScene(legged(), {.geometry = UrdfGeometry::Collision});
   EXPECT_EQ(visual.meshes.size(), 17u);
   EXPECT_EQ(collision.meshes.size(), 10u);
-  for (const MeshSpec& m : collision.meshes) EXPECT_FALSE(m.attachment.color);
+  for (const MeshSpec& m : collision.meshes) EXPECT_FALSE(m.attachment.color || m.attachment.defaultColor);
 }
 
 TEST(Urdf, APackageIsFoundByTheNameInItsPackageXmlNotByItsFolder) {
