@@ -163,7 +163,10 @@ INSTANTIATE_TEST_SUITE_P(
                     RobotGolden{"ur5_urdf_collision", "robots/ur_description/urdf/ur5.urdf",
                                 scene::UrdfGeometry::Collision},
                     RobotGolden{"panda_collision", "robots/panda_description/urdf/panda.urdf",
-                                scene::UrdfGeometry::Collision}),
+                                scene::UrdfGeometry::Collision},
+                    // Real CAD meshes, visual: sub-millimetre triangles and the files' own materials.
+                    RobotGolden{"ur5_wrist", "robots/ur_description/urdf/ur5_wrist.urdf",
+                                scene::UrdfGeometry::Visual}),
     [](const testing::TestParamInfo<RobotGolden>& p) {
       std::string name = p.param.name;
       name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
