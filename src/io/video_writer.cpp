@@ -81,12 +81,13 @@ std::string number(double value) {
 
 }  // namespace
 
-std::filesystem::path findVideoEncoder(VideoFormat format, std::string_view searchPath) {
+std::filesystem::path findVideoEncoder(VideoFormat format, std::string_view searchPath, std::string_view output) {
   const VideoFormatInfo& info = formatInfo(format);
+  const std::string what = output.empty() ? "." + std::string(info.name) : std::string(output);
   const std::optional<std::filesystem::path> ffmpeg = findProgram("ffmpeg", searchPath);
   if (!ffmpeg)
-    throw EnvironmentError("video: writing ." + std::string(info.name) +
-                           " needs the ffmpeg program, which is not on PATH (" + kInstall + ")");
+    throw EnvironmentError("video: writing " + what + " needs the ffmpeg program, which is not on PATH (" +
+                           kInstall + ")");
   ChildProcess lister(*ffmpeg, {"ffmpeg", "-hide_banner", "-encoders"}, "video");
   const ChildProcess::Status status = lister.wait();
   if (!status.success())
@@ -95,8 +96,8 @@ std::filesystem::path findVideoEncoder(VideoFormat format, std::string_view sear
   const std::vector<std::string> encoders = parseFfmpegEncoders(lister.output());
   if (std::find(encoders.begin(), encoders.end(), info.encoder) == encoders.end())
     throw EnvironmentError("video: " + ffmpeg->string() + " has no '" + std::string(info.encoder) +
-                           "' encoder, which ." + std::string(info.name) +
-                           " needs; install an ffmpeg built with it (" + kInstall + ")");
+                           "' encoder, which writing " + what + " needs; install an ffmpeg built with it (" +
+                           kInstall + ")");
   return *ffmpeg;
 }
 

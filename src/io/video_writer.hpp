@@ -52,8 +52,9 @@ std::vector<std::string> parseFfmpegEncoders(std::string_view listing);
 // The ffmpeg program that can write `format`: found on searchPath (PATH's form) and asked with
 // `ffmpeg -encoders` whether it has the format's encoder. Run before the first frame is rendered.
 // Throws EnvironmentError("video: ...") naming the package to install when there is no ffmpeg or
-// it lacks the encoder, or when `ffmpeg -encoders` fails.
-std::filesystem::path findVideoEncoder(VideoFormat format, std::string_view searchPath);
+// it lacks the encoder, or when `ffmpeg -encoders` fails. `output` names what is written in the
+// messages ("'clip.mp4'"); by default the format's extension (".mp4").
+std::filesystem::path findVideoEncoder(VideoFormat format, std::string_view searchPath, std::string_view output = {});
 
 struct VideoSettings {
   VideoFormat format = VideoFormat::Mp4;
