@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io/frame_writer.hpp"
+#include "io/clip_writer.hpp"
 #include "io/png.hpp"
 
 namespace articula::io {
@@ -25,7 +25,7 @@ inline constexpr std::array<StreamFormatInfo, 3> kStreamFormats{{
 
 std::optional<StreamFormat> streamFormatNamed(std::string_view name);
 
-class FrameStream final : public FrameWriter {
+class FrameStream final : public ClipWriter {
  public:
   // Writes to fd (not owned), named `name` in messages ("stdout"); png: the encoder's options.
   FrameStream(int fd, std::string name, StreamFormat format, PngOptions png = {});

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "image/image.hpp"
-#include "io/frame_writer.hpp"
+#include "io/clip_writer.hpp"
 
 namespace articula::io {
 
@@ -77,7 +77,7 @@ std::vector<std::string> ffmpegArguments(const VideoSettings& settings, const st
 // (".<name>.partial-<pid>"); finish() renames it onto the final name once ffmpeg has succeeded.
 // Destroyed without finish() (an error, a signal), it kills ffmpeg and removes the temporary, so
 // no file ever appears under the final name unless it is complete.
-class VideoWriter final : public FrameWriter {
+class VideoWriter final : public ClipWriter {
  public:
   // Starts ffmpeg. Throws EnvironmentError("video: ...") if it cannot be started, and
   // std::invalid_argument on settings the format does not take (alpha, crf out of range).

@@ -2,7 +2,7 @@
 
 namespace articula::pipeline {
 
-StreamEncoder::StreamEncoder(std::unique_ptr<io::FrameWriter> writer, std::size_t capacity,
+StreamEncoder::StreamEncoder(std::unique_ptr<io::ClipWriter> writer, std::size_t capacity,
                              std::function<void(int)> onWritten)
     : writer_(std::move(writer)), onWritten_(std::move(onWritten)), capacity_(capacity) {
   worker_ = std::thread([this] { work(); });

@@ -1,5 +1,5 @@
 #pragma once
-// Frames handed, in order, to one io::FrameWriter (a video's ffmpeg, the stream on stdout) by a
+// Frames handed, in order, to one io::ClipWriter (a video's ffmpeg, the stream on stdout) by a
 // worker thread while the next frame renders. The queue is bounded, as the PNG encoder's is: push()
 // blocks only while `capacity` frames wait, so the render thread never waits on ffmpeg's pipe
 // while the queue has room, and memory stays flat however long the clip.
@@ -13,14 +13,14 @@
 #include <vector>
 
 #include "image/image.hpp"
-#include "io/frame_writer.hpp"
+#include "io/clip_writer.hpp"
 
 namespace articula::pipeline {
 
 class StreamEncoder {
  public:
   // onWritten(frame) runs on the worker thread after the writer has taken the frame.
-  StreamEncoder(std::unique_ptr<io::FrameWriter> writer, std::size_t capacity,
+  StreamEncoder(std::unique_ptr<io::ClipWriter> writer, std::size_t capacity,
                 std::function<void(int)> onWritten);
   // Without finish() (an error or a signal stopped the render): the queued frames are dropped and
   // the writer is abandoned (a video's partial file is removed).
@@ -43,7 +43,7 @@ class StreamEncoder {
   };
   void work();
 
-  std::unique_ptr<io::FrameWriter> writer_;
+  std::unique_ptr<io::ClipWriter> writer_;
   std::function<void(int)> onWritten_;
   std::size_t capacity_;
   std::mutex mutex_;

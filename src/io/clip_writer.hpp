@@ -8,9 +8,9 @@
 
 namespace articula::io {
 
-class FrameWriter {
+class ClipWriter {
  public:
-  virtual ~FrameWriter() = default;  // without finish(): the output is abandoned (a video's partial file removed)
+  virtual ~ClipWriter() = default;  // without finish(): the output is abandoned (a video's partial file removed)
   // Appends one frame. Throws EnvironmentError when the output fails, OutputClosed when its
   // reader has gone.
   virtual void write(const image::Image& frame) = 0;
