@@ -183,9 +183,6 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
         used.insert(stem);
       }
       const fs::path folder = *options.turntable / stem;
-      std::error_code ec;
-      fs::create_directories(folder, ec);
-      if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
       for (int f = 0; f < options.frames; ++f) {
         pipeline::drawTurntableView(renderer, asset.mesh, asset.turntable, f, options.frames, frame);
         char name[32];
@@ -250,10 +247,6 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
         font.draw(sheet, "failed to load", {textX, infoY}, {infoSize, kError});
       }
     }
-    const fs::path folder = fs::absolute(options.output).parent_path();
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
     io::writePng(sheet, options.output);
     out << "preview: " << options.output.string() << " (" << count << " files, " << failed.size() << " failed, "
         << sheet.width << "x" << sheet.height << ")\n";

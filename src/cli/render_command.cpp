@@ -17,6 +17,7 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "common/error.hpp"
+#include "io/output_file.hpp"
 #include "io/png.hpp"
 #include "pipeline/encoder.hpp"
 #include "pipeline/frames.hpp"
@@ -116,15 +117,11 @@ render::AntiAliasing parseAa(const std::string& name) {
   return render::AntiAliasing::Msaa;
 }
 
+// A stopped or failed run removes any temporary of its own that a writer left.
 void removeTemporaries(const std::filesystem::path& folder) {
-  // The PNG writer names its temporaries ".<name>.tmp-<pid>"; a stopped run removes its own.
   std::error_code ec;
-  const std::string suffix = ".tmp-" + std::to_string(::getpid());
-  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-      std::filesystem::remove(entry.path(), ec);
-  }
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+    if (io::isOwnTemporary(entry.path())) std::filesystem::remove(entry.path(), ec);
 }
 
 }  // namespace
@@ -159,9 +156,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
   // run leaves no trace behind.
   const std::filesystem::path folder = std::filesystem::absolute(pattern.path(0)).parent_path();
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
+  io::createFolderFor(pattern.path(0));
   if (::access(folder.c_str(), W_OK) != 0)
     throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
 

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -22,6 +21,7 @@
 #include <string_view>
 
 #include "common/error.hpp"
+#include "io/output_file.hpp"
 
 namespace articula::io {
 namespace {
@@ -127,75 +127,6 @@ std::string errnoText(int error) {
   return std::system_category().message(error);
 }
 
-[[noreturn]] void throwWriteError(const std::filesystem::path& path, const std::string& reason) {
-  throw EnvironmentError("png: cannot write '" + path.string() + "': " + reason);
-}
-
-// Owns a file descriptor and, until released, the temporary file's name: destruction closes the
-// descriptor and removes the temporary, so no failure path can leave either behind.
-class TemporaryFile {
- public:
-  explicit TemporaryFile(std::filesystem::path name) : name_(std::move(name)) {
-    fd_ = ::open(name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd_ < 0) error_ = errno;
-  }
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-  ~TemporaryFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (owned_) ::unlink(name_.c_str());
-  }
-
-  int openError() const { return error_; }
-  // Returns 0 or an errno value.
-  int write(const std::uint8_t* data, std::size_t size, std::optional<std::size_t> failAfter) {
-    std::size_t written = 0;
-    while (written < size) {
-      std::size_t chunk = size - written;
-      if (failAfter) {
-        if (written >= *failAfter) return ENOSPC;
-        chunk = std::min(chunk, *failAfter - written);
-      }
-      const ssize_t n = ::write(fd_, data + written, chunk);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        return errno;
-      }
-      written += static_cast<std::size_t>(n);
-    }
-    return 0;
-  }
-  int sync() { return ::fsync(fd_) == 0 ? 0 : errno; }
-  // close() can report a deferred write error (NFS, quota), so it is checked, not left to the
-  // destructor.
-  int close() {
-    const int result = ::close(fd_);
-    fd_ = -1;
-    return result == 0 ? 0 : errno;
-  }
-  void release() { owned_ = false; }
-
- private:
-  std::filesystem::path name_;
-  int fd_ = -1;
-  int error_ = 0;
-  bool owned_ = true;
-};
-
-std::atomic<unsigned> temporaryCounter{0};
-
-std::filesystem::path temporaryName(const std::filesystem::path& path) {
-  // Appended piece by piece: g++ 12 gives a false -Wrestrict for "." + std::string.
-  std::string name(".");
-  name += path.filename().string();
-  name += ".tmp-";
-  name += std::to_string(::getpid());
-  name += '-';
-  name += std::to_string(temporaryCounter.fetch_add(1));
-  return path.parent_path() / name;
-}
-
-
 std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
   std::vector<std::uint8_t> bytes;
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -261,24 +192,9 @@ std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions&
 
 void writePng(const image::Image& image, const std::filesystem::path& path,
               const PngOptions& options) {
-  if (path.filename().empty()) throwWriteError(path, "the path names no file");
   const std::vector<std::uint8_t> bytes = encodePng(image, options);
-
-  const std::filesystem::path temporary = temporaryName(path);
-  TemporaryFile file(temporary);
-  if (file.openError() != 0) throwWriteError(path, errnoText(file.openError()));
-  if (const int e = file.write(bytes.data(), bytes.size(), options.failAfterBytesForTesting)) {
-    throwWriteError(path, errnoText(e));
-  }
-  if (options.sync) {
-    if (const int e = file.sync()) throwWriteError(path, errnoText(e));
-  }
-  if (const int e = file.close()) throwWriteError(path, errnoText(e));
-  // rename(2) replaces path atomically: readers see the old file or the whole new one.
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throwWriteError(path, ec.message());
-  file.release();
+  writeOutputFile(path, std::as_bytes(std::span(bytes)),
+                  {.subsystem = "png", .sync = options.sync, .failAfterBytesForTesting = options.failAfterBytesForTesting});
 }
 
 image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesystem::path& name) {

@@ -46,12 +46,12 @@ struct PngOptions {
 // on an empty image, a level outside 0-9 or an rgba buffer whose size does not match.
 std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions& options = {});
 
-// Writes image to path as a PNG, atomically: the bytes go to a temporary file in the same folder
-// (".<name>.tmp-<pid>-<n>"), which is then renamed onto path. A reader sees either the old file
-// or the complete new one; on failure the temporary is removed and an existing file at path is
-// left untouched.
-// Throws EnvironmentError("png: cannot write '<path>': <reason>") when the folder is missing or
-// not writable, the disk is full, or the rename fails; std::invalid_argument as encodePng.
+// Writes image to path as a PNG through writeOutputFile (io/output_file.hpp): its folder created if
+// missing, the bytes written to a temporary file beside it and renamed onto path, so a reader sees
+// either the old file or the complete new one; on failure nothing is left behind.
+// Throws EnvironmentError("png: cannot write '<path>': <reason>") when the folder is not
+// writable, the disk is full, or the rename fails, "output: cannot create the folder ..." as
+// writeOutputFile; std::invalid_argument as encodePng.
 void writePng(const image::Image& image, const std::filesystem::path& path,
               const PngOptions& options = {});
 

@@ -176,16 +176,24 @@ TEST_F(PngFiles, WriteReplacesAnExistingFile) {
   EXPECT_EQ(listFolder(dir_), std::vector<std::string>{"frame.png"});
 }
 
-TEST_F(PngFiles, WriteIntoAMissingFolderIsEnvironmentErrorNamingThePath) {
+TEST_F(PngFiles, WriteIntoAMissingFolderCreatesIt) {
   const std::filesystem::path path = dir_ / "no" / "such" / "frame.png";
+  const image::Image img = testImage(8, 8, false);
+  writePng(img, path);
+  EXPECT_EQ(readPng(path), img);
+  EXPECT_EQ(listFolder(dir_ / "no" / "such"), std::vector<std::string>{"frame.png"});
+}
+
+TEST_F(PngFiles, AFolderThatCannotBeCreatedIsEnvironmentErrorNamingIt) {
+  std::ofstream(dir_ / "file") << "x";  // a file where the folder should be
   try {
-    writePng(testImage(8, 8, false), path);
+    writePng(testImage(8, 8, false), dir_ / "file" / "sub" / "frame.png");
     FAIL() << "no EnvironmentError";
   } catch (const EnvironmentError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "png: cannot write '" + path.string() + "': No such file or directory");
+              "output: cannot create the folder '" + (dir_ / "file" / "sub").string() + "': Not a directory");
   }
-  EXPECT_TRUE(listFolder(dir_).empty());
+  EXPECT_EQ(listFolder(dir_), std::vector<std::string>{"file"});
 }
 
 TEST_F(PngFiles, WriteIntoAnUnwritableFolderIsEnvironmentError) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <set>
 #include <string>
@@ -76,19 +77,20 @@ TEST_F(EncoderTest, WritesEveryQueuedFrameAsItsOwnPngAndCallsBackOncePerFrame) {
 
 TEST_F(EncoderTest, AWorkersErrorIsRethrownOnTheRenderThreadAndNothingMoreIsWritten) {
   Encoder encoder(1, 1, {}, nullptr);
-  encoder.push(0, frameImage(0), dir_ / "missing-folder" / "frame_0.png");
+  std::ofstream(dir_ / "not-a-folder") << "x";  // the writer cannot create the frame's folder
+  encoder.push(0, frameImage(0), dir_ / "not-a-folder" / "frame_0.png");
   bool threw = false;
   try {
     for (int f = 1; f < 50; ++f) encoder.push(f, frameImage(f), path(f));
     encoder.finish();
   } catch (const EnvironmentError& e) {
     threw = true;
-    EXPECT_NE(std::string(e.what()).find("missing-folder"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not-a-folder"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(threw);
   // The frames queued behind the failure are dropped, not written: at most the ones a worker had
-  // taken before the error was seen.
-  EXPECT_LE(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);
+  // taken before the error was seen (besides the file in the folder's place).
+  EXPECT_LE(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1 + 2);
 }
 
 TEST_F(EncoderTest, AWrittenFramesStorageComesBackAsASpare) {
