@@ -5,7 +5,6 @@
 # Usage (parameters come from the environment, which sbatch passes on by default):
 #
 #   SCENE=scenes/walker.yaml OUT=/shared/walker/frame_####.png \
-#   ARTICULA_ARGS="--allow-path $PWD/assets" \
 #     sbatch --array=0-7 scripts/slurm/render-array.sbatch
 #
 # or the same with sbatch --export=ALL,SCENE=...,OUT=... (values without commas). On GPU nodes,

@@ -1,7 +1,9 @@
 #pragma once
 // What every command that loads a scene takes besides the scene: the folders mesh files may come
-// from (--allow-path), the folders ROS packages are found under (--package-path, then
-// ROS_PACKAGE_PATH) and which geometry a URDF draws (--collision).
+// from (--allow-path, then ARTICULA_ALLOW_PATH, then articula's own asset library), the folders ROS
+// packages are found under (--package-path, then ROS_PACKAGE_PATH) and which geometry a URDF draws
+// (--collision). A scene itself never widens what it may read: only the user's command line and
+// environment do.
 #include <filesystem>
 #include <vector>
 
@@ -17,7 +19,7 @@ class App;
 namespace articula::cli {
 
 struct SceneInput {
-  std::vector<std::filesystem::path> allowedPaths;
+  std::vector<std::filesystem::path> allowedPaths;  // --allow-path, in order
   std::vector<std::filesystem::path> packagePaths;  // --package-path, in order
   bool collision = false;
 };
@@ -25,8 +27,13 @@ struct SceneInput {
 // Adds --allow-path, --package-path and --collision to a command.
 void addSceneInputOptions(CLI::App& command, SceneInput& input);
 
-// The loader's options: the --package-path folders first, then ROS_PACKAGE_PATH's
-// (colon-separated, empty entries skipped) from `environment`.
+// articula's shipped asset library: the repository's top-level assets/ folder, as the build was
+// configured (always readable, like a system data folder; the example scenes' meshes are there).
+std::filesystem::path assetLibrary();
+
+// The loader's options. Allowed folders: the --allow-path folders, then ARTICULA_ALLOW_PATH's
+// (colon-separated, empty entries skipped) from `environment`, then assetLibrary(). Package
+// folders: the --package-path folders, then ROS_PACKAGE_PATH's (read the same way).
 scene::LoadOptions loadOptions(const SceneInput& input, const Environment& environment = processEnvironment);
 
 }  // namespace articula::cli

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <iterator>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "io/png.hpp"
 #include "support/run_support.hpp"
@@ -24,7 +26,6 @@ namespace {
 using articula::test::runShell;
 
 std::string articula() { return std::string(ARTICULA_EXE) + " "; }
-std::string allow() { return " --allow-path " ARTICULA_SOURCE_DIR "/assets "; }
 std::string scene(const char* name) { return std::string(ARTICULA_SOURCE_DIR) + "/scenes/" + name; }
 
 fs::path freshDir(const std::string& name) { return articula::test::freshDir("render_test", name); }
@@ -41,37 +42,50 @@ std::vector<std::string> listing(const fs::path& dir) {
   return names;
 }
 
-class ExampleScene : public testing::TestWithParam<const char*> {};
+// Every scene in scenes/ (found when the tests are listed), as a new user runs it: no flag, and
+// no ARTICULA_ALLOW_PATH. Their meshes are in the asset library, outside their folder.
+std::vector<std::string> exampleScenes() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(ARTICULA_SOURCE_DIR "/scenes"))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
 
-TEST_P(ExampleScene, RendersAtASmallSize) {
-  const fs::path dir = freshDir(std::string("example_") + GetParam());
+class ExampleScene : public testing::TestWithParam<std::string> {};
+
+TEST_P(ExampleScene, RendersAtASmallSizeWithNoFlag) {
+  const fs::path dir = freshDir("example_" + GetParam());
   std::string out;
-  const int code = runShell(articula() + "render " + scene(GetParam()) + allow() + "--size 160x120 --frames 0-2 -q -o " +
-                            (dir / "f_####.png").string(), &out);
+  const int code = runShell("env -u ARTICULA_ALLOW_PATH " + articula() + "render " + scene(GetParam().c_str()) +
+                                " --size 160x120 --frames 0-2 -q -o " + (dir / "f_####.png").string(),
+                            &out);
   ASSERT_EQ(code, 0) << out;
   EXPECT_EQ(listing(dir), (std::vector<std::string>{"f_0000.png", "f_0001.png", "f_0002.png"}));
   EXPECT_GT(fs::file_size(dir / "f_0000.png"), 1000u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ExampleScene,
-                         testing::Values("ur5.yaml", "puma560.yaml", "stanford_arm.yaml", "walker.yaml",
-                                         "interpolation.yaml"),
-                         [](const testing::TestParamInfo<const char*>& p) {
-                           std::string name = p.param;
-                           name = name.substr(0, name.find('.'));
+INSTANTIATE_TEST_SUITE_P(Scenes, ExampleScene, testing::ValuesIn(exampleScenes()),
+                         [](const testing::TestParamInfo<std::string>& p) {
+                           std::string name = p.param.substr(0, p.param.find('.'));
                            std::replace(name.begin(), name.end(), '_', 'X');
                            return name;
                          });
 
+TEST(ExampleScenes, AreAllThere) {
+  // The list above is read from the folder: a lost folder must not pass as "no scenes".
+  EXPECT_GE(exampleScenes().size(), 6u);
+}
+
 TEST(Render, AFrameIsTheSameFileAloneInARangeAndInAnotherRun) {
   const fs::path a = freshDir("alone"), b = freshDir("range");
   std::string out;
-  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + allow() + "--size 200x150 --frames 7 -q -o " +
+  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + " --size 200x150 --frames 7 -q -o " +
                      (a / "f_####.png").string(), &out), 0) << out;
-  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + allow() + "--size 200x150 --frames 5-9 -q -o " +
+  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + " --size 200x150 --frames 5-9 -q -o " +
                      (b / "f_####.png").string(), &out), 0) << out;
   EXPECT_EQ(bytes(a / "f_0007.png"), bytes(b / "f_0007.png"));
-  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + allow() + "--size 200x150 --frames 7 -q -o " +
+  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + " --size 200x150 --frames 7 -q -o " +
                      (a / "g_####.png").string(), &out), 0) << out;
   EXPECT_EQ(bytes(a / "f_0007.png"), bytes(a / "g_0007.png"));
   // And a different frame is a different picture: the comparison above can fail.
@@ -80,7 +94,7 @@ TEST(Render, AFrameIsTheSameFileAloneInARangeAndInAnotherRun) {
 
 TEST(Render, SkipExistingKeepsOnlyFramesThisRenderWouldWrite) {
   const fs::path dir = freshDir("skip");
-  const std::string render = articula() + "render " + scene("ur5.yaml") + allow() + "-o " + (dir / "f_####.png").string();
+  const std::string render = articula() + "render " + scene("ur5.yaml") + " -o " + (dir / "f_####.png").string();
   std::string out;
   ASSERT_EQ(runShell(render + " --size 160x120 --frames 0-1 -q", &out), 0) << out;
   const std::string frame0 = bytes(dir / "f_0000.png");
@@ -106,7 +120,7 @@ TEST(Render, AnUnwritableOutputFolderIsAnEnvironmentError) {
   const fs::path dir = freshDir("unwritable");
   std::ofstream(dir / "file") << "x";  // a file where the output folder should be
   std::string out;
-  const int code = runShell(articula() + "render " + scene("ur5.yaml") + allow() + "--size 160x120 --frames 0 -o " +
+  const int code = runShell(articula() + "render " + scene("ur5.yaml") + " --size 160x120 --frames 0 -o " +
                             (dir / "file" / "f_####.png").string(), &out);
   EXPECT_EQ(code, 3) << out;
   EXPECT_NE(out.find("output: cannot create the folder '" + (dir / "file").string() + "'"), std::string::npos) << out;
@@ -115,16 +129,15 @@ TEST(Render, AnUnwritableOutputFolderIsAnEnvironmentError) {
 TEST(Render, ASignalStopsCleanlyAndARerunCompletesTheSameSequence) {
   const fs::path full = freshDir("signal_full"), cut = freshDir("signal_cut");
   std::string out;
-  const std::string common = "render " + scene("walker.yaml") + allow() + "--size 320x240 --frames 0-39 -q -o ";
+  const std::string common = "render " + scene("walker.yaml") + " --size 320x240 --frames 0-39 -q -o ";
   ASSERT_EQ(runShell(articula() + common + (full / "f_####.png").string(), &out), 0) << out;
 
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     const std::string pattern = (cut / "f_####.png").string();
-    ::execl(ARTICULA_EXE, ARTICULA_EXE, "render", scene("walker.yaml").c_str(), "--allow-path",
-            ARTICULA_SOURCE_DIR "/assets", "--size", "320x240", "--frames", "0-39", "-q", "-o", pattern.c_str(),
-            static_cast<char*>(nullptr));
+    ::execl(ARTICULA_EXE, ARTICULA_EXE, "render", scene("walker.yaml").c_str(), "--size", "320x240", "--frames", "0-39",
+            "-q", "-o", pattern.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Wait until a few frames are written, then interrupt.
@@ -139,8 +152,8 @@ TEST(Render, ASignalStopsCleanlyAndARerunCompletesTheSameSequence) {
   const std::size_t written = listing(cut).size();
   EXPECT_LT(written, 40u) << "the signal came too late to interrupt anything";
 
-  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") + allow() +
-                     "--size 320x240 --frames 0-39 -q --skip-existing -o " + (cut / "f_####.png").string(), &out), 0) << out;
+  ASSERT_EQ(runShell(articula() + "render " + scene("walker.yaml") +
+                     " --size 320x240 --frames 0-39 -q --skip-existing -o " + (cut / "f_####.png").string(), &out), 0) << out;
   ASSERT_EQ(listing(cut), listing(full));
   for (const std::string& name : listing(full)) EXPECT_EQ(bytes(full / name), bytes(cut / name)) << name;
 }

@@ -51,8 +51,7 @@ TEST(Cli, AnUnknownOptionExitsTwoWithUsage) {
 TEST(Cli, NoCommandExitsTwo) { EXPECT_EQ(runArticula("").exitCode, 2); }
 
 TEST(Cli, PosePrintsJsonThatReadsBackExactly) {
-  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
-                               "/assets --joints 0,0,0,0,0,0");
+  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --joints 0,0,0,0,0,0");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.rfind("{\"time\": 0,", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("\"end_effector\": {\"link\": \"wrist_3\""), std::string::npos) << r.output;
@@ -71,8 +70,7 @@ TEST(Cli, PosePrintsJsonThatReadsBackExactly) {
 }
 
 TEST(Cli, PoseSaysHowManyJointValuesItExpects) {
-  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
-                               "/assets --joints 1,2", true);
+  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5.yaml --joints 1,2", true);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("--joints: expected 6 values, one per joint in declaration order (shoulder_pan, "
                        "shoulder_lift, elbow, wrist_1, wrist_2, wrist_3), got 2"),
@@ -119,11 +117,24 @@ TEST(Cli, PoseTakesJointsByNameOrInOrderAndMimicsFollow) {
 TEST(Cli, PosePlaysBackTheRecordedUr5Trajectory) {
   // scenes/ur5_recorded.json at 2 s (a sample): the shoulder pan at its 1.2 rad peak; the keyed
   // wrist_3 channel half way through its turn.
-  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5_recorded.yaml --allow-path " ARTICULA_SOURCE_DIR
-                                          "/assets --time 2");
+  const test::ShellResult r = runArticula("pose " ARTICULA_SOURCE_DIR "/scenes/ur5_recorded.yaml --time 2");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("\"shoulder_pan_joint\": 1.2, "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"wrist_3_joint\": 3.141592653589793}"), std::string::npos) << r.output;
+}
+
+// The examples' meshes are in articula's asset library, outside scenes/: every example loads
+// (its mesh paths resolved and allowed) with no flag and no ARTICULA_ALLOW_PATH.
+TEST(Cli, EveryExampleSceneLoadsWithNoFlag) {
+  int scenes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(ARTICULA_SOURCE_DIR "/scenes")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++scenes;
+    const test::ShellResult r =
+        test::capture("env -u ARTICULA_ALLOW_PATH " ARTICULA_EXE " pose " + e.path().string() + " 2>&1");
+    EXPECT_EQ(r.exitCode, 0) << e.path() << ":\n" << r.output;
+  }
+  EXPECT_GE(scenes, 6);
 }
 
 TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
@@ -150,8 +161,7 @@ TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
   std::string out;
   EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) +
                                " render " ARTICULA_SOURCE_DIR
-                               "/scenes/ur5.yaml --allow-path " ARTICULA_SOURCE_DIR
-                               "/assets --size 100000x100000",
+                               "/scenes/ur5.yaml --size 100000x100000",
                            &out),
             2)
       << out;

@@ -191,6 +191,14 @@ class MeshPaths : public testing::Test {
     return o;
   }
 
+  // The same through the real executable, with `env` before it (ARTICULA_ALLOW_PATH=...).
+  Outcome poseExecutable(const std::string& file, const std::string& env) {
+    pose(file);  // writes the scene
+    Outcome o = runExecutable("pose " + (scenes_ / "scene.yaml").string(), env);
+    o.err = replaceAll(o.err, root_.string(), "<root>");
+    return o;
+  }
+
   std::string refused(const std::string& file, const std::string& folder) {
     return "<root>/scenes/scene.yaml:5:23: error: mesh file '" + file +
            "' is outside the scene's folder '<root>/scenes'\n"
@@ -247,6 +255,32 @@ TEST_F(MeshPaths, AllowPathLetsAnotherFolderIn) {
   fs::current_path(root_);
   const Outcome o = pose("../outside/box.stl", {"--allow-path", "outside"});
   fs::current_path(cwd);
+  EXPECT_EQ(o.exitCode, 0) << o.err;
+}
+
+// articula's asset library is readable from any scene, and ARTICULA_ALLOW_PATH adds folders as
+// --allow-path does; neither lets a scene reach anything else: what a path names is judged after
+// `..` and symbolic links are resolved, so a path through the library that leaves it is refused.
+TEST_F(MeshPaths, AnUntrustedSceneStaysConfinedBesideTheAssetLibraryAndTheEnvironment) {
+  const std::string env = "ARTICULA_ALLOW_PATH=" + outside_.string();
+  Outcome o = poseExecutable("/etc/passwd", env);
+  EXPECT_EQ(o.exitCode, kBadInput);
+  EXPECT_EQ(o.err, refused("/etc/passwd", "/etc"));
+  o = poseExecutable("../../secret", env);
+  EXPECT_EQ(o.exitCode, kBadInput);
+  EXPECT_EQ(o.err, refused("../../secret", root_.parent_path().string()));
+  const std::string throughTheLibrary = (source() / "assets" / ".." / "README.md").string();
+  o = poseExecutable(throughTheLibrary, env);
+  EXPECT_EQ(o.exitCode, kBadInput);
+  EXPECT_EQ(o.err, refused(throughTheLibrary, source().string()));
+  // The library's own files are allowed to every scene.
+  o = poseExecutable((source() / "assets" / "arm_base.stl").string(), "ARTICULA_ALLOW_PATH=");
+  EXPECT_EQ(o.exitCode, 0) << o.err;
+}
+
+TEST_F(MeshPaths, ArticulaAllowPathIsAColonSeparatedAllowPath) {
+  EXPECT_EQ(poseExecutable("../outside/box.stl", "ARTICULA_ALLOW_PATH=").err, refused("../outside/box.stl", "<root>/outside"));
+  const Outcome o = poseExecutable("../outside/box.stl", "ARTICULA_ALLOW_PATH=::/nowhere::" + outside_.string() + ":");
   EXPECT_EQ(o.exitCode, 0) << o.err;
 }
 
