@@ -141,20 +141,6 @@ std::string axisLabelFor(const std::string& unit) {
   return unit;
 }
 
-// Shortens text with an ellipsis until it fits maxWidth pixels.
-std::string fitText(Font& font, const std::string& text, int px, double maxWidth) {
-  if (font.measure(text, px).width <= maxWidth) return text;
-  std::string cut = text;
-  while (!cut.empty()) {
-    cut.pop_back();
-    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80) cut.pop_back();
-    if (!cut.empty()) cut.pop_back();  // the lead byte of a multi-byte character, or one more
-    const std::string candidate = cut + "\u2026";
-    if (font.measure(candidate, px).width <= maxWidth) return candidate;
-  }
-  return "\u2026";
-}
-
 // Layout plus what only drawing needs.
 struct Plan {
   ChartLayout layout;

@@ -314,4 +314,23 @@ Rect Font::draw(image::Image& im, std::string_view utf8, Point anchor, const Tex
   return box(px0, py0 - m.ascent, px0 + m.width, py0 + m.descent);
 }
 
+std::string fitText(Font& font, std::string_view text, int pixelSize, double maxWidth, Ellipsis where) {
+  if (font.measure(text, pixelSize).width <= maxWidth) return std::string(text);
+  // Where each character starts (a continuation byte 10xxxxxx never does), and the end.
+  std::vector<std::size_t> starts;
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
+  const std::size_t count = starts.size();
+  starts.push_back(text.size());
+  for (std::size_t kept = count; kept-- > 0;) {
+    const std::size_t tail = where == Ellipsis::middle ? (kept + 1) / 2 : 0;
+    const std::size_t head = kept - tail;
+    std::string candidate(text.substr(0, starts[head]));
+    candidate += "\u2026";
+    candidate += text.substr(starts[count - tail]);
+    if (font.measure(candidate, pixelSize).width <= maxWidth) return candidate;
+  }
+  return "\u2026";
+}
+
 }  // namespace articula::canvas

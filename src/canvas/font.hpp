@@ -73,4 +73,14 @@ class Font {
   std::unique_ptr<Impl> impl_;  // null only after a move
 };
 
+// Where fitText shortens a text that is too wide: its end ("ur5_wrist_li…"), or its middle
+// ("ur5_wri…link3.stl"), which keeps a file name's end readable.
+enum class Ellipsis { end, middle };
+
+// The text itself when it is at most maxWidth pixels wide at pixelSize, else the text shortened
+// by whole characters (never inside a UTF-8 sequence) and an ellipsis (U+2026) put where they were
+// cut, keeping as many characters as fit: with Ellipsis::middle, half of them from the end (the
+// larger half when they are odd). Just the ellipsis when not even one character fits beside it.
+std::string fitText(Font& font, std::string_view text, int pixelSize, double maxWidth, Ellipsis where = Ellipsis::end);
+
 }  // namespace articula::canvas

@@ -99,16 +99,6 @@ std::vector<std::string> wrap(canvas::Font& font, const std::string& text, int p
   return lines;
 }
 
-// Fits text into width by cutting its end with an ellipsis.
-std::string ellipsize(canvas::Font& font, std::string text, int pixelSize, int width) {
-  if (font.measure(text, pixelSize).width <= width) return text;
-  while (!text.empty() && font.measure(text + "\u2026", pixelSize).width > width) {
-    text.pop_back();
-    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
-  }
-  return text + "\u2026";
-}
-
 void blit(image::Image& sheet, const image::Image& view, int x0, int y0) {
   for (int y = 0; y < view.height; ++y) {
     const std::uint8_t* src = view.pixel(0, y);
@@ -217,7 +207,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
       const double textX = x0 + pad;
       const double nameY = y0 + options.cellSize + pad + nameM.ascent;
       const double infoY = nameY + nameM.descent + 4 + infoM.ascent;
-      const std::string name = ellipsize(font, asset.label, nameSize, textW);
+      const std::string name = canvas::fitText(font, asset.label, nameSize, textW, canvas::Ellipsis::middle);
       if (asset.loaded) {
         for (int v = 0; v < options.views; ++v) {
           pipeline::drawTurntableView(renderer, asset.mesh, asset.turntable, v, options.views, image);
@@ -231,7 +221,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
         const std::size_t triangles = asset.turntable.triangles;
         const std::string info = withThousands(triangles) + (triangles == 1 ? " triangle" : " triangles") +
                                  "   \u00b7   " + formatSize(asset.turntable.size) + unitSuffix(asset.file);
-        font.draw(sheet, ellipsize(font, info, infoSize, textW), {textX, infoY}, {infoSize, kMuted});
+        font.draw(sheet, canvas::fitText(font, info, infoSize, textW), {textX, infoY}, {infoSize, kMuted});
       } else {
         canvas::fillRect(sheet, {x0d, y0d, x0d + cellW, y0d + options.cellSize}, kErrorBack);
         const canvas::Clip clip{x0 + pad, y0 + pad, x0 + cellW - pad, y0 + options.cellSize - pad};

@@ -185,5 +185,53 @@ TEST(Font, MovedFontStillDraws) {
   EXPECT_GT(inkOf(im).pixels, 0);
 }
 
+TEST(FitText, KeepsTextThatFitsAndCutsWholeCharactersWhereAsked) {
+  Font font;
+  const std::string name = "ur5_wrist_link3.stl";
+  const int px = 15;
+  const int whole = font.measure(name, px).width;
+  EXPECT_EQ(fitText(font, name, px, whole), name);
+  EXPECT_EQ(fitText(font, name, px, whole, Ellipsis::middle), name);
+  for (const int width : {whole - 1, whole / 2, whole / 4}) {
+    SCOPED_TRACE(width);
+    const std::string end = fitText(font, name, px, width);
+    const std::string middle = fitText(font, name, px, width, Ellipsis::middle);
+    EXPECT_LE(font.measure(end, px).width, width);
+    EXPECT_LE(font.measure(middle, px).width, width);
+    // The end cut keeps the name's start; the middle cut keeps its start and, from its larger
+    // half, its end: "ur5_wri…link3.stl".
+    const std::size_t cut = middle.find("\u2026");
+    ASSERT_NE(cut, std::string::npos) << middle;
+    const std::string head = middle.substr(0, cut), tail = middle.substr(cut + 3);
+    EXPECT_EQ(name.rfind(head, 0), 0u) << middle;
+    EXPECT_EQ(name.substr(name.size() - tail.size()), tail) << middle;
+    EXPECT_TRUE(tail.size() == head.size() || tail.size() == head.size() + 1) << middle;
+    EXPECT_EQ(end.substr(end.size() - 3), "\u2026") << end;
+    EXPECT_EQ(name.rfind(end.substr(0, end.size() - 3), 0), 0u) << end;
+    // As many characters as fit: one more would not.
+    EXPECT_GT(font.measure(name.substr(0, end.size() - 3 + 1) + "\u2026", px).width, width) << end;
+  }
+  EXPECT_EQ(fitText(font, name, px, 1, Ellipsis::middle), "\u2026");
+}
+
+TEST(FitText, NeverCutsInsideAUtf8Sequence) {
+  Font font;
+  const std::string text = "\u00e9l\u00e9ment_tr\u00e8s_long_\u00e0_droite.stl";  // élément_très_long_à_droite.stl
+  for (int width = 1; width < font.measure(text, 15).width; width += 3) {
+    for (const Ellipsis where : {Ellipsis::end, Ellipsis::middle}) {
+      const std::string fitted = fitText(font, text, 15, width, where);
+      // Every multi-byte sequence is whole: a lead byte is followed by its continuation bytes.
+      for (std::size_t i = 0; i < fitted.size();) {
+        const auto lead = static_cast<unsigned char>(fitted[i]);
+        const std::size_t length = lead < 0x80 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : 4;
+        ASSERT_NE(lead & 0xC0, 0x80) << "a continuation byte at " << i << " of " << fitted;
+        for (std::size_t k = 1; k < length; ++k)
+          ASSERT_EQ(static_cast<unsigned char>(fitted.at(i + k)) & 0xC0, 0x80) << fitted;
+        i += length;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace articula::canvas

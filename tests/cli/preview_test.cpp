@@ -109,4 +109,24 @@ TEST(Preview, TurntableWithACorruptFileExitsOne) {
   EXPECT_TRUE(fs::exists(dir / "box_ascii" / "frame_0001.png"));
 }
 
+// A name too long for its cell is cut in the middle, so its end stays readable: two files whose
+// names differ only just before the extension give two different sheets (cut at the end, both
+// labels would read "a_long_mesh_fi…" and the sheets would be the same).
+TEST(Preview, ALongNameKeepsItsEnd) {
+  const fs::path dir = freshDir("long_names");
+  std::vector<articula::image::Image> sheets;
+  for (const char* name : {"a_long_mesh_file_name_number_1.stl", "a_long_mesh_file_name_number_2.stl"}) {
+    fs::copy_file(mesh("box_ascii.stl"), dir / name);
+    const fs::path sheet = dir / (std::string(name) + ".png");
+    std::string out;
+    ASSERT_EQ(runShell(std::string(ARTICULA_EXE) + " preview " + (dir / name).string() +
+                           " --views 1 --cell-size 128 -o " + sheet.string(),
+                       &out),
+              0)
+        << out;
+    sheets.push_back(articula::io::readPng(sheet));
+  }
+  EXPECT_NE(sheets[0], sheets[1]);
+}
+
 }  // namespace
