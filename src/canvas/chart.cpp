@@ -145,7 +145,7 @@ std::string axisLabelFor(const std::string& unit) {
 struct Plan {
   ChartLayout layout;
   Style style;
-  std::string title, info;
+  std::string title;
   std::vector<std::vector<std::string>> legendNames;  // per panel, fitted to the legend
   std::vector<int> legendColumns;
   double legendRow = 0, legendColumnWidth = 0;
@@ -185,10 +185,10 @@ Plan plan(Font& font, std::span<const Series> series, const ChartOptions& o) {
   const double fps = o.fps > 0 ? o.fps : 30;
 
   // Header: title on the left, the time range on the right.
-  const long lastFrame = std::lround(std::floor((t1 - t0) * fps + 1e-6));
-  p.info = formatShort(t0) + "\u2013" + formatShort(t1) + " s  \u00b7  " + formatShort(fps) +
+  const long lastFrame = o.frames > 0 ? o.frames - 1L : std::lround(std::floor((t1 - t0) * fps + 1e-6));
+  L.header = formatShort(t0) + "\u2013" + formatShort(t1) + " s  \u00b7  " + formatShort(fps) +
            " fps  \u00b7  frames 0\u2013" + std::to_string(lastFrame);
-  const double infoWidth = font.measure(p.info, st.infoPx).width;
+  const double infoWidth = font.measure(L.header, st.infoPx).width;
   p.infoLeft = W - st.margin - infoWidth;
   const double keySampleWidth =
       st.swatch + font.measure("key-frame", st.infoPx).width + 3 * st.labelGap;
@@ -515,7 +515,7 @@ void drawHeader(image::Image& im, Font& font, const Plan& p) {
   if (!p.title.empty()) {
     font.draw(im, p.title, {st.margin, baseline}, {.pixelSize = st.titlePx, .color = kTitle});
   }
-  font.draw(im, p.info, {p.layout.width - st.margin, baseline},
+  font.draw(im, p.layout.header, {p.layout.width - st.margin, baseline},
             {.pixelSize = st.infoPx, .color = kMuted, .align = Align::right});
   if (p.layout.panels.empty()) return;
   // What a marker means, once, next to the time range.

@@ -9,8 +9,8 @@
 // as filled markers with a white outline, and a legend to its right. Under the last panel, the
 // time axis has labelled seconds (1-2-2.5-5 steps, preferring steps that fall on whole frames),
 // the frame number under each label, and a small tick per frame (or per 5, 10, 50, ... frames when
-// frames are closer than 4 px). The header has the title, the time range, frame rate and frame
-// count, and what a key marker looks like. Text sizes are for the default 1600x900 and scale with
+// frames are closer than 4 px). The header has the title, the time range, frame rate and the
+// clip's frames, and what a key marker looks like. Text sizes are for the default 1600x900 and scale with
 // the image's area.
 #include <cstddef>
 #include <span>
@@ -35,6 +35,9 @@ struct ChartOptions {
   std::string title;               // e.g. the scene file's name; may be empty
   double t0 = 0, t1 = 1;           // time range (s); frame f is at t0 + f / fps
   double fps = 30;                 // for the frame ticks along the time axis
+  // The clip's frame count, which the header gives as "frames 0-(frames - 1)"; 0: every frame
+  // from t0 to t1, both ends included. (A looping clip of 4 s at 30 fps has frames 0-119.)
+  int frames = 0;
   std::string font = defaultFontPath();
 };
 
@@ -70,6 +73,7 @@ struct ChartLayout {
   std::vector<double> tTicks;  // labelled seconds
   int tDecimals = 0;
   int frameStep = 1;  // frame ticks every frameStep frames (1, 5, 10, 50, ...); 0: none fit
+  std::string header;  // the header's right-hand text: "0–4 s  ·  30 fps  ·  frames 0–119"
 };
 
 // The Okabe-Ito palette in the order the chart uses it (yellow darkened for a light background);

@@ -82,10 +82,11 @@ int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream&
   chart.t0 = t0;
   chart.t1 = t1;
   chart.fps = s.timing.fps;
+  chart.frames = s.frameCount();
   const image::Image image = canvas::drawChart(series, chart);
-  io::PngOptions png;
-  io::writePng(image, options.output, png);
-  out << "articula: wrote " << options.output.string() << " (" << series.size() << " curves)\n";
+  io::writePng(image, options.output);
+  out << "articula: wrote " << options.output.string() << " (" << series.size()
+      << " curves; " << canvas::layoutChart(series, chart).header << ")\n";
   return kOk;
 }
 

@@ -216,6 +216,13 @@ TEST(Chart, ManyChannelsAndTinyImagesDoNotBreak) {
   EXPECT_EQ(deg.series[chartPalette().size()].marker, Marker::diamond);
 }
 
+TEST(Chart, TheHeaderGivesTheClipsFrames) {
+  ChartOptions o = options();  // 0-2 s at 30 fps
+  EXPECT_EQ(layoutChart(armSeries(), o).header, "0\u20132 s  \u00b7  30 fps  \u00b7  frames 0\u201360");
+  o.frames = 60;  // a looping clip: its last frame is one before the loop point
+  EXPECT_EQ(layoutChart(armSeries(), o).header, "0\u20132 s  \u00b7  30 fps  \u00b7  frames 0\u201359");
+}
+
 TEST(Chart, MissingFontThrows) {
   ChartOptions o = options();
   o.font = "/nonexistent/font.ttf";

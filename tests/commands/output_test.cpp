@@ -1,7 +1,7 @@
 // The commands that write a file without drawing (curves, compare --diff, import), end to end:
 // each creates its output's folder and writes through the one atomic writer, so a folder that
-// cannot be created is the same exit 3 and message from each. (render and preview are in
-// tests/cli; import's folder in import_test.cpp.)
+// cannot be created is the same exit 3 and message from each; and what `curves` says about the
+// clip it plots. (render and preview are in tests/cli; import's folder in import_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -29,6 +29,22 @@ TEST(Curves, CreatesItsFolderAndLeavesOnlyThePng) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.rfind("articula: wrote " + png.string() + " (", 0), 0u) << r.output;
   EXPECT_EQ(test::listing(png.parent_path()), std::vector<std::string>{"arm.png"});
+}
+
+// The header names the clip's frames as render numbers them: 2 s at 30 fps has frames 0-60, and
+// looping, 0-59 (frame 60 would be frame 0 again).
+TEST(Curves, TheHeaderGivesTheFramesTheClipHas) {
+  const fs::path dir = test::freshDir("output_test", "curves_header");
+  const test::ShellResult once = run("curves " + test::arm().string() + " --size 640x360 -o " + (dir / "a.png").string());
+  ASSERT_EQ(once.exitCode, 0) << once.output;
+  EXPECT_EQ(once.output, "articula: wrote " + (dir / "a.png").string() +
+                             " (2 curves; 0\u20132 s  \u00b7  30 fps  \u00b7  frames 0\u201360)\n");
+  const fs::path looping = dir / "looping.yaml";
+  std::ofstream(looping) << test::replaceAll(test::readText(test::arm()), "  duration: 2\n", "  duration: 2\n  loop: true\n");
+  const test::ShellResult loop = run("curves " + looping.string() + " --size 640x360 -o " + (dir / "b.png").string());
+  ASSERT_EQ(loop.exitCode, 0) << loop.output;
+  EXPECT_EQ(loop.output, "articula: wrote " + (dir / "b.png").string() +
+                             " (2 curves; 0\u20132 s  \u00b7  30 fps  \u00b7  frames 0\u201359)\n");
 }
 
 TEST(Compare, TheDiffImageGoesIntoANewFolder) {
