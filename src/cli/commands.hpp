@@ -66,7 +66,7 @@ struct RenderOptions {
 int renderCommand(const RenderOptions&, std::ostream& out, std::ostream& err);
 
 struct PreviewOptions {
-  std::vector<std::filesystem::path> assets;  // mesh files, at least one
+  std::vector<std::filesystem::path> assets;  // mesh files, folders of them, robots; at least one
   std::filesystem::path output = "preview.png";
   int views = 3;                              // turntable views per asset on the sheet
   int cellSize = 256;                         // pixels, each view is cellSize x cellSize
@@ -75,9 +75,11 @@ struct PreviewOptions {
   SceneInput input;                           // for a robot (.urdf) among the assets
   GlOptions gl;
 };
-// A contact sheet (or turntable sequences) of mesh files; a robot (.urdf) among them stands for the
-// mesh files on its links, labelled by link. A file that fails to load gets a cell
-// that says why; the command then returns kNegative and names the files on err.
+// A contact sheet (or turntable sequences) of mesh files; a folder among them stands for the mesh
+// files under it (recursively, the extensions io::kMeshFormats lists, in path order; none is an
+// InputError naming it), a robot (.urdf) for the mesh files on its links, labelled by link. A file
+// that fails to load gets a cell that says why; the command then returns kNegative and names the
+// files on err.
 int previewCommand(const PreviewOptions&, std::ostream& out, std::ostream& err);
 
 struct GlInfoOptions {

@@ -99,6 +99,24 @@ std::vector<std::string> wrap(canvas::Font& font, const std::string& text, int p
   return lines;
 }
 
+// The files under folder, recursively, that the mesh loader reads (by extension, any case), in
+// path order. Hidden files and folders (a leading '.') are left out; symbolic links to folders
+// are not followed, links to files are taken.
+std::vector<fs::path> meshFilesUnder(const fs::path& folder) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec), end;
+       !ec && it != end; it.increment(ec)) {
+    if (it->path().filename().string().starts_with('.')) {
+      if (it->is_directory(ec)) it.disable_recursion_pending();
+      continue;
+    }
+    if (io::meshFormatOf(it->path()) != nullptr && it->is_regular_file(ec)) files.push_back(it->path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 void blit(image::Image& sheet, const image::Image& view, int x0, int y0) {
   for (int y = 0; y < view.height; ++y) {
     const std::uint8_t* src = view.pixel(0, y);
@@ -117,10 +135,34 @@ constexpr canvas::Color kErrorBack = canvas::rgb(0xfbecee);
 }  // namespace
 
 int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostream& err) {
-  if (options.assets.empty()) throw InputError("preview: give at least one mesh file");
+  if (options.assets.empty()) throw InputError("preview: give at least one mesh file or folder");
   if (options.views < 1 || options.views > 64) throw InputError("preview: --views must be 1-64");
   if (options.cellSize < 32 || options.cellSize > 2048) throw InputError("preview: --cell-size must be 32-2048");
   if (options.frames < 1 || options.frames > 100000) throw InputError("preview: --frames must be 1-100000");
+
+  // What to show, before a GL context is made (bad input is found first). A folder stands for the
+  // mesh files under it, each labelled with its path inside the folder; a robot (.urdf) for the
+  // mesh files on its links, each labelled with its link (its built-in shapes have nothing to
+  // check and are left out).
+  std::vector<Asset> assets;
+  for (const fs::path& given : options.assets) {
+    std::error_code ec;
+    if (fs::is_directory(given, ec)) {
+      const std::vector<fs::path> files = meshFilesUnder(given);
+      if (files.empty())
+        throw InputError("preview: no mesh files (" + io::meshFormatList(" ") + ") under '" + given.string() + "'");
+      for (const fs::path& file : files)
+        assets.push_back({.file = file, .label = file.lexically_relative(given).string()});
+    } else if (given.extension() == ".urdf") {
+      const scene::Scene robot = scene::loadScene(given, loadOptions(options.input));
+      for (const scene::MeshSpec& mesh : robot.meshes)
+        if (mesh.kind == scene::MeshSpec::Kind::File)
+          assets.push_back({.file = mesh.file,
+                            .label = robot.figure.name(mesh.attachment.link) + ": " + mesh.file.filename().string()});
+    } else {
+      assets.push_back({.file = given, .label = given.filename().string()});
+    }
+  }
 
   render::Settings settings;
   settings.width = settings.height = options.cellSize;
@@ -129,20 +171,6 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
   render::Renderer renderer(settings);
   noteSkippedGlBackends(renderer.skippedGlBackends(), err);
 
-  // A robot (.urdf) stands for the mesh files on its links, each labelled with its link; its
-  // built-in shapes have nothing to check and are left out.
-  std::vector<Asset> assets;
-  for (const fs::path& file : options.assets) {
-    if (file.extension() != ".urdf") {
-      assets.push_back({.file = file, .label = file.filename().string()});
-      continue;
-    }
-    const scene::Scene robot = scene::loadScene(file, loadOptions(options.input));
-    for (const scene::MeshSpec& mesh : robot.meshes)
-      if (mesh.kind == scene::MeshSpec::Kind::File)
-        assets.push_back({.file = mesh.file,
-                          .label = robot.figure.name(mesh.attachment.link) + ": " + mesh.file.filename().string()});
-  }
   for (Asset& asset : assets) {
     const fs::path file = asset.file;
     try {

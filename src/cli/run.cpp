@@ -84,7 +84,8 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
 
   PreviewOptions preview;
   CLI::App* previewCmd = app.add_subcommand("preview", "render a contact sheet (or turntables) of mesh files");
-  previewCmd->add_option("assets", preview.assets, "mesh files (" + io::meshFormatList(" ") + "), or robots (.urdf)");
+  previewCmd->add_option("assets", preview.assets,
+                         "mesh files (" + io::meshFormatList(" ") + "), folders of them (recursive), or robots (.urdf)");
   previewCmd->add_option("-o,--output", preview.output, "contact sheet PNG [preview.png]");
   previewCmd->add_option("--views", preview.views, "turntable views per file on the sheet [3]")->check(CLI::Range(1, 64));
   previewCmd->add_option("--cell-size", preview.cellSize, "pixels per square view [256]")->check(CLI::Range(32, 2048));
@@ -148,7 +149,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
     if (compareCmd->parsed()) return compareCommand(compare, out);
     if (previewCmd->parsed()) {
       if (preview.assets.empty()) {
-        err << "articula: error: preview: give at least one mesh file\n" << kUsage;
+        err << "articula: error: preview: give at least one mesh file or folder\n" << kUsage;
         return kBadInput;
       }
       return previewCommand(preview, out, err);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,49 @@ TEST(Preview, ALongNameKeepsItsEnd) {
     sheets.push_back(articula::io::readPng(sheet));
   }
   EXPECT_NE(sheets[0], sheets[1]);
+}
+
+// A folder stands for the mesh files under it, recursively, in path order, whatever the case of
+// their extension; other files and hidden ones are left out. Files and folders mix, in the order
+// given. (The turntable mode says one line per file, in the sheet's order.)
+TEST(Preview, AFolderIsSearchedRecursivelyInPathOrder) {
+  const fs::path dir = freshDir("folder");
+  const fs::path assets = dir / "assets";
+  fs::create_directories(assets / "arm" / "wrist");
+  fs::create_directories(assets / "legs");
+  fs::create_directories(assets / ".git");
+  fs::copy_file(mesh("box_ascii.stl"), assets / "legs" / "shin.stl");
+  fs::copy_file(mesh("box_indexed_no_normals.ply"), assets / "arm" / "upper.ply");
+  fs::copy_file(mesh("box_no_normals.stl"), assets / "arm" / "wrist" / "Flange.STL");
+  fs::copy_file(mesh("box_ascii.stl"), assets / ".git" / "hidden.stl");
+  fs::copy_file(mesh("box_ascii.stl"), assets / ".hidden.stl");
+  std::ofstream(assets / "arm" / "upper.mtl") << "newmtl a\n";
+  std::ofstream(assets / "README.md") << "the meshes\n";
+  std::string out;
+  ASSERT_EQ(runShell(std::string(ARTICULA_EXE) + " preview " + mesh("box_y_up.glb") + " " + assets.string() +
+                         " --turntable " + (dir / "turntables").string() + " --frames 1 --cell-size 32",
+                     &out),
+            0)
+      << out;
+  std::vector<std::string> order;
+  for (std::size_t at = out.find("preview: "); at != std::string::npos; at = out.find("preview: ", at + 1))
+    order.push_back(out.substr(at + 9, out.find(" -> ", at) - at - 9));
+  EXPECT_EQ(order, (std::vector<std::string>{mesh("box_y_up.glb"), (assets / "arm" / "upper.ply").string(),
+                                             (assets / "arm" / "wrist" / "Flange.STL").string(),
+                                             (assets / "legs" / "shin.stl").string()}))
+      << out;
+}
+
+TEST(Preview, TheProjectsAssetFolderGivesASheetLikeCiMakes) {
+  const fs::path dir = freshDir("assets");
+  std::string out;
+  EXPECT_EQ(runShell(std::string(ARTICULA_EXE) + " preview " ARTICULA_SOURCE_DIR "/assets/ --cell-size 64 --views 1 -o " +
+                         (dir / "assets.png").string(),
+                     &out),
+            0)
+      << out;
+  EXPECT_NE(out.find(" files, 0 failed, "), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(dir / "assets.png"));
 }
 
 }  // namespace

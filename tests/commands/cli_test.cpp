@@ -157,6 +157,24 @@ TEST(Preview, NoFilesIsAUsageError) {
       << out;
 }
 
+// A folder is searched for the mesh files the loader reads; one without any (hidden ones do not
+// count) is named, before a GL context is made, and nothing is written.
+TEST(Preview, AFolderWithoutMeshFilesIsAnErrorNamingIt) {
+  const std::filesystem::path dir = test::freshDir("cli_test", "preview_no_meshes");
+  std::filesystem::create_directories(dir / "assets" / "docs");
+  std::filesystem::create_directories(dir / "assets" / ".cache");
+  std::ofstream(dir / "assets" / "docs" / "README.md") << "no meshes here\n";
+  std::ofstream(dir / "assets" / "arm.mtl") << "newmtl a\n";
+  std::filesystem::copy_file(ARTICULA_SOURCE_DIR "/tests/data/meshes/box_ascii.stl", dir / "assets" / ".cache" / "box.stl");
+  std::filesystem::copy_file(ARTICULA_SOURCE_DIR "/tests/data/meshes/box_ascii.stl", dir / "assets" / ".box.stl");
+  const test::Outcome o =
+      test::runExecutable("preview " + (dir / "assets").string() + " -o " + (dir / "out" / "sheet.png").string());
+  EXPECT_EQ(o.exitCode, 2) << o.err;
+  EXPECT_EQ(o.err, "articula: error: preview: no mesh files (.obj .stl .ply .gltf .glb .dae .fbx) under '" +
+                       (dir / "assets").string() + "'\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
   std::string out;
   EXPECT_EQ(test::runShell(std::string(ARTICULA_EXE) +
