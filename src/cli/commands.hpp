@@ -54,7 +54,7 @@ struct RenderOptions {
   std::string aa = "msaa";            // none | msaa | fxaa
   int pngLevel = -1;                  // -1: the measured default
   std::string background = "default"; // default | transparent
-  bool showFrames = false;
+  std::optional<std::string> showFrames;  // --show-frames: "" every link, else "LINK,..."
   bool skipExisting = false;
   bool quiet = false;
   SceneInput input;  // --allow-path, --package-path, --collision

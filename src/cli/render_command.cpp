@@ -26,6 +26,7 @@
 #include "pipeline/sequence.hpp"
 #include "pipeline/stage.hpp"
 #include "render/renderer.hpp"
+#include "scene/diagnostics.hpp"
 #include "scene/scene.hpp"
 
 namespace articula::cli {
@@ -117,6 +118,33 @@ render::AntiAliasing parseAa(const std::string& name) {
   return render::AntiAliasing::Msaa;
 }
 
+// The links `--show-frames LINK,...` names, in the order given; none for a plain --show-frames
+// (every link). Throws InputError for a name that is no link (with a suggestion), a joint's name,
+// or an empty one.
+std::vector<int> frameLinks(const kinematics::Figure& figure, const std::string& list) {
+  std::vector<int> links;
+  if (list.empty()) return links;
+  std::vector<std::string> names;
+  for (int l = 0; l < figure.linkCount(); ++l) names.push_back(figure.name(l));
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, end - start);
+    start = end + 1;
+    if (name.empty()) throw InputError("--show-frames '" + list + "': an empty link name (use LINK,LINK,...)");
+    const int link = figure.findLink(name);
+    if (link >= 0) {
+      links.push_back(link);
+      continue;
+    }
+    const int joint = figure.findJoint(name);
+    if (joint >= 0)
+      throw InputError("--show-frames: " + scene::quote(name) + " is a joint; give the link it moves, " +
+                       scene::quote(figure.name(figure.linkOfJoint(joint))));
+    throw InputError("--show-frames: unknown link " + scene::quote(name) + scene::didYouMean(name, names));
+  }
+  return links;
+}
+
 // A stopped or failed run removes any temporary of its own that a writer left.
 void removeTemporaries(const std::filesystem::path& folder) {
   std::error_code ec;
@@ -129,6 +157,7 @@ void removeTemporaries(const std::filesystem::path& folder) {
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
   (void)out;
   const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
+  const std::vector<int> shownFrames = options.showFrames ? frameLinks(scene.figure, *options.showFrames) : std::vector<int>{};
   const pipeline::OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
   const int frameCount = scene.frameCount();
   std::vector<int> frames =
@@ -147,7 +176,8 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   settings.height = options.height;
   settings.aa = parseAa(options.aa);
   settings.transparentBackground = options.background == "transparent";
-  settings.showFrames = options.showFrames;
+  settings.showFrames = options.showFrames.has_value();
+  settings.frameLinks = shownFrames;
   settings.gl = glRequest(options.gl, processEnvironment);
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
   const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);

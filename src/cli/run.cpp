@@ -30,7 +30,8 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   RenderOptions render;
   std::string size = "1280x720";
   CLI::App* renderCmd = app.add_subcommand("render", "render a scene's animation to a PNG frame sequence");
-  renderCmd->add_option("scene", render.scene, "scene file (YAML or JSON), or a robot (.urdf)")->required();
+  // Not required() here: `--show-frames SCENE` gives the scene to --show-frames, handed back below.
+  renderCmd->add_option("scene", render.scene, "scene file (YAML or JSON), or a robot (.urdf)");
   renderCmd->add_option("-o,--output", render.output,
                         "output pattern; a run of # (or %04d) is the frame number [out/<scene>/frame_####.png]");
   renderCmd->add_option("--frames", render.frames, "frames to render: A-B, A-BxS, N, or a comma list [all]");
@@ -39,7 +40,9 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   renderCmd->add_option("--png-level", render.pngLevel, "zlib level 0-9 [measured default]")->check(CLI::Range(0, 9));
   renderCmd->add_option("--background", render.background, "background [default]")
       ->check(CLI::IsMember({"default", "transparent"}));
-  renderCmd->add_flag("--show-frames", render.showFrames, "draw each link's body frame as an RGB axis triad");
+  renderCmd->add_option("--show-frames", render.showFrames,
+                        "draw each link's body frame as an RGB axis triad, and its joint axis; LINK,... for those links only")
+      ->expected(0, 1);
   renderCmd->add_flag("--skip-existing", render.skipExisting, "keep frames that already exist (resume a run)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors");
   addSceneInputOptions(*renderCmd, render.input);
@@ -137,6 +140,15 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
 
   try {
     if (renderCmd->parsed()) {
+      // An optional value takes the next word: in `render --show-frames scene.yaml`, the scene.
+      if (render.scene.empty() && render.showFrames && !render.showFrames->empty()) {
+        render.scene = *render.showFrames;
+        render.showFrames = "";
+      }
+      if (render.scene.empty()) {
+        err << "articula: error: scene is required\n" << kUsage;
+        return kBadInput;
+      }
       pipeline::parseSize(size, render.width, render.height);
       return renderCommand(render, out, err);
     }

@@ -23,6 +23,11 @@ std::string renderStamp(const scene::Scene& scene, const Stage& stage, const ren
                                std::int64_t{settings.backFaceCulling}, std::int64_t{png.level}, std::int64_t(png.filter),
                                std::int64_t{png.alpha}})
     f.add(v);
+  // Only with frames shown, so that every other render keeps the stamp earlier versions wrote.
+  if (settings.showFrames) {
+    f.add(static_cast<std::int64_t>(settings.frameLinks.size()));
+    for (const int link : settings.frameLinks) f.add(std::int64_t{link});
+  }
   return "articula " ARTICULA_VERSION " render " + f.hex();
 }
 

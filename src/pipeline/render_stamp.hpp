@@ -16,7 +16,7 @@ inline constexpr const char* kStampKeyword = "articula";
 
 // "articula <version> render <16 hex digits>": a fingerprint (not a defence against forgery) of
 // articula's version, the scene file's text (its fingerprint), the meshes as loaded, and the render and PNG
-// settings. Equal inputs give equal stamps.
+// settings (with showFrames, the links whose frames are shown too). Equal inputs give equal stamps.
 std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
                         const io::PngOptions& png);
 

@@ -89,6 +89,7 @@ struct Renderer::Impl {
   int maxLink = -1;
   std::optional<geometry::Bounds> stage;
   std::vector<JointAxis> jointAxes;
+  std::vector<double> frameLengths;  // by link; 0 or missing: the default
 
   explicit Impl(const Settings& s) : context(createGlContext(s.gl, &skippedGlBackends)), settings(s) {
     if (s.width <= 0 || s.height <= 0)
@@ -271,33 +272,55 @@ struct Renderer::Impl {
     }
   }
 
+  bool showsFrameOf(int link) const {
+    const std::vector<int>& only = settings.frameLinks;
+    return only.empty() || std::find(only.begin(), only.end(), link) != only.end();
+  }
+
+  // A triad's length and shaft radius at p_W: the link's length, or the default, but at least
+  // kMinFramePixels on the image there (and shafts about a pixel wide at least).
+  std::pair<double, double> triadSize(int link, const Eigen::Vector3d& p_W, const FrameSetup& f) const {
+    const std::size_t i = static_cast<std::size_t>(link);
+    double length = i < frameLengths.size() && frameLengths[i] > 0 ? frameLengths[i] : 0.2 * f.stageRadius;
+    // Metres per pixel at p_W: clip w over the projection's y scale (the norm of the
+    // view-projection's y row, the view being a rotation) times half the image height. w is the
+    // depth in perspective and 1 in an orthographic view.
+    const double w = f.viewProjection.row(3).dot(p_W.homogeneous());
+    const double yScale = f.viewProjection.row(1).head<3>().norm();
+    const double metresPerPixel = std::abs(w) / (yScale * 0.5 * settings.height);
+    length = std::max(length, kMinFramePixels * metresPerPixel);
+    return {length, std::max(0.04 * length, 0.6 * metresPerPixel)};
+  }
+
   void framesPass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
     glClear(GL_DEPTH_BUFFER_BIT);  // on top of the figure: frames are usually inside it
     axesProgram.use();
     axesProgram.setViewProjection(f.viewProjection);
     axesProgram.lighting().setFrame(f, shadowMap.size());
-    const double length = 0.2 * f.stageRadius, radius = 0.04 * length;
     GLuint boundVao = 0;
     // z -> x, z -> y, z -> z
     const std::array<Eigen::Matrix3d, 3> toAxis = {
         Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix(),
         Eigen::AngleAxisd(-0.5 * std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix(),
         Eigen::Matrix3d::Identity()};
-    for (const Eigen::Isometry3d& X : X_WL) {
+    for (std::size_t l = 0; l < X_WL.size(); ++l) {
+      if (!showsFrameOf(static_cast<int>(l))) continue;
+      const auto [length, radius] = triadSize(static_cast<int>(l), X_WL[l].translation(), f);
       for (std::size_t a = 0; a < 3; ++a) {
-        Eigen::Isometry3d X_WA = X;
+        Eigen::Isometry3d X_WA = X_WL[l];
         X_WA.rotate(toAxis[a]);
         drawArrow(boundVao, X_WA, length, 0, radius, look.axisColors[a]);
       }
     }
     for (const JointAxis& joint : jointAxes) {
       if (joint.link < 0 || joint.link >= static_cast<int>(X_WL.size()) ||
-          joint.axis_L.norm() < 1e-12)
+          joint.axis_L.norm() < 1e-12 || !showsFrameOf(joint.link))
         continue;
       Eigen::Isometry3d X_WA = X_WL[static_cast<std::size_t>(joint.link)];
       X_WA.translate(joint.p_LJ);
       X_WA.rotate(
           Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), joint.axis_L.normalized()));
+      const auto [length, radius] = triadSize(joint.link, X_WA.translation(), f);
       drawArrow(boundVao, X_WA, 1.5 * length, 1.0 * length, 0.8 * radius, look.jointAxisColor);
     }
   }
@@ -446,6 +469,10 @@ void Renderer::setStageBounds(const geometry::Bounds& world) {
 
 void Renderer::setJointAxes(std::vector<JointAxis> axes) {
   impl_->jointAxes = std::move(axes);
+}
+
+void Renderer::setFrameLengths(std::vector<double> lengths) {
+  impl_->frameLengths = std::move(lengths);
 }
 
 geometry::Bounds Renderer::posedBounds(std::span<const Eigen::Isometry3d> X_WL) const {

@@ -28,6 +28,8 @@ struct Settings {
   // Alpha 0 where nothing is drawn (no background gradient); the ground fades to alpha 0.
   bool transparentBackground = false;
   bool showFrames = false;  // RGB (= xyz) axis triads at each link's body frame, plus joint axes
+  // With showFrames: the links whose triads (and joint axes) are drawn, by index; empty: every link.
+  std::vector<int> frameLinks{};
   bool shadows = true;      // the figure's shadow from the key light (on the ground and itself)
   bool ground = true;       // a ground plane with a grid (see Renderer::setStageBounds)
   // Meshes wind counter-clockwise seen from outside (geometry/mesh.hpp), so back faces are not
@@ -35,6 +37,9 @@ struct Settings {
   bool backFaceCulling = true;
   GlRequest gl{};  // which GL back end (and device) to draw with; empty = auto
 };
+
+// The shortest a frame triad is drawn on the image (see Renderer::setFrameLengths), pixels.
+inline constexpr double kMinFramePixels = 16;
 
 // One mesh drawn on one link.
 struct Instance {
@@ -92,6 +97,12 @@ class Renderer {
 
   // The joint axes to draw with showFrames (none by default).
   void setJointAxes(std::vector<JointAxis> axes);
+
+  // With showFrames, the length of each link's triad, metres, by link index (a joint axis takes its
+  // link's); a link without one, or with 0, gets a fifth of the stage's radius (the default for
+  // every link). Whatever the length, a triad is drawn at least kMinFramePixels long and its
+  // shafts at least about a pixel wide, so a small link's frame stays visible.
+  void setFrameLengths(std::vector<double> lengths);
 
   // World bounds of every instance in the given pose (each mesh's box, transformed: conservative).
   geometry::Bounds posedBounds(std::span<const Eigen::Isometry3d> X_WL) const;

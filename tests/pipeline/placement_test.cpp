@@ -33,6 +33,43 @@ TEST(JointAxes, AreTheJointFramesAxisSeenFromTheLinkItMoves) {
   EXPECT_TRUE(axes[0].axis_L.isApprox(Eigen::Vector3d::UnitY())) << axes[0].axis_L.transpose();
 }
 
+// A triad is a fraction of its link's size (the farther of its children and its meshes' box), at
+// most a fifth of the stage's radius; a bare frame takes its parent's.
+TEST(FrameLengths, FollowTheLinksSize) {
+  // A revolute joint d along x and z from its parent's origin.
+  const auto joint = [](double x, double z) {
+    kinematics::Joint j;
+    j.type = kinematics::JointType::Revolute;
+    j.X_PJ = Eigen::Isometry3d(Eigen::Translation3d(x, 0, z));
+    return j;
+  };
+  const kinematics::Figure figure({{"base", -1, {}, std::nullopt},
+                                   {"arm", 0, joint(0, 0.1), std::nullopt},    // 0.1 above the base
+                                   {"hand", 1, joint(0.6, 0), std::nullopt},   // 0.6 along the arm
+                                   {"tool", 2, {}, std::nullopt}});            // fixed, bare, at the hand
+  Stage stage;
+  stage.meshes.push_back(geometry::makeBox(Eigen::Vector3d(0.1, 0.1, 0.2)));
+  render::Instance onHand;
+  onHand.mesh = 0;
+  onHand.attachment.link = 2;
+  onHand.attachment.X_LM = Eigen::Affine3d(Eigen::Translation3d(0, 0, 0.05)) * Eigen::Scaling(0.5);  // 0.1 tall
+  stage.instances.push_back(onHand);
+  stage.bounds.extend(Eigen::Vector3d(-2, -2, 0));
+  stage.bounds.extend(Eigen::Vector3d(2, 2, 2));  // radius 3: the cap (0.6) does not bind
+
+  const std::vector<double> lengths = frameLengths(figure, stage);
+  ASSERT_EQ(lengths.size(), 4u);
+  EXPECT_NEAR(lengths[0], kFrameFraction * 0.1, 1e-12);  // its child 0.1 away
+  EXPECT_NEAR(lengths[1], kFrameFraction * 0.6, 1e-12);
+  EXPECT_NEAR(lengths[2], kFrameFraction * 0.1, 1e-7);  // its mesh's largest side (float)
+  EXPECT_NEAR(lengths[3], lengths[2], 1e-12);            // bare: its parent's
+
+  stage.bounds = {};
+  stage.bounds.extend(Eigen::Vector3d(0, 0, 0));
+  stage.bounds.extend(Eigen::Vector3d(0.3, 0.4, 0));  // radius 0.25: at most 0.05 long
+  EXPECT_NEAR(frameLengths(figure, stage)[1], 0.05, 1e-12);
+}
+
 TEST(Turntable, StandsAMeshOnTheAxisScaledToOneMetre) {
   const Turntable t = placeOnTurntable(geometry::makeBox(Eigen::Vector3d(2, 1, 4)));
   EXPECT_EQ(t.triangles, 12u);

@@ -83,6 +83,16 @@ TEST(RenderStamp, IsEqualForEqualInputsAndChangesWithTheSettings) {
   io::PngOptions level = png;
   level.level = 6;
   EXPECT_NE(renderStamp(scene, stage, settings, level), stamp);
+  // Which links' frames are shown counts only when frames are shown.
+  render::Settings frames = settings;
+  frames.showFrames = true;
+  render::Settings someFrames = frames;
+  someFrames.frameLinks = {1};
+  EXPECT_NE(renderStamp(scene, stage, frames, png), stamp);
+  EXPECT_NE(renderStamp(scene, stage, someFrames, png), renderStamp(scene, stage, frames, png));
+  render::Settings listOnly = settings;
+  listOnly.frameLinks = {1};
+  EXPECT_EQ(renderStamp(scene, stage, listOnly, png), stamp);
 }
 
 // The stamp hashes the scene file's bytes themselves (then the meshes and settings), so it stays

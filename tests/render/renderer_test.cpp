@@ -259,6 +259,26 @@ TEST(Renderer, ShowFramesAddsRedGreenAndBlueAxes) {
   EXPECT_GT(countColor(frames, strongBlue), 30);
 }
 
+// A triad is as long as setFrameLengths says, but never shorter on the image than kMinFramePixels:
+// a micrometre-long one still shows its three colours; frameLinks leaves out the others.
+TEST(Renderer, FrameTriadsTakeTheirLinksLengthWithAFloorInPixels) {
+  Settings s = smallSettings();
+  s.showFrames = true;
+  const auto redPixels = [&](const Settings& settings, double length) {
+    Renderer r(settings);
+    BoxScene scene;
+    scene.addTo(r, Eigen::Vector3f(0.4f, 0.4f, 0.4f));
+    r.setFrameLengths({length});
+    return countColor(r.draw(scene.X_WL, scene.camera), strongRed);
+  };
+  const int tiny = redPixels(s, 1e-6), large = redPixels(s, 0.6);
+  EXPECT_GT(tiny, 5);      // the floor: about kMinFramePixels long, a pixel or two wide
+  EXPECT_GT(large, 4 * tiny);
+  Settings none = s;
+  none.frameLinks = {1};  // no such link drawn here: link 0's frame is left out
+  EXPECT_EQ(redPixels(none, 0.6), 0);
+}
+
 // Where a small sphere lands in the default three-quarter view: the camera stands at +x, -y, so
 // world +x is to the right of the image and -x to the left; higher z is higher in the image.
 // Guards against a mirrored or upside-down image.
