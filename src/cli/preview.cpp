@@ -99,14 +99,22 @@ std::vector<std::string> wrap(canvas::Font& font, const std::string& text, int p
   return lines;
 }
 
-// Fits text into width by cutting its end with an ellipsis.
-std::string ellipsize(canvas::Font& font, std::string text, int pixelSize, int width) {
-  if (font.measure(text, pixelSize).width <= width) return text;
-  while (!text.empty() && font.measure(text + "\u2026", pixelSize).width > width) {
-    text.pop_back();
-    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
+// The files under folder, recursively, that the mesh loader reads (by extension, any case), in
+// path order. Hidden files and folders (a leading '.') are left out; symbolic links to folders
+// are not followed, links to files are taken.
+std::vector<fs::path> meshFilesUnder(const fs::path& folder) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec), end;
+       !ec && it != end; it.increment(ec)) {
+    if (it->path().filename().string().starts_with('.')) {
+      if (it->is_directory(ec)) it.disable_recursion_pending();
+      continue;
+    }
+    if (io::meshFormatOf(it->path()) != nullptr && it->is_regular_file(ec)) files.push_back(it->path());
   }
-  return text + "\u2026";
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 void blit(image::Image& sheet, const image::Image& view, int x0, int y0) {
@@ -127,10 +135,34 @@ constexpr canvas::Color kErrorBack = canvas::rgb(0xfbecee);
 }  // namespace
 
 int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostream& err) {
-  if (options.assets.empty()) throw InputError("preview: give at least one mesh file");
+  if (options.assets.empty()) throw InputError("preview: give at least one mesh file or folder");
   if (options.views < 1 || options.views > 64) throw InputError("preview: --views must be 1-64");
   if (options.cellSize < 32 || options.cellSize > 2048) throw InputError("preview: --cell-size must be 32-2048");
   if (options.frames < 1 || options.frames > 100000) throw InputError("preview: --frames must be 1-100000");
+
+  // What to show, before a GL context is made (bad input is found first). A folder stands for the
+  // mesh files under it, each labelled with its path inside the folder; a robot (.urdf) for the
+  // mesh files on its links, each labelled with its link (its built-in shapes have nothing to
+  // check and are left out).
+  std::vector<Asset> assets;
+  for (const fs::path& given : options.assets) {
+    std::error_code ec;
+    if (fs::is_directory(given, ec)) {
+      const std::vector<fs::path> files = meshFilesUnder(given);
+      if (files.empty())
+        throw InputError("preview: no mesh files (" + io::meshFormatList(" ") + ") under '" + given.string() + "'");
+      for (const fs::path& file : files)
+        assets.push_back({.file = file, .label = file.lexically_relative(given).string()});
+    } else if (given.extension() == ".urdf") {
+      const scene::Scene robot = scene::loadScene(given, loadOptions(options.input));
+      for (const scene::MeshSpec& mesh : robot.meshes)
+        if (mesh.kind == scene::MeshSpec::Kind::File)
+          assets.push_back({.file = mesh.file,
+                            .label = robot.figure.name(mesh.attachment.link) + ": " + mesh.file.filename().string()});
+    } else {
+      assets.push_back({.file = given, .label = given.filename().string()});
+    }
+  }
 
   render::Settings settings;
   settings.width = settings.height = options.cellSize;
@@ -139,20 +171,6 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
   render::Renderer renderer(settings);
   noteSkippedGlBackends(renderer.skippedGlBackends(), err);
 
-  // A robot (.urdf) stands for the mesh files on its links, each labelled with its link; its
-  // built-in shapes have nothing to check and are left out.
-  std::vector<Asset> assets;
-  for (const fs::path& file : options.assets) {
-    if (file.extension() != ".urdf") {
-      assets.push_back({.file = file, .label = file.filename().string()});
-      continue;
-    }
-    const scene::Scene robot = scene::loadScene(file, loadOptions(options.input));
-    for (const scene::MeshSpec& mesh : robot.meshes)
-      if (mesh.kind == scene::MeshSpec::Kind::File)
-        assets.push_back({.file = mesh.file,
-                          .label = robot.figure.name(mesh.attachment.link) + ": " + mesh.file.filename().string()});
-  }
   for (Asset& asset : assets) {
     const fs::path file = asset.file;
     try {
@@ -183,9 +201,6 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
         used.insert(stem);
       }
       const fs::path folder = *options.turntable / stem;
-      std::error_code ec;
-      fs::create_directories(folder, ec);
-      if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
       for (int f = 0; f < options.frames; ++f) {
         pipeline::drawTurntableView(renderer, asset.mesh, asset.turntable, f, options.frames, frame);
         char name[32];
@@ -220,7 +235,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
       const double textX = x0 + pad;
       const double nameY = y0 + options.cellSize + pad + nameM.ascent;
       const double infoY = nameY + nameM.descent + 4 + infoM.ascent;
-      const std::string name = ellipsize(font, asset.label, nameSize, textW);
+      const std::string name = canvas::fitText(font, asset.label, nameSize, textW, canvas::Ellipsis::middle);
       if (asset.loaded) {
         for (int v = 0; v < options.views; ++v) {
           pipeline::drawTurntableView(renderer, asset.mesh, asset.turntable, v, options.views, image);
@@ -234,7 +249,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
         const std::size_t triangles = asset.turntable.triangles;
         const std::string info = withThousands(triangles) + (triangles == 1 ? " triangle" : " triangles") +
                                  "   \u00b7   " + formatSize(asset.turntable.size) + unitSuffix(asset.file);
-        font.draw(sheet, ellipsize(font, info, infoSize, textW), {textX, infoY}, {infoSize, kMuted});
+        font.draw(sheet, canvas::fitText(font, info, infoSize, textW), {textX, infoY}, {infoSize, kMuted});
       } else {
         canvas::fillRect(sheet, {x0d, y0d, x0d + cellW, y0d + options.cellSize}, kErrorBack);
         const canvas::Clip clip{x0 + pad, y0 + pad, x0 + cellW - pad, y0 + options.cellSize - pad};
@@ -250,10 +265,6 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
         font.draw(sheet, "failed to load", {textX, infoY}, {infoSize, kError});
       }
     }
-    const fs::path folder = fs::absolute(options.output).parent_path();
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
     io::writePng(sheet, options.output);
     out << "preview: " << options.output.string() << " (" << count << " files, " << failed.size() << " failed, "
         << sheet.width << "x" << sheet.height << ")\n";
