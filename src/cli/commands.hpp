@@ -56,7 +56,8 @@ struct RenderOptions {
   std::string background = "default"; // default | transparent
   std::optional<std::string> showFrames;  // --show-frames: "" every link, else "LINK,..."
   bool skipExisting = false;
-  bool quiet = false;
+  bool quiet = false;   // also hides the warnings
+  bool strict = false;  // a warning (a mesh file's feature that is not drawn) is an error
   SceneInput input;  // --allow-path, --package-path, --collision
   std::optional<std::string> shard;   // "K/N"
   bool shardFromEnv = false;
@@ -72,6 +73,7 @@ struct PreviewOptions {
   int cellSize = 256;                         // pixels, each view is cellSize x cellSize
   std::optional<std::filesystem::path> turntable;  // instead: DIR/<stem>/frame_####.png per asset
   int frames = 36;                            // turntable frames per asset
+  bool strict = false;                        // a file with a feature that is not drawn fails
   SceneInput input;                           // for a robot (.urdf) among the assets
   GlOptions gl;
 };

@@ -18,6 +18,7 @@
 #include "common/error.hpp"
 #include "io/mesh_loader.hpp"
 #include "io/png.hpp"
+#include "pipeline/stage.hpp"
 #include "pipeline/turntable.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
@@ -175,6 +176,11 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
     const fs::path file = asset.file;
     try {
       const geometry::Mesh mesh = io::loadMesh(file);
+      if (options.strict && !mesh.ignored.empty()) {
+        asset.error = "not drawn: " + mesh.ignored.front() + " (an error with --strict)";
+        continue;
+      }
+      for (const std::string& feature : mesh.ignored) err << pipeline::Ignored{file, feature}.warning() << '\n';
       asset.mesh = renderer.addMesh(mesh);
       asset.turntable = pipeline::placeOnTurntable(mesh);
       asset.loaded = true;

@@ -171,6 +171,13 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   const auto started = std::chrono::steady_clock::now();
 
   const pipeline::Stage stage = pipeline::buildStage(scene);
+  if (options.strict && !stage.ignored.empty()) {
+    const std::size_t more = stage.ignored.size() - 1;
+    fileError(stage.ignored.front().file, "not drawn: " + stage.ignored.front().feature + " (an error with --strict" +
+                                              (more > 0 ? "; " + std::to_string(more) + " more not drawn" : std::string()) + ")");
+  }
+  if (!options.quiet)
+    for (const pipeline::Ignored& i : stage.ignored) err << i.warning() << '\n';
   render::Settings settings;
   settings.width = options.width;
   settings.height = options.height;

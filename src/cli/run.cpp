@@ -45,6 +45,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       ->expected(0, 1);
   renderCmd->add_flag("--skip-existing", render.skipExisting, "keep frames that already exist (resume a run)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors");
+  renderCmd->add_flag("--strict", render.strict, "a mesh file's feature that is not drawn (a texture, lines, ...) is an error");
   addSceneInputOptions(*renderCmd, render.input);
   auto* shardOpt = renderCmd->add_option("--shard", render.shard, "render only shard K of N (K/N, contiguous chunks)");
   renderCmd->add_flag("--shard-from-env", render.shardFromEnv,
@@ -95,6 +96,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   previewCmd->add_option("--turntable", preview.turntable,
                          "instead of a sheet, write DIR/<file stem>/frame_####.png for each file");
   previewCmd->add_option("--frames", preview.frames, "frames per turntable [36]")->check(CLI::Range(1, 100000));
+  previewCmd->add_flag("--strict", preview.strict, "a file with a feature that is not drawn (a texture, lines, ...) fails");
   addSceneInputOptions(*previewCmd, preview.input);
   addGlOptions(*previewCmd, preview.gl);
 

@@ -22,6 +22,9 @@ struct MeshPart {
 
 struct Mesh {
   std::vector<MeshPart> parts;
+  // What the file holds that is not drawn, one phrase each ("textures (2 materials)"), for the
+  // warning its users print once per file.
+  std::vector<std::string> ignored;
 
   std::size_t triangleCount() const;
   std::size_t vertexCount() const;

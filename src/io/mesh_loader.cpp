@@ -192,6 +192,38 @@ std::optional<Eigen::Vector3f> colorOf(const aiScene& scene, const aiMesh& mesh,
   return std::nullopt;
 }
 
+// What the raw scene (before SortByPType drops lines and points) holds that is not drawn.
+std::vector<std::string> ignoredFeatures(const aiScene& scene) {
+  const auto count = [](unsigned n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  std::vector<std::string> ignored;
+  unsigned textured = 0;
+  for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
+    const aiMaterial& material = *scene.mMaterials[m];
+    if (material.GetTextureCount(aiTextureType_DIFFUSE) + material.GetTextureCount(aiTextureType_BASE_COLOR) > 0)
+      ++textured;
+  }
+  if (textured > 0)
+    ignored.push_back("textures (" + count(textured, "material", "materials") + "; drawn in their colour factor)");
+  unsigned varyingColors = 0, linesOrPoints = 0, skinned = 0, morphed = 0;
+  for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+    const aiMesh& mesh = *scene.mMeshes[i];
+    if (mesh.mColors[0] != nullptr && !uniformVertexColor(mesh)) ++varyingColors;
+    if ((mesh.mPrimitiveTypes & (aiPrimitiveType_LINE | aiPrimitiveType_POINT)) != 0) ++linesOrPoints;
+    if (mesh.mNumBones > 0) ++skinned;
+    if (mesh.mNumAnimMeshes > 0) ++morphed;
+  }
+  if (varyingColors > 0) ignored.push_back("per-vertex colours (" + count(varyingColors, "mesh", "meshes") + ")");
+  if (linesOrPoints > 0) ignored.push_back("lines and points (" + count(linesOrPoints, "mesh", "meshes") + ")");
+  if (skinned > 0) ignored.push_back("skinning (" + count(skinned, "mesh", "meshes") + "; drawn in the bind pose)");
+  if (morphed > 0) ignored.push_back("morph targets (" + count(morphed, "mesh", "meshes") + "; the base shape is drawn)");
+  if (scene.mNumCameras > 0) ignored.push_back(count(scene.mNumCameras, "camera", "cameras"));
+  if (scene.mNumLights > 0) ignored.push_back(count(scene.mNumLights, "light", "lights"));
+  if (scene.mNumAnimations > 0) ignored.push_back(count(scene.mNumAnimations, "animation", "animations"));
+  return ignored;
+}
+
 // ---- Normals ------------------------------------------------------------------------------------
 
 struct PositionKey {
@@ -536,6 +568,7 @@ Mesh loadMesh(const std::filesystem::path& file) {
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
   if (scene == nullptr) fileError(file, importFailure(file, importer.GetErrorString()));
   checkFinite(*scene, file);
+  std::vector<std::string> ignored = ignoredFeatures(*scene);
   // No aiProcess_GenSmoothNormals: assimp computes it per vertex index, which is wrong for indexed
   // files (glTF, PLY: a shared box corner gets one face's normal); normals are generated below.
   scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
@@ -553,6 +586,7 @@ Mesh loadMesh(const std::filesystem::path& file) {
                              [](const MeshPart& p) { return p.indices.empty(); }),
               parts.end());
   if (parts.empty()) fileError(file, "no triangles (empty mesh)");
+  converter.mesh.ignored = std::move(ignored);
   return std::move(converter.mesh);
 }
 

@@ -47,6 +47,10 @@
 //     per-vertex colour if every vertex has the same one (sRGB-decoded as above, except glTF), and
 //     otherwise no colour (std::nullopt: the scene or renderer chooses).
 //
+// * Not drawn, and listed in Mesh::ignored (one phrase each): textures (their material's colour
+//   factor is drawn), per-vertex colours that vary, lines and points, skinning (drawn in the bind
+//   pose), morph targets (the base shape is drawn), embedded cameras, lights and animations.
+//
 // Errors: loadMesh throws articula::InputError, whose message is "<path>: <reason>", when the file
 // is missing or unreadable ("cannot read mesh: No such file or directory"), has an unsupported
 // extension, is one of the damaged inputs on which assimp 5.2.5 hangs or crashes (refused before

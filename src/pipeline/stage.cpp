@@ -47,6 +47,7 @@ Stage buildStage(const scene::Scene& scene) {
         }
         index = static_cast<int>(stage.meshes.size()) - 1;
         fileMesh.emplace(spec.file, index);
+        for (const std::string& feature : stage.meshes.back().ignored) stage.ignored.push_back({spec.file, feature});
         break;
       }
       case scene::MeshSpec::Kind::Box: stage.meshes.push_back(geometry::makeBox(spec.size)); break;

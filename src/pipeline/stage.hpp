@@ -3,7 +3,9 @@
 // generated), one renderer instance per mesh entry, and the world bounds of the figure over the
 // whole clip (for the automatic camera, the ground and the shadow, so neither jitters between
 // frames nor depends on which frames are rendered).
+#include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "geometry/mesh.hpp"
@@ -12,10 +14,19 @@
 
 namespace articula::pipeline {
 
+// A feature of a mesh file that is not drawn, for a warning (or, with --strict, an error).
+struct Ignored {
+  std::filesystem::path file;
+  std::string feature;  // "textures (2 materials; drawn in their colour factor)"
+  std::string warning() const { return file.string() + ": warning: not drawn: " + feature; }
+};
+
 struct Stage {
   std::vector<geometry::Mesh> meshes;
   std::vector<render::Instance> instances;
   geometry::Bounds bounds;  // world, over every frame of the clip
+  // Each mesh file's features that are not drawn (geometry::Mesh::ignored), once per file.
+  std::vector<Ignored> ignored;
 };
 
 // Throws scene::SceneError, located at the mesh entry, when a mesh file fails to load.

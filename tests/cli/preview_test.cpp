@@ -100,6 +100,20 @@ TEST(Preview, TurntableWritesAFrameSequencePerFile) {
   EXPECT_FALSE(fs::exists(dir / "preview.png"));
 }
 
+TEST(Preview, AFeatureThatIsNotDrawnIsAWarningAndWithStrictAFailedCell) {
+  const fs::path dir = freshDir("not_drawn");
+  const std::string command = articula::test::articulaExe() + " preview" + files({"box_ascii.stl", "ignored_lines.obj"}) +
+                              " --views 1 --cell-size 64 -o " + (dir / "sheet.png").string();
+  std::string out;
+  EXPECT_EQ(runShell(command, &out), 0) << out;
+  EXPECT_NE(out.find(mesh("ignored_lines.obj") + ": warning: not drawn: lines and points (1 mesh)\n"), std::string::npos)
+      << out;
+  EXPECT_EQ(runShell(command + " --strict", &out), 1) << out;
+  EXPECT_NE(out.find("cannot load '" + mesh("ignored_lines.obj") + "': not drawn: lines and points (1 mesh) (an error with --strict)"),
+            std::string::npos)
+      << out;
+}
+
 TEST(Preview, TurntableWithACorruptFileExitsOne) {
   const fs::path dir = freshDir("turntable_corrupt");
   std::string out;

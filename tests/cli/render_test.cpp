@@ -31,6 +31,17 @@ std::string scene(const char* name) { return (articula::test::sourcePath("scenes
 
 fs::path freshDir(const std::string& name) { return articula::test::freshDir("render_test", name); }
 
+// A scene in `dir` of one link carrying tests/data/meshes/ignored_texture.gltf, and the command
+// line that renders its four frames into `out`.
+std::string texturedScene(const fs::path& dir, const fs::path& out) {
+  const fs::path meshes = articula::test::sourcePath("tests/data/meshes");
+  std::ofstream(dir / "textured.yaml") << "articula: 1\nfigure:\n  links:\n    - name: box\n      meshes: [{file: "
+                                       << (meshes / "ignored_texture.gltf").string() << "}]\n"
+                                       << "animation: {fps: 30, duration: 0.1, channels: [{root: position.x, keys: [[0, 0], [0.1, 1]]}]}\n";
+  return "render " + (dir / "textured.yaml").string() + " --allow-path " + meshes.string() +
+         " --size 64x48 -o " + (out / "f_####.png").string();
+}
+
 std::string bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -160,6 +171,27 @@ TEST(Render, ASignalStopsCleanlyAndARerunCompletesTheSameSequence) {
                      " --size 320x240 --frames 0-39 -q --skip-existing -o " + (cut / "f_####.png").string(), &out), 0) << out;
   ASSERT_EQ(listing(cut), listing(full));
   for (const std::string& name : listing(full)) EXPECT_EQ(bytes(full / name), bytes(cut / name)) << name;
+}
+
+TEST(Render, AMeshFeatureThatIsNotDrawnIsAWarningOnceAndAnErrorWithStrict) {
+  const fs::path dir = freshDir("not_drawn");
+  const std::string args = texturedScene(dir, dir);
+  const std::string warning = (articula::test::sourcePath("tests/data/meshes") / "ignored_texture.gltf").string() +
+                              ": warning: not drawn: textures (1 material; drawn in their colour factor)\n";
+  articula::test::ShellResult r = articula::test::capture(articula() + args + " 2>&1 >/dev/null");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::string out = r.output;
+  EXPECT_EQ(out.find(warning), 0u) << "first, and once for four frames:\n" << out;
+  EXPECT_EQ(out.find(warning, 1), std::string::npos) << out;
+  r = articula::test::capture(articula() + args + " -q 2>&1 >/dev/null");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.output, "") << "--quiet hides warnings";
+  fs::remove_all(dir / "strict");
+  r = articula::test::capture(articula() + texturedScene(dir, dir / "strict") + " --strict 2>&1 >/dev/null");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.output, (articula::test::sourcePath("tests/data/meshes") / "ignored_texture.gltf").string() +
+                     ": error: not drawn: textures (1 material; drawn in their colour factor) (an error with --strict)\n");
+  EXPECT_FALSE(fs::exists(dir / "strict")) << "nothing written";
 }
 
 }  // namespace

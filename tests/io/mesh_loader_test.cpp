@@ -7,9 +7,11 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -269,6 +271,39 @@ TEST(LoadMesh, AsciiStl) {
   EXPECT_TRUE(flatShaded(mesh));
   EXPECT_TRUE(closedAndOutward(mesh));
 }
+
+// What a file holds that is not drawn is listed, one phrase per feature, for the warning.
+struct IgnoredCase {
+  const char* file;
+  std::vector<std::string> ignored;
+};
+void PrintTo(const IgnoredCase& c, std::ostream* out) { *out << c.file; }
+
+class LoadMeshIgnored : public testing::TestWithParam<IgnoredCase> {};
+
+TEST_P(LoadMeshIgnored, ListsEachFeatureThatIsNotDrawn) {
+  const Mesh mesh = loadMesh(kMeshes / GetParam().file);
+  EXPECT_GT(triangles(mesh), 0u);
+  EXPECT_EQ(mesh.ignored, GetParam().ignored);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Features, LoadMeshIgnored,
+    testing::Values(IgnoredCase{"ignored_texture.gltf", {"textures (1 material; drawn in their colour factor)"}},
+                    IgnoredCase{"ignored_texture.obj", {"textures (1 material; drawn in their colour factor)"}},
+                    IgnoredCase{"ignored_vertex_colours.ply", {"per-vertex colours (1 mesh)"}},
+                    IgnoredCase{"ignored_lines.obj", {"lines and points (1 mesh)"}},
+                    IgnoredCase{"ignored_skin.gltf", {"skinning (1 mesh; drawn in the bind pose)"}},
+                    IgnoredCase{"ignored_morph_target.gltf", {"morph targets (1 mesh; the base shape is drawn)"}},
+                    IgnoredCase{"ignored_camera_light.gltf", {"1 camera", "1 light"}},
+                    // A uniform vertex colour is drawn (as the part's colour): nothing to say.
+                    IgnoredCase{"vertex_colour.ply", {}}, IgnoredCase{"box_y_up.gltf", {}}),
+    [](const testing::TestParamInfo<IgnoredCase>& p) {
+      std::string name = p.param.file;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
 
 TEST(LoadMesh, TinyTrianglesInAFileInMetresAreKept) {
   // assimp's area check would drop all twelve (each under 1e-6 square units): holes in CAD meshes.
