@@ -176,11 +176,14 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
     const fs::path file = asset.file;
     try {
       const geometry::Mesh mesh = io::loadMesh(file);
-      if (options.strict && !mesh.ignored.empty()) {
-        asset.error = "not drawn: " + mesh.ignored.front() + " (an error with --strict)";
-        continue;
+      if (!mesh.ignored.empty()) {
+        const pipeline::Ignored ignored{file, mesh.ignored};
+        if (options.strict) {
+          asset.error = ignored.what() + " (an error with --strict)";
+          continue;
+        }
+        err << ignored.warning() << '\n';
       }
-      for (const std::string& feature : mesh.ignored) err << pipeline::Ignored{file, feature}.warning() << '\n';
       asset.mesh = renderer.addMesh(mesh);
       asset.turntable = pipeline::placeOnTurntable(mesh);
       asset.loaded = true;

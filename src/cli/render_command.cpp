@@ -173,8 +173,9 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   const pipeline::Stage stage = pipeline::buildStage(scene);
   if (options.strict && !stage.ignored.empty()) {
     const std::size_t more = stage.ignored.size() - 1;
-    fileError(stage.ignored.front().file, "not drawn: " + stage.ignored.front().feature + " (an error with --strict" +
-                                              (more > 0 ? "; " + std::to_string(more) + " more not drawn" : std::string()) + ")");
+    fileError(stage.ignored.front().file,
+              stage.ignored.front().what() + " (an error with --strict" +
+                  (more > 0 ? "; " + std::to_string(more) + " more files" : std::string()) + ")");
   }
   if (!options.quiet)
     for (const pipeline::Ignored& i : stage.ignored) err << i.warning() << '\n';

@@ -26,6 +26,12 @@ void poseWithJoints(const scene::Scene& scene, double t, std::span<const double>
   kinematics::forwardKinematics(scene.figure, X_WR, given, X_WL);
 }
 
+std::string Ignored::what() const {
+  std::string text = "not drawn: ";
+  for (std::size_t i = 0; i < features.size(); ++i) text += (i > 0 ? ", " : "") + features[i];
+  return text;
+}
+
 Stage buildStage(const scene::Scene& scene) {
   Stage stage;
   io::MeshCache cache;
@@ -47,7 +53,7 @@ Stage buildStage(const scene::Scene& scene) {
         }
         index = static_cast<int>(stage.meshes.size()) - 1;
         fileMesh.emplace(spec.file, index);
-        for (const std::string& feature : stage.meshes.back().ignored) stage.ignored.push_back({spec.file, feature});
+        if (!stage.meshes.back().ignored.empty()) stage.ignored.push_back({spec.file, stage.meshes.back().ignored});
         break;
       }
       case scene::MeshSpec::Kind::Box: stage.meshes.push_back(geometry::makeBox(spec.size)); break;

@@ -14,18 +14,19 @@
 
 namespace articula::pipeline {
 
-// A feature of a mesh file that is not drawn, for a warning (or, with --strict, an error).
+// What a mesh file holds that is not drawn, for one warning (or, with --strict, an error).
 struct Ignored {
   std::filesystem::path file;
-  std::string feature;  // "textures (2 materials; drawn in their colour factor)"
-  std::string warning() const { return file.string() + ": warning: not drawn: " + feature; }
+  std::vector<std::string> features;  // geometry::Mesh::ignored: "textures (2 materials; ...)"
+  std::string what() const;           // "not drawn: 1 camera, 1 light"
+  std::string warning() const { return file.string() + ": warning: " + what(); }
 };
 
 struct Stage {
   std::vector<geometry::Mesh> meshes;
   std::vector<render::Instance> instances;
   geometry::Bounds bounds;  // world, over every frame of the clip
-  // Each mesh file's features that are not drawn (geometry::Mesh::ignored), once per file.
+  // The mesh files that hold features that are not drawn, once each.
   std::vector<Ignored> ignored;
 };
 
