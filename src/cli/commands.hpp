@@ -54,9 +54,10 @@ struct RenderOptions {
   std::string aa = "msaa";            // none | msaa | fxaa
   int pngLevel = -1;                  // -1: the measured default
   std::string background = "default"; // default | transparent
-  bool showFrames = false;
+  std::optional<std::string> showFrames;  // --show-frames: "" every link, else "LINK,..."
   bool skipExisting = false;
-  bool quiet = false;
+  bool quiet = false;   // also hides the warnings
+  bool strict = false;  // a warning (a mesh file's feature that is not drawn) is an error
   SceneInput input;  // --allow-path, --package-path, --collision
   std::optional<std::string> shard;   // "K/N"
   bool shardFromEnv = false;
@@ -66,18 +67,21 @@ struct RenderOptions {
 int renderCommand(const RenderOptions&, std::ostream& out, std::ostream& err);
 
 struct PreviewOptions {
-  std::vector<std::filesystem::path> assets;  // mesh files, at least one
+  std::vector<std::filesystem::path> assets;  // mesh files, folders of them, robots; at least one
   std::filesystem::path output = "preview.png";
   int views = 3;                              // turntable views per asset on the sheet
   int cellSize = 256;                         // pixels, each view is cellSize x cellSize
   std::optional<std::filesystem::path> turntable;  // instead: DIR/<stem>/frame_####.png per asset
   int frames = 36;                            // turntable frames per asset
+  bool strict = false;                        // a file with a feature that is not drawn fails
   SceneInput input;                           // for a robot (.urdf) among the assets
   GlOptions gl;
 };
-// A contact sheet (or turntable sequences) of mesh files; a robot (.urdf) among them stands for the
-// mesh files on its links, labelled by link. A file that fails to load gets a cell
-// that says why; the command then returns kNegative and names the files on err.
+// A contact sheet (or turntable sequences) of mesh files; a folder among them stands for the mesh
+// files under it (recursively, the extensions io::kMeshFormats lists, in path order; none is an
+// InputError naming it), a robot (.urdf) for the mesh files on its links, labelled by link. A file
+// that fails to load gets a cell that says why; the command then returns kNegative and names the
+// files on err.
 int previewCommand(const PreviewOptions&, std::ostream& out, std::ostream& err);
 
 struct GlInfoOptions {

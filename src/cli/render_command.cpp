@@ -17,6 +17,7 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "common/error.hpp"
+#include "io/output_file.hpp"
 #include "io/png.hpp"
 #include "pipeline/encoder.hpp"
 #include "pipeline/frames.hpp"
@@ -25,6 +26,7 @@
 #include "pipeline/sequence.hpp"
 #include "pipeline/stage.hpp"
 #include "render/renderer.hpp"
+#include "scene/diagnostics.hpp"
 #include "scene/scene.hpp"
 
 namespace articula::cli {
@@ -116,15 +118,38 @@ render::AntiAliasing parseAa(const std::string& name) {
   return render::AntiAliasing::Msaa;
 }
 
-void removeTemporaries(const std::filesystem::path& folder) {
-  // The PNG writer names its temporaries ".<name>.tmp-<pid>"; a stopped run removes its own.
-  std::error_code ec;
-  const std::string suffix = ".tmp-" + std::to_string(::getpid());
-  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-      std::filesystem::remove(entry.path(), ec);
+// The links `--show-frames LINK,...` names, in the order given; none for a plain --show-frames
+// (every link). Throws InputError for a name that is no link (with a suggestion), a joint's name,
+// or an empty one.
+std::vector<int> frameLinks(const kinematics::Figure& figure, const std::string& list) {
+  std::vector<int> links;
+  if (list.empty()) return links;
+  std::vector<std::string> names;
+  for (int l = 0; l < figure.linkCount(); ++l) names.push_back(figure.name(l));
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, end - start);
+    start = end + 1;
+    if (name.empty()) throw InputError("--show-frames '" + list + "': an empty link name (use LINK,LINK,...)");
+    const int link = figure.findLink(name);
+    if (link >= 0) {
+      links.push_back(link);
+      continue;
+    }
+    const int joint = figure.findJoint(name);
+    if (joint >= 0)
+      throw InputError("--show-frames: " + scene::quote(name) + " is a joint; give the link it moves, " +
+                       scene::quote(figure.name(figure.linkOfJoint(joint))));
+    throw InputError("--show-frames: unknown link " + scene::quote(name) + scene::didYouMean(name, names));
   }
+  return links;
+}
+
+// A stopped or failed run removes any temporary of its own that a writer left.
+void removeTemporaries(const std::filesystem::path& folder) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+    if (io::isOwnTemporary(entry.path())) std::filesystem::remove(entry.path(), ec);
 }
 
 }  // namespace
@@ -132,6 +157,7 @@ void removeTemporaries(const std::filesystem::path& folder) {
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
   (void)out;
   const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
+  const std::vector<int> shownFrames = options.showFrames ? frameLinks(scene.figure, *options.showFrames) : std::vector<int>{};
   const pipeline::OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
   const int frameCount = scene.frameCount();
   std::vector<int> frames =
@@ -145,12 +171,21 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   const auto started = std::chrono::steady_clock::now();
 
   const pipeline::Stage stage = pipeline::buildStage(scene);
+  if (options.strict && !stage.ignored.empty()) {
+    const std::size_t more = stage.ignored.size() - 1;
+    fileError(stage.ignored.front().file,
+              stage.ignored.front().what() + " (an error with --strict" +
+                  (more > 0 ? "; " + std::to_string(more) + " more files" : std::string()) + ")");
+  }
+  if (!options.quiet)
+    for (const pipeline::Ignored& i : stage.ignored) err << i.warning() << '\n';
   render::Settings settings;
   settings.width = options.width;
   settings.height = options.height;
   settings.aa = parseAa(options.aa);
   settings.transparentBackground = options.background == "transparent";
-  settings.showFrames = options.showFrames;
+  settings.showFrames = options.showFrames.has_value();
+  settings.frameLinks = shownFrames;
   settings.gl = glRequest(options.gl, processEnvironment);
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
   const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);
@@ -159,9 +194,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
   // run leaves no trace behind.
   const std::filesystem::path folder = std::filesystem::absolute(pattern.path(0)).parent_path();
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec) throw EnvironmentError("output: cannot create the folder '" + folder.string() + "': " + ec.message());
+  io::createFolderFor(pattern.path(0));
   if (::access(folder.c_str(), W_OK) != 0)
     throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
 

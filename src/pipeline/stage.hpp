@@ -3,7 +3,9 @@
 // generated), one renderer instance per mesh entry, and the world bounds of the figure over the
 // whole clip (for the automatic camera, the ground and the shadow, so neither jitters between
 // frames nor depends on which frames are rendered).
+#include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "geometry/mesh.hpp"
@@ -12,10 +14,20 @@
 
 namespace articula::pipeline {
 
+// What a mesh file holds that is not drawn, for one warning (or, with --strict, an error).
+struct Ignored {
+  std::filesystem::path file;
+  std::vector<std::string> features;  // geometry::Mesh::ignored: "textures (2 materials; ...)"
+  std::string what() const;           // "not drawn: 1 camera, 1 light"
+  std::string warning() const { return file.string() + ": warning: " + what(); }
+};
+
 struct Stage {
   std::vector<geometry::Mesh> meshes;
   std::vector<render::Instance> instances;
   geometry::Bounds bounds;  // world, over every frame of the clip
+  // The mesh files that hold features that are not drawn, once each.
+  std::vector<Ignored> ignored;
 };
 
 // Throws scene::SceneError, located at the mesh entry, when a mesh file fails to load.

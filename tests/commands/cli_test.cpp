@@ -55,7 +55,7 @@ TEST(Cli, AnUnknownOptionExitsTwoWithUsage) {
 TEST(Cli, NoCommandExitsTwo) { EXPECT_EQ(runArticula("").exitCode, 2); }
 
 TEST(Cli, PosePrintsJsonThatReadsBackExactly) {
-  const test::ShellResult r = runArticula("pose " + source("scenes/ur5.yaml") + " --allow-path " + source("assets") + " --joints 0,0,0,0,0,0");
+  const test::ShellResult r = runArticula("pose " + source("scenes/ur5.yaml") + " --joints 0,0,0,0,0,0");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.rfind("{\"time\": 0,", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("\"end_effector\": {\"link\": \"wrist_3\""), std::string::npos) << r.output;
@@ -74,7 +74,7 @@ TEST(Cli, PosePrintsJsonThatReadsBackExactly) {
 }
 
 TEST(Cli, PoseSaysHowManyJointValuesItExpects) {
-  const test::ShellResult r = runArticula("pose " + source("scenes/ur5.yaml") + " --allow-path " + source("assets") + " --joints 1,2", true);
+  const test::ShellResult r = runArticula("pose " + source("scenes/ur5.yaml") + " --joints 1,2", true);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("--joints: expected 6 values, one per joint in declaration order (shoulder_pan, "
                        "shoulder_lift, elbow, wrist_1, wrist_2, wrist_3), got 2"),
@@ -121,10 +121,24 @@ TEST(Cli, PoseTakesJointsByNameOrInOrderAndMimicsFollow) {
 TEST(Cli, PosePlaysBackTheRecordedUr5Trajectory) {
   // scenes/ur5_recorded.json at 2 s (a sample): the shoulder pan at its 1.2 rad peak; the keyed
   // wrist_3 channel half way through its turn.
-  const test::ShellResult r = runArticula("pose " + source("scenes/ur5_recorded.yaml") + " --allow-path " + source("assets") + " --time 2");
+  const test::ShellResult r = runArticula("pose " + source("scenes/ur5_recorded.yaml") + " --time 2");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("\"shoulder_pan_joint\": 1.2, "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"wrist_3_joint\": 3.141592653589793}"), std::string::npos) << r.output;
+}
+
+// The examples' meshes are in articula's asset library, outside scenes/: every example loads
+// (its mesh paths resolved and allowed) with no flag and no ARTICULA_ALLOW_PATH.
+TEST(Cli, EveryExampleSceneLoadsWithNoFlag) {
+  int scenes = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes"))) {
+    if (e.path().extension() != ".yaml") continue;
+    ++scenes;
+    const test::ShellResult r =
+        test::capture("env -u ARTICULA_ALLOW_PATH " + test::articulaExe() + " pose " + e.path().string() + " 2>&1");
+    EXPECT_EQ(r.exitCode, 0) << e.path() << ":\n" << r.output;
+  }
+  EXPECT_GE(scenes, 6);
 }
 
 TEST(Cli, ABadSceneExitsTwoWithALocatedMessage) {
@@ -147,11 +161,28 @@ TEST(Preview, NoFilesIsAUsageError) {
       << out;
 }
 
+// A folder is searched for the mesh files the loader reads; one without any (hidden ones do not
+// count) is named, before a GL context is made, and nothing is written.
+TEST(Preview, AFolderWithoutMeshFilesIsAnErrorNamingIt) {
+  const std::filesystem::path dir = test::freshDir("cli_test", "preview_no_meshes");
+  std::filesystem::create_directories(dir / "assets" / "docs");
+  std::filesystem::create_directories(dir / "assets" / ".cache");
+  std::ofstream(dir / "assets" / "docs" / "README.md") << "no meshes here\n";
+  std::ofstream(dir / "assets" / "arm.mtl") << "newmtl a\n";
+  std::filesystem::copy_file(test::sourcePath("tests/data/meshes/box_ascii.stl"), dir / "assets" / ".cache" / "box.stl");
+  std::filesystem::copy_file(test::sourcePath("tests/data/meshes/box_ascii.stl"), dir / "assets" / ".box.stl");
+  const test::Outcome o =
+      test::runExecutable("preview " + (dir / "assets").string() + " -o " + (dir / "out" / "sheet.png").string());
+  EXPECT_EQ(o.exitCode, 2) << o.err;
+  EXPECT_EQ(o.err, "articula: error: preview: no mesh files (.obj .stl .ply .gltf .glb .dae .fbx) under '" +
+                       (dir / "assets").string() + "'\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 TEST(Render, ATooLargeSizeIsRefusedBeforeAnythingHappens) {
   std::string out;
   EXPECT_EQ(test::runShell(test::articulaExe() +
-                               " render " + source("scenes/ur5.yaml") + " --allow-path " + source("assets") +
-                               " --size 100000x100000",
+                               " render " + source("scenes/ur5.yaml") + " --size 100000x100000",
                            &out),
             2)
       << out;
