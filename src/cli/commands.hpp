@@ -48,13 +48,15 @@ int compareCommand(const CompareOptions&, std::ostream& out);
 
 struct RenderOptions {
   std::filesystem::path scene;
-  std::optional<std::string> output;  // pattern; default out/<scene name>/frame_####.png
+  std::optional<std::string> output;  // pattern, video file or "-"; default out/<scene name>/frame_####.png
   std::optional<std::string> frames;  // "A-B", "A-BxS", lists; default the whole clip
   int width = 1280, height = 720;
   std::string aa = "msaa";            // none | msaa | fxaa
   int pngLevel = -1;                  // -1: the measured default
   std::string background = "default"; // default | transparent
   std::optional<std::string> showFrames;  // --show-frames: "" every link, else "LINK,..."
+  std::optional<int> crf;                   // .mp4 and .webm
+  std::optional<std::string> streamFormat;  // with -o -: rgba | rgb | png
   bool skipExisting = false;
   bool quiet = false;   // also hides the warnings
   bool strict = false;  // a warning (a mesh file's feature that is not drawn) is an error

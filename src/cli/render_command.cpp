@@ -1,5 +1,6 @@
 // `articula render`: the main job. Frames are rendered on this thread (one GL context per
-// process) and encoded to PNG on worker threads; every frame is a pure function of (scene, f).
+// process) and encoded to PNG on worker threads, or handed in order to ffmpeg (a video) or to
+// stdout by one worker thread; every frame is a pure function of (scene, f).
 #include <unistd.h>
 
 #include <atomic>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
+#include <memory>
 #include <mutex>
 #include <ostream>
 #include <sstream>
@@ -17,10 +19,13 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "common/error.hpp"
+#include "io/frame_stream.hpp"
 #include "io/output_file.hpp"
 #include "io/png.hpp"
+#include "io/video_writer.hpp"
 #include "pipeline/encoder.hpp"
 #include "pipeline/frames.hpp"
+#include "pipeline/output.hpp"
 #include "pipeline/render_stamp.hpp"
 #include "pipeline/renderer_setup.hpp"
 #include "pipeline/sequence.hpp"
@@ -152,16 +157,96 @@ void removeTemporaries(const std::filesystem::path& folder) {
     if (io::isOwnTemporary(entry.path())) std::filesystem::remove(entry.path(), ec);
 }
 
+// One video file or the stream on stdout, from a stream encoder: what -o names when it is not a
+// frame pattern. Returns the exit code.
+int renderClip(const RenderOptions& options, const pipeline::Output& output, std::unique_ptr<io::ClipWriter> writer,
+               const scene::Scene& scene, render::Renderer& renderer, const geometry::Camera& camera,
+               const std::vector<int>& frames, Progress& progress, std::ostream& err,
+               std::chrono::steady_clock::time_point started) {
+  const bool video = output.kind == pipeline::OutputKind::Video;
+  const std::string target = video ? std::filesystem::absolute(output.file).string() : "stdout";
+  StopSignals signals;
+  int stopped = 0;
+  std::exception_ptr failure;
+  {
+    pipeline::StreamEncoder encoder(std::move(writer), pipeline::kEncoderQueue,
+                                    [&](int f) { progress.written(f, target); });
+    try {
+      stopped = pipeline::renderSequence(scene, renderer, camera, frames, encoder, [] { return StopSignals::received(); });
+      // A signal after the last frame still counts: the video is then not finished. Once it is
+      // (ffmpeg writing its last frames), the clip is whole and the run a success.
+      if (!stopped) stopped = StopSignals::received();
+      if (!stopped) encoder.finish();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }  // without finish(), the encoder abandons the video: ffmpeg killed, its partial file removed
+  progress.finish();
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const io::OutputClosed&) {
+      return kInterrupted + SIGPIPE;  // the reader has gone: nothing to report, nobody to tell
+    }
+  }
+  if (stopped) {
+    err << "articula: stopped by signal " << stopped
+        << (video ? "; no video was written (its partial file is removed)\n" : "; the stream on stdout is cut short\n");
+    return kInterrupted + stopped;
+  }
+  if (!options.quiet) {
+    std::ostringstream summary;
+    summary << "articula: " << (frames.empty() ? "no frames" : "frames " + std::to_string(frames.front()) + "-" + std::to_string(frames.back()))
+            << ": " << frames.size() << " written in " << std::fixed << std::setprecision(1)
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s -> " << target;
+    progress.line(summary.str());
+  }
+  return kOk;
+}
+
+// The options that go with a video or the stream on stdout and with nothing else, and those that
+// go with anything but them. Throws InputError naming the option and what to do instead.
+void checkOutputOptions(const RenderOptions& options, const pipeline::Output& output, bool onePng) {
+  using pipeline::OutputKind;
+  const bool video = output.kind == OutputKind::Video && !onePng;
+  const bool stream = output.kind == OutputKind::Stream;
+  const std::string name = video ? "'" + output.file.filename().string() + "'" : stream ? "-o -" : "PNG frames";
+  if (video && (options.shard || options.shardFromEnv))
+    throw InputError(std::string(options.shard ? "--shard" : "--shard-from-env") + ": a video is one file that one process writes (" +
+                     name + "); render PNG frames per shard and encode them afterwards (docs/distributed.md, \"A video from shards\")");
+  if (options.skipExisting && (video || stream))
+    throw InputError("--skip-existing resumes PNG frames; " + name + (video ? " is written whole or not at all" : " has nothing to resume"));
+  const io::VideoFormatInfo& info = io::formatInfo(output.format);
+  if (options.crf && (!video || info.maxCrf == 0))
+    throw InputError("--crf applies to .mp4 and .webm outputs, not " + name);
+  if (options.crf && (*options.crf < 0 || *options.crf > info.maxCrf))
+    throw InputError("--crf " + std::to_string(*options.crf) + ": ." + std::string(info.name) + " takes 0-" +
+                     std::to_string(info.maxCrf) + " (lower is better and larger; the default is " +
+                     std::to_string(info.defaultCrf) + ")");
+  if (options.streamFormat && !stream) throw InputError("--stream-format applies to -o - (stdout) only");
+  if (video && options.pngLevel >= 0)
+    throw InputError("--png-level applies to PNG frames and --stream-format png; ffmpeg compresses " + name);
+  if (video && options.background == "transparent" && !info.alpha)
+    throw InputError("--background transparent: ." + std::string(info.name) + " (" + std::string(info.what) +
+                     ") has no alpha channel; use .webm, .gif, .apng, .png or PNG frames");
+}
+
 }  // namespace
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
-  (void)out;
+  (void)out;  // results go to files, or to stdout as raw frames written by FrameStream, never by this stream
   const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
   const std::vector<int> shownFrames = options.showFrames ? frameLinks(scene.figure, *options.showFrames) : std::vector<int>{};
-  const pipeline::OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
+  const pipeline::Output output = pipeline::parseOutput(options.output.value_or("out/" + scene.name + "/frame_####.png"));
   const int frameCount = scene.frameCount();
   std::vector<int> frames =
       pipeline::parseFrameList(options.frames.value_or("0-" + std::to_string(frameCount - 1)), frameCount);
+  // One frame to a .png name is that frame's PNG file, as a sequence would write it.
+  const bool onePng = output.kind == pipeline::OutputKind::Video && output.pngName && frames.size() == 1 &&
+                      !options.shard && !options.shardFromEnv;
+  checkOutputOptions(options, output, onePng);
+  const bool clip = output.kind != pipeline::OutputKind::Frames && !onePng;  // a video or the stream
+  const auto pathOf = [&](int f) { return output.pattern ? output.pattern->path(f) : output.file.string(); };
   std::optional<pipeline::Shard> shard;
   if (options.shard) shard = pipeline::parseShard(*options.shard);
   if (options.shardFromEnv)
@@ -187,16 +272,25 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   settings.showFrames = options.showFrames.has_value();
   settings.frameLinks = shownFrames;
   settings.gl = glRequest(options.gl, processEnvironment);
+  // ffmpeg, and its encoder, before a GL context is made and a frame drawn.
+  std::filesystem::path ffmpeg;
+  if (clip && output.kind == pipeline::OutputKind::Video) {
+    const char* path = std::getenv("PATH");
+    ffmpeg = io::findVideoEncoder(output.format, path ? path : "", "'" + output.file.filename().string() + "'");
+  }
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
   const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);
 
   // The output folder is created only once everything that can fail on bad input (the scene,
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
-  // run leaves no trace behind.
-  const std::filesystem::path folder = std::filesystem::absolute(pattern.path(0)).parent_path();
-  io::createFolderFor(pattern.path(0));
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
+  // run leaves no trace behind. The stream has none.
+  const std::filesystem::path folder =
+      output.kind == pipeline::OutputKind::Stream ? std::filesystem::path() : std::filesystem::absolute(pathOf(0)).parent_path();
+  if (!folder.empty()) {
+    io::createFolderFor(pathOf(0));
+    if (::access(folder.c_str(), W_OK) != 0)
+      throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
+  }
 
   io::PngOptions png;
   if (options.pngLevel >= 0) png.level = options.pngLevel;
@@ -209,8 +303,8 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   std::vector<int> todo;
   std::size_t stale = 0;
   for (const int f : frames) {
-    if (options.skipExisting && std::filesystem::exists(pattern.path(f))) {
-      if (pipeline::isCurrentFrame(pattern.path(f), stamp)) continue;
+    if (options.skipExisting && std::filesystem::exists(pathOf(f))) {
+      if (pipeline::isCurrentFrame(pathOf(f), stamp)) continue;
       ++stale;
     }
     todo.push_back(f);
@@ -221,6 +315,24 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   progress.line("articula: " + scene.file.string() + ": " + std::to_string(todo.size()) + " of " +
                 std::to_string(frameCount) + " frames at " + std::to_string(options.width) + "x" +
                 std::to_string(options.height) + " on " + describe(renderer.context()));
+  if (clip) {
+    std::unique_ptr<io::ClipWriter> writer;
+    if (output.kind == pipeline::OutputKind::Video) {
+      io::VideoSettings video;
+      video.format = output.format;
+      video.width = options.width;
+      video.height = options.height;
+      video.fps = scene.timing.fps;
+      video.crf = options.crf;
+      video.alpha = settings.transparentBackground;
+      video.ffmpeg = ffmpeg;
+      writer = std::make_unique<io::VideoWriter>(output.file, video);
+    } else {
+      writer = std::make_unique<io::FrameStream>(STDOUT_FILENO, "stdout",
+                                                 *io::streamFormatNamed(options.streamFormat.value_or("rgba")), png);
+    }
+    return renderClip(options, output, std::move(writer), scene, renderer, camera, todo, progress, err, started);
+  }
   const auto count = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); };
   if (todo.size() < frames.size())
     progress.line("articula: skipping " + count(frames.size() - todo.size()) + " already rendered");
@@ -233,10 +345,10 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   std::exception_ptr failure;
   {
     pipeline::Encoder encoder(pipeline::kEncoderThreads, pipeline::kEncoderQueue, png,
-                              [&](int f) { progress.written(f, pattern.path(f)); });
+                              [&](int f) { progress.written(f, pathOf(f)); });
     try {
       stopped = pipeline::renderSequence(
-          scene, renderer, camera, todo, [&](int f) { return pattern.path(f); }, encoder, [] { return StopSignals::received(); });
+          scene, renderer, camera, todo, pathOf, encoder, [] { return StopSignals::received(); });
       encoder.finish();
     } catch (...) {
       failure = std::current_exception();

@@ -29,11 +29,13 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
 
   RenderOptions render;
   std::string size = "1280x720";
-  CLI::App* renderCmd = app.add_subcommand("render", "render a scene's animation to a PNG frame sequence");
+  CLI::App* renderCmd = app.add_subcommand("render", "render a scene's animation to PNG frames, a video or stdout");
   // Not required() here: `--show-frames SCENE` gives the scene to --show-frames, handed back below.
   renderCmd->add_option("scene", render.scene, "scene file (YAML or JSON), or a robot (.urdf)");
   renderCmd->add_option("-o,--output", render.output,
-                        "output pattern; a run of # (or %04d) is the frame number [out/<scene>/frame_####.png]");
+                        "output: a pattern with a run of # (or %04d) for the frame number, one video or "
+                        "animated file (.mp4 .webm .gif .apng, or .png without #), or - for stdout "
+                        "[out/<scene>/frame_####.png]");
   renderCmd->add_option("--frames", render.frames, "frames to render: A-B, A-BxS, N, or a comma list [all]");
   renderCmd->add_option("--size", size, "image size WxH [1280x720]");
   renderCmd->add_option("--aa", render.aa, "anti-aliasing [msaa]")->check(CLI::IsMember({"none", "msaa", "fxaa"}));
@@ -43,6 +45,9 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   renderCmd->add_option("--show-frames", render.showFrames,
                         "draw each link's body frame as an RGB axis triad, and its joint axis; LINK,... for those links only")
       ->expected(0, 1);
+  renderCmd->add_option("--crf", render.crf, "quality of an .mp4 (0-51) or .webm (0-63), lower is better [18, 31]");
+  renderCmd->add_option("--stream-format", render.streamFormat, "what -o - writes: raw rgba, raw rgb or png files [rgba]")
+      ->check(CLI::IsMember({"rgba", "rgb", "png"}));
   renderCmd->add_flag("--skip-existing", render.skipExisting, "keep frames that already exist (resume a run)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors");
   renderCmd->add_flag("--strict", render.strict, "a mesh file's feature that is not drawn (a texture, lines, ...) is an error");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pipeline/encoder.hpp"
+#include "pipeline/stream_encoder.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
@@ -18,6 +19,11 @@ namespace articula::pipeline {
 int renderSequence(const scene::Scene& scene, render::Renderer& renderer,
                    const geometry::Camera& camera, const std::vector<int>& frames,
                    const std::function<std::filesystem::path(int)>& pathOf, Encoder& encoder,
+                   const std::function<int()>& stop);
+
+// The same into a stream encoder: one video file, or the stream on stdout, in frame order.
+int renderSequence(const scene::Scene& scene, render::Renderer& renderer,
+                   const geometry::Camera& camera, const std::vector<int>& frames, StreamEncoder& encoder,
                    const std::function<int()>& stop);
 
 }  // namespace articula::pipeline

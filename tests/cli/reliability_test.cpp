@@ -152,16 +152,10 @@ TEST(Reliability, AReadOnlyOutputFolderExitsThree) {
 
 TEST(Reliability, SigintStopsBetweenFramesAndKeepsEveryWrittenFrameWhole) {
   const fs::path cut = freshDir("sigint");
-  const std::string pattern = (cut / "f_####.png").string();
   const std::string scene = arm().string();
-  const std::string& exe = test::articulaExe();  // read before the fork: the child may only exec
-  const pid_t child = ::fork();
+  const pid_t child = test::startExecutable(
+      {"render", scene, "--size", "320x240", "--frames", "0-59", "-q", "-o", (cut / "f_####.png").string()});
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::execl(exe.c_str(), exe.c_str(), "render", scene.c_str(), "--size", "320x240", "--frames", "0-59", "-q",
-            "-o", pattern.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   for (int i = 0; i < 400 && listing(cut).size() < 2; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ::kill(child, SIGINT);

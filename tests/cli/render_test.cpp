@@ -144,17 +144,9 @@ TEST(Render, ASignalStopsCleanlyAndARerunCompletesTheSameSequence) {
   const std::string common = "render " + scene("walker.yaml") + " --size 320x240 --frames 0-39 -q -o ";
   ASSERT_EQ(runShell(articula() + common + (full / "f_####.png").string(), &out), 0) << out;
 
-  // Everything the child needs is made before the fork: a forked child of a threaded process may
-  // only exec.
-  const std::string exe = articula::test::articulaExe(), walker = scene("walker.yaml");
-  const std::string pattern = (cut / "f_####.png").string();
-  const pid_t child = ::fork();
+  const pid_t child = articula::test::startExecutable({"render", scene("walker.yaml"), "--size", "320x240", "--frames",
+                                                        "0-39", "-q", "-o", (cut / "f_####.png").string()});
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::execl(exe.c_str(), exe.c_str(), "render", walker.c_str(), "--size", "320x240", "--frames", "0-39", "-q", "-o",
-            pattern.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // Wait until a few frames are written, then interrupt.
   for (int i = 0; i < 200 && std::distance(fs::directory_iterator(cut), fs::directory_iterator()) < 3; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -3,6 +3,7 @@
 // running a shell command or the real articula executable, a fresh folder in the build tree for
 // its output, and the reliability tests' scene and render command line (paths from paths.hpp).
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -78,6 +79,24 @@ inline Outcome runExecutable(const std::string& args, const std::string& env = "
   o.exitCode = r.exitCode;
   o.err = r.output;
   return o;
+}
+
+// Starts the real executable with `args` (the words after its name) as a child process, without
+// a shell, so that the test can signal it; returns its pid, for kill() and waitpid().
+inline pid_t startExecutable(const std::vector<std::string>& args) {
+  // Everything the child needs is made before the fork: a forked child of a threaded process may
+  // only exec.
+  std::vector<std::string> words{articulaExe()};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return child;
 }
 
 // A valid scene of the reliability tests' own (built-in shapes, frames 0-60), so that the examples
