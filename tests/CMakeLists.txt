@@ -58,12 +58,16 @@ find_package(urdfdom REQUIRED)
 target_include_directories(test_scene SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(test_scene PRIVATE ${urdfdom_LIBRARIES})
 articula_test(io LIBS articula::io)
+# OpenEXR's own reader, as the independent side of exr_test.cpp.
+target_link_libraries(test_io PRIVATE OpenEXR::OpenEXR)
 articula_test(canvas LIBS articula::canvas)
 articula_test(render LIBS articula::render LABELS gl)
 articula_test(pipeline LIBS articula::pipeline)
+target_link_libraries(test_pipeline PRIVATE nlohmann_json::nlohmann_json)  # reading sidecars back
 # The command line end to end: tests/commands on what fails or answers before a GL context is made
 # (usage, pose, the bad corpus of scenes and command lines, no context to be had), tests/cli on the
 # runs that make one; both are labelled cli.
 articula_test(commands RUNS_ARTICULA LIBS articula::cli articula::render LABELS cli)
 articula_test(cli RUNS_ARTICULA LIBS articula::io articula::image articula::render LABELS gl)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR)  # passes_test.cpp reads back
 articula_test(golden LIBS articula::pipeline LABELS gl)

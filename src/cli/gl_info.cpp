@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/json.hpp"
+#include "io/json.hpp"
 #include "cli/run.hpp"
 #include "common/error.hpp"
 
@@ -43,18 +43,18 @@ void printJson(const std::vector<Trial>& trials, const Trial& automatic, std::os
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const Trial& t = trials[i];
     out << (i == 0 ? "\n" : ",\n") << "    {\"name\": ";
-    json::string(out, render::name(t.backend));
+    io::json::string(out, render::name(t.backend));
     out << ", \"built\": " << (t.built ? "true" : "false") << ", \"works\": " << (t.error ? "false" : "true");
     if (t.error) {
       out << ", \"error\": ";
-      json::string(out, *t.error);
+      io::json::string(out, *t.error);
     } else {
       out << ", \"device\": ";
-      json::string(out, t.device);
+      io::json::string(out, t.device);
       out << ", \"renderer\": ";
-      json::string(out, t.renderer);
+      io::json::string(out, t.renderer);
       out << ", \"version\": ";
-      json::string(out, t.version);
+      io::json::string(out, t.version);
     }
     out << '}';
   }
@@ -62,7 +62,7 @@ void printJson(const std::vector<Trial>& trials, const Trial& automatic, std::os
   if (automatic.error)
     out << "null";
   else
-    json::string(out, render::name(automatic.backend));
+    io::json::string(out, render::name(automatic.backend));
   out << "\n}\n";
 }
 

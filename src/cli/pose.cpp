@@ -8,7 +8,7 @@
 #include <ostream>
 
 #include "cli/commands.hpp"
-#include "cli/json.hpp"
+#include "io/json.hpp"
 #include "cli/run.hpp"
 #include "common/error.hpp"
 #include "pipeline/readings.hpp"
@@ -115,9 +115,9 @@ void applyJointValues(const std::string& text, const scene::Scene& s, std::vecto
 
 void unitsObject(std::ostream& out, const std::string& length, const std::string& angle) {
   out << "{\"length\": ";
-  json::string(out, length);
+  io::json::string(out, length);
   out << ", \"angle\": ";
-  json::string(out, angle);
+  io::json::string(out, angle);
   out << '}';
 }
 
@@ -138,7 +138,7 @@ int poseCommand(const PoseOptions& options, std::ostream& out) {
 
   // What the numbers below are in (always SI), and the scene's units, which --joints takes.
   out << "{\"time\": ";
-  json::number(out, options.time);
+  io::json::number(out, options.time);
   out << ",\n \"units\": ";
   unitsObject(out, "m", "rad");
   out << ", \"scene_units\": ";
@@ -146,9 +146,9 @@ int poseCommand(const PoseOptions& options, std::ostream& out) {
   out << ",\n \"joints\": {";
   for (int j = 0; j < figure.dof(); ++j) {
     out << (j ? ", " : "");
-    json::string(out, figure.jointName(j));
+    io::json::string(out, figure.jointName(j));
     out << ": ";
-    json::number(out, q[static_cast<std::size_t>(j)]);
+    io::json::number(out, q[static_cast<std::size_t>(j)]);
   }
   out << "},\n \"mimics\": {";
   bool first = true;
@@ -156,38 +156,38 @@ int poseCommand(const PoseOptions& options, std::ostream& out) {
     if (const auto& mimic = figure.mimic(j)) {
       out << (first ? "" : ", ");
       first = false;
-      json::string(out, figure.jointName(j));
+      io::json::string(out, figure.jointName(j));
       out << ": {\"of\": ";
-      json::string(out, figure.jointName(mimic->link));
+      io::json::string(out, figure.jointName(mimic->link));
       out << ", \"multiplier\": ";
-      json::number(out, mimic->multiplier);
+      io::json::number(out, mimic->multiplier);
       out << ", \"offset\": ";
-      json::number(out, mimic->offset);
+      io::json::number(out, mimic->offset);
       out << '}';
     }
   }
   out << "},\n \"links\": [";
   for (int l = 0; l < figure.linkCount(); ++l) {
     out << (l ? ",\n   " : "\n   ") << "{\"name\": ";
-    json::string(out, figure.name(l));
+    io::json::string(out, figure.name(l));
     out << ", \"parent\": ";
     if (figure.parent(l) < 0) out << "null";
-    else json::string(out, figure.name(figure.parent(l)));
+    else io::json::string(out, figure.name(figure.parent(l)));
     out << ", \"world\": ";
-    json::matrix(out, X_WL[static_cast<std::size_t>(l)]);
+    io::json::matrix(out, X_WL[static_cast<std::size_t>(l)]);
     out << '}';
   }
   const Eigen::Isometry3d X_WE = pipeline::endEffectorPose(s, X_WL);
   const kinematics::StateVector sv = pipeline::endEffectorState(s, X_WL);
   out << "],\n \"end_effector\": {\"link\": ";
-  json::string(out, figure.name(s.endEffectorLink));
+  io::json::string(out, figure.name(s.endEffectorLink));
   out << ", \"world\": ";
-  json::matrix(out, X_WE);
+  io::json::matrix(out, X_WE);
   out << ", \"state\": [";
   const double state[] = {sv.p.x(), sv.p.y(), sv.p.z(), sv.psi_x, sv.theta_y, sv.phi_z};
   for (int i = 0; i < 6; ++i) {
     if (i) out << ", ";
-    json::number(out, state[i]);
+    io::json::number(out, state[i]);
   }
   out << "]}}\n";
   return kOk;

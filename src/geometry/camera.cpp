@@ -113,6 +113,38 @@ Eigen::Vector2d projectToImage(const Camera& camera, int width, int height,
   return {0.5 * (ndc.x() + 1) * width, 0.5 * (1 - ndc.y()) * height};
 }
 
+Eigen::Isometry3d cameraPose(const Camera& camera) {
+  Eigen::Isometry3d X_EW = Eigen::Isometry3d::Identity();
+  X_EW.matrix() = viewMatrix(camera);
+  Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();  // OpenCV's axes in OpenGL's eye frame
+  X_EC.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  return X_EW.inverse() * X_EC;
+}
+
+Eigen::Matrix3d Intrinsics::matrix() const {
+  Eigen::Matrix3d K;
+  K << fx, 0, cx, 0, fy, cy, 0, 0, 1;
+  return K;
+}
+
+Intrinsics intrinsics(const Camera& camera, int width, int height) {
+  Intrinsics k;
+  k.orthographic = camera.projection == Camera::Projection::Orthographic;
+  // projectionMatrix maps the view's height (fovY, or orthoHeight) onto the image's height.
+  const double f = k.orthographic ? height / camera.orthoHeight
+                                  : 0.5 * height / std::tan(0.5 * camera.fovYDegrees * kDegree);
+  k.fx = k.fy = f;
+  k.cx = 0.5 * width - 0.5;
+  k.cy = 0.5 * height - 0.5;
+  return k;
+}
+
+std::optional<Eigen::Vector2d> projectToPixel(const Intrinsics& k, const Eigen::Vector3d& p_C) {
+  if (k.orthographic) return Eigen::Vector2d(k.fx * p_C.x() + k.cx, k.fy * p_C.y() + k.cy);
+  if (!(p_C.z() > 0)) return std::nullopt;
+  return Eigen::Vector2d(k.fx * p_C.x() / p_C.z() + k.cx, k.fy * p_C.y() / p_C.z() + k.cy);
+}
+
 Eigen::Vector3d keyLightDirection(const Camera& camera) {
   return cameraRelativeLight(camera, -45 * kDegree, 50 * kDegree);
 }

@@ -1,1 +1,2 @@
-articula_module(io PUBLIC_DEPS articula::geometry articula::image articula::common PRIVATE_DEPS assimp::assimp PNG::PNG)
+articula_module(io PUBLIC_DEPS articula::geometry articula::image articula::common
+                PRIVATE_DEPS assimp::assimp PNG::PNG OpenEXR::OpenEXR)

@@ -5,7 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
+#include <bit>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -22,6 +22,7 @@
 #include <string_view>
 
 #include "common/error.hpp"
+#include "io/output_file.hpp"
 
 namespace articula::io {
 namespace {
@@ -76,9 +77,18 @@ int filterMask(PngFilter filter) {
   return PNG_ALL_FILTERS;
 }
 
+// How one image's rows are laid out and what PNG they make.
+struct RowLayout {
+  const std::uint8_t* data = nullptr;
+  png_uint_32 width = 0, height = 0;
+  std::size_t stride = 0;  // bytes per row of `data`
+  int bitDepth = 8;        // 8 or 16 (16-bit samples in the host's byte order)
+  int colorType = PNG_COLOR_TYPE_RGB;
+  bool dropFourthByte = false;  // RGB from RGBA8 rows: libpng drops each pixel's 4th byte
+};
+
 // Returns false with state->message set when libpng fails.
-bool encodeRows(EncodeState* state, const std::uint8_t* rgba, png_uint_32 width, png_uint_32 height,
-                int level, int filters, bool alpha,
+bool encodeRows(EncodeState* state, const RowLayout& rows, int level, int filters,
                 const std::vector<std::pair<std::string, std::string>>& text) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state, onPngError, onPngWarning);
   if (png == nullptr) {
@@ -102,7 +112,7 @@ bool encodeRows(EncodeState* state, const std::uint8_t* rgba, png_uint_32 width,
   png_set_filter(png, PNG_FILTER_TYPE_BASE, filters);
   // Fewer, larger IDAT chunks: less per-chunk CRC and callback overhead.
   png_set_compression_buffer_size(png, 1U << 16);
-  png_set_IHDR(png, info, width, height, 8, alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
+  png_set_IHDR(png, info, rows.width, rows.height, rows.bitDepth, rows.colorType,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   std::vector<png_text> chunks(text.size());
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -113,88 +123,74 @@ bool encodeRows(EncodeState* state, const std::uint8_t* rgba, png_uint_32 width,
   }
   if (!chunks.empty()) png_set_text(png, info, chunks.data(), static_cast<int>(chunks.size()));
   png_write_info(png, info);
-  if (!alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);  // libpng drops the 4th byte of each pixel
-  const std::size_t stride = static_cast<std::size_t>(width) * 4;
-  for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, rgba + stride * y);
+  if (rows.dropFourthByte) png_set_filler(png, 0, PNG_FILLER_AFTER);
+  if (rows.bitDepth == 16 && std::endian::native == std::endian::little) png_set_swap(png);  // PNG is big-endian
+  for (png_uint_32 y = 0; y < rows.height; ++y) png_write_row(png, rows.data + rows.stride * y);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return true;
 }
+
+// ---- Decoding 16-bit images: libpng's full read API, for the samples as stored ------------------
+// (The simplified API treats 16-bit data as linear light and may convert it.) As for encoding,
+// every libpng call is in a function that calls setjmp itself and holds only plain data.
+
+struct DecodeState {
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0, offset = 0;
+  char message[256] = {};
+};
+
+void onPngReadError(png_structp png, png_const_charp message) {
+  auto* state = static_cast<DecodeState*>(png_get_error_ptr(png));
+  std::snprintf(state->message, sizeof state->message, "%s", message);
+  png_longjmp(png, 1);
+}
+
+void onPngRead(png_structp png, png_bytep out, png_size_t size) {
+  auto* state = static_cast<DecodeState*>(png_get_io_ptr(png));
+  if (state->size - state->offset < size) png_error(png, "the data ends early");
+  std::memcpy(out, state->data + state->offset, size);
+  state->offset += size;
+}
+
+struct Header16 {
+  png_uint_32 width = 0, height = 0;
+  int bitDepth = 0, colorType = 0, interlace = 0;
+};
+
+bool readHeader(png_structp png, png_infop info, Header16* header) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_info(png, info);
+  png_get_IHDR(png, info, &header->width, &header->height, &header->bitDepth, &header->colorType,
+               &header->interlace, nullptr, nullptr);
+  if (std::endian::native == std::endian::little) png_set_swap(png);
+  if (header->interlace != PNG_INTERLACE_NONE) png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  return true;
+}
+
+bool readImage(png_structp png, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  png_read_end(png, nullptr);
+  return true;
+}
+
+// Destroys the read struct on every path.
+struct ReadStructGuard {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~ReadStructGuard() {
+    if (png != nullptr) png_destroy_read_struct(&png, info != nullptr ? &info : nullptr, nullptr);
+  }
+};
 
 // ---- Files --------------------------------------------------------------------------------------
 
 std::string errnoText(int error) {
   return std::system_category().message(error);
 }
-
-[[noreturn]] void throwWriteError(const std::filesystem::path& path, const std::string& reason) {
-  throw EnvironmentError("png: cannot write '" + path.string() + "': " + reason);
-}
-
-// Owns a file descriptor and, until released, the temporary file's name: destruction closes the
-// descriptor and removes the temporary, so no failure path can leave either behind.
-class TemporaryFile {
- public:
-  explicit TemporaryFile(std::filesystem::path name) : name_(std::move(name)) {
-    fd_ = ::open(name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd_ < 0) error_ = errno;
-  }
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-  ~TemporaryFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (owned_) ::unlink(name_.c_str());
-  }
-
-  int openError() const { return error_; }
-  // Returns 0 or an errno value.
-  int write(const std::uint8_t* data, std::size_t size, std::optional<std::size_t> failAfter) {
-    std::size_t written = 0;
-    while (written < size) {
-      std::size_t chunk = size - written;
-      if (failAfter) {
-        if (written >= *failAfter) return ENOSPC;
-        chunk = std::min(chunk, *failAfter - written);
-      }
-      const ssize_t n = ::write(fd_, data + written, chunk);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        return errno;
-      }
-      written += static_cast<std::size_t>(n);
-    }
-    return 0;
-  }
-  int sync() { return ::fsync(fd_) == 0 ? 0 : errno; }
-  // close() can report a deferred write error (NFS, quota), so it is checked, not left to the
-  // destructor.
-  int close() {
-    const int result = ::close(fd_);
-    fd_ = -1;
-    return result == 0 ? 0 : errno;
-  }
-  void release() { owned_ = false; }
-
- private:
-  std::filesystem::path name_;
-  int fd_ = -1;
-  int error_ = 0;
-  bool owned_ = true;
-};
-
-std::atomic<unsigned> temporaryCounter{0};
-
-std::filesystem::path temporaryName(const std::filesystem::path& path) {
-  // Appended piece by piece: g++ 12 gives a false -Wrestrict for "." + std::string.
-  std::string name(".");
-  name += path.filename().string();
-  name += ".tmp-";
-  name += std::to_string(::getpid());
-  name += '-';
-  name += std::to_string(temporaryCounter.fetch_add(1));
-  return path.parent_path() / name;
-}
-
 
 std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
   std::vector<std::uint8_t> bytes;
@@ -230,6 +226,38 @@ struct PngImageGuard {
 
 }  // namespace
 
+namespace {
+
+void checkOptions(const PngOptions& options, const char* what) {
+  if (options.level < 0 || options.level > 9)
+    throw std::invalid_argument(std::string(what) + ": zlib level must be 0-9");
+  for (const auto& [keyword, text] : options.text)
+    if (keyword.empty() || keyword.size() > 79 || text.find('\0') != std::string::npos)
+      throw std::invalid_argument(std::string(what) + ": a tEXt keyword must have 1-79 characters, its text no NUL");
+}
+
+std::vector<std::uint8_t> encode(const RowLayout& rows, std::size_t rawBytes, const PngOptions& options) {
+  std::vector<std::uint8_t> out;
+  // A level-1 frame is typically a tenth of the raw size; reserving that avoids most regrowth.
+  out.reserve(rawBytes / 8 + 1024);
+  EncodeState state;
+  state.out = &out;
+  const bool ok = encodeRows(&state, rows, options.level, filterMask(options.filter), options.text);
+  if (state.outOfMemory)
+    throw EnvironmentError("png: out of memory while encoding a " + std::to_string(rows.width) + "x" +
+                           std::to_string(rows.height) + " image");
+  if (!ok) throw EnvironmentError(std::string("png: libpng cannot encode the image: ") + state.message);
+  return out;
+}
+
+void writeBytes(const std::vector<std::uint8_t>& bytes, const std::filesystem::path& path,
+                const PngOptions& options) {
+  writeOutputFile(path, std::as_bytes(std::span(bytes)),
+                  {.subsystem = "png", .sync = options.sync, .failAfterBytesForTesting = options.failAfterBytesForTesting});
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions& options) {
   if (image.width <= 0 || image.height <= 0)
     throw std::invalid_argument("encodePng: the image is empty");
@@ -237,48 +265,78 @@ std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions&
       static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
     throw std::invalid_argument(
         "encodePng: the rgba buffer does not hold width * height * 4 bytes");
-  if (options.level < 0 || options.level > 9)
-    throw std::invalid_argument("encodePng: zlib level must be 0-9");
-  for (const auto& [keyword, text] : options.text)
-    if (keyword.empty() || keyword.size() > 79 || text.find('\0') != std::string::npos)
-      throw std::invalid_argument("encodePng: a tEXt keyword must have 1-79 characters, its text no NUL");
+  checkOptions(options, "encodePng");
+  RowLayout rows;
+  rows.data = image.rgba.data();
+  rows.width = static_cast<png_uint_32>(image.width);
+  rows.height = static_cast<png_uint_32>(image.height);
+  rows.stride = static_cast<std::size_t>(image.width) * 4;
+  rows.colorType = options.alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB;
+  rows.dropFourthByte = !options.alpha;
+  return encode(rows, image.rgba.size(), options);
+}
 
-  std::vector<std::uint8_t> out;
-  // A level-1 frame is typically a tenth of the raw size; reserving that avoids most regrowth.
-  out.reserve(image.rgba.size() / 8 + 1024);
-  EncodeState state;
-  state.out = &out;
-  const bool ok = encodeRows(&state, image.rgba.data(), static_cast<png_uint_32>(image.width),
-                             static_cast<png_uint_32>(image.height), options.level,
-                             filterMask(options.filter), options.alpha, options.text);
-  if (state.outOfMemory)
-    throw EnvironmentError("png: out of memory while encoding a " + std::to_string(image.width) +
-                           "x" + std::to_string(image.height) + " image");
-  if (!ok)
-    throw EnvironmentError(std::string("png: libpng cannot encode the image: ") + state.message);
-  return out;
+std::vector<std::uint8_t> encodePng16(const image::Image16& image, const PngOptions& options) {
+  if (image.width <= 0 || image.height <= 0)
+    throw std::invalid_argument("encodePng16: the image is empty");
+  if (image.channels != 1 && image.channels != 3)
+    throw std::invalid_argument("encodePng16: the image must have 1 (grey) or 3 (RGB) channels");
+  if (image.samples.size() != image::Image16::sampleCount(image.width, image.height, image.channels))
+    throw std::invalid_argument("encodePng16: the samples do not fill width * height * channels");
+  checkOptions(options, "encodePng16");
+  RowLayout rows;
+  rows.data = reinterpret_cast<const std::uint8_t*>(image.samples.data());
+  rows.width = static_cast<png_uint_32>(image.width);
+  rows.height = static_cast<png_uint_32>(image.height);
+  rows.stride = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.channels) * 2;
+  rows.bitDepth = 16;
+  rows.colorType = image.channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB;
+  return encode(rows, image.samples.size() * 2, options);
 }
 
 void writePng(const image::Image& image, const std::filesystem::path& path,
               const PngOptions& options) {
-  if (path.filename().empty()) throwWriteError(path, "the path names no file");
-  const std::vector<std::uint8_t> bytes = encodePng(image, options);
+  writeBytes(encodePng(image, options), path, options);
+}
 
-  const std::filesystem::path temporary = temporaryName(path);
-  TemporaryFile file(temporary);
-  if (file.openError() != 0) throwWriteError(path, errnoText(file.openError()));
-  if (const int e = file.write(bytes.data(), bytes.size(), options.failAfterBytesForTesting)) {
-    throwWriteError(path, errnoText(e));
-  }
-  if (options.sync) {
-    if (const int e = file.sync()) throwWriteError(path, errnoText(e));
-  }
-  if (const int e = file.close()) throwWriteError(path, errnoText(e));
-  // rename(2) replaces path atomically: readers see the old file or the whole new one.
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throwWriteError(path, ec.message());
-  file.release();
+void writePng16(const image::Image16& image, const std::filesystem::path& path, const PngOptions& options) {
+  writeBytes(encodePng16(image, options), path, options);
+}
+
+image::Image16 decodePng16(std::span<const std::uint8_t> bytes, const std::filesystem::path& name) {
+  DecodeState state;
+  state.data = bytes.data();
+  state.size = bytes.size();
+  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) fileError(name, "not a valid PNG: not a PNG signature");
+  ReadStructGuard guard;
+  guard.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onPngReadError, onPngWarning);
+  if (guard.png == nullptr) throw EnvironmentError("png: cannot create the libpng read struct");
+  guard.info = png_create_info_struct(guard.png);
+  if (guard.info == nullptr) throw EnvironmentError("png: cannot create the libpng info struct");
+  png_set_read_fn(guard.png, &state, onPngRead);
+  Header16 header;
+  if (!readHeader(guard.png, guard.info, &header)) fileError(name, std::string("not a valid PNG: ") + state.message);
+  constexpr png_uint_32 kMaxSide = 32768;
+  constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
+  if (header.width > kMaxSide || header.height > kMaxSide ||
+      std::uint64_t{header.width} * std::uint64_t{header.height} > kMaxPixels)
+    fileError(name, "PNG is too large (" + std::to_string(header.width) + "x" + std::to_string(header.height) +
+                        "; at most 32768x32768 and 2^28 pixels)");
+  if (header.bitDepth != 16 || (header.colorType != PNG_COLOR_TYPE_GRAY && header.colorType != PNG_COLOR_TYPE_RGB))
+    fileError(name, "not a 16-bit grey or RGB PNG (bit depth " + std::to_string(header.bitDepth) + ", colour type " +
+                        std::to_string(header.colorType) + ")");
+  image::Image16 result(static_cast<int>(header.width), static_cast<int>(header.height),
+                        header.colorType == PNG_COLOR_TYPE_GRAY ? 1 : 3);
+  std::vector<png_bytep> rows(header.height);
+  for (png_uint_32 y = 0; y < header.height; ++y)
+    rows[y] = reinterpret_cast<png_bytep>(result.pixel(0, static_cast<int>(y)));
+  if (!readImage(guard.png, rows.data())) fileError(name, std::string("not a valid PNG: ") + state.message);
+  return result;
+}
+
+image::Image16 readPng16(const std::filesystem::path& path) {
+  const std::vector<std::uint8_t> bytes = readFileBytes(path);
+  return decodePng16(bytes, path);
 }
 
 image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesystem::path& name) {

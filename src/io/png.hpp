@@ -1,6 +1,7 @@
 #pragma once
 // PNG files with libpng: encoding a frame (to memory or to a file, atomically) and decoding any PNG
-// into the RGBA8 Image. No libpng type or longjmp leaves png.cpp.
+// into the RGBA8 Image; 16-bit grey and RGB images (the depth, ids and normals passes) both ways,
+// samples as stored. No libpng type or longjmp leaves png.cpp.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "image/image.hpp"
+#include "image/raster.hpp"
 
 namespace articula::io {
 
@@ -46,14 +48,29 @@ struct PngOptions {
 // on an empty image, a level outside 0-9 or an rgba buffer whose size does not match.
 std::vector<std::uint8_t> encodePng(const image::Image& image, const PngOptions& options = {});
 
-// Writes image to path as a PNG, atomically: the bytes go to a temporary file in the same folder
-// (".<name>.tmp-<pid>-<n>"), which is then renamed onto path. A reader sees either the old file
-// or the complete new one; on failure the temporary is removed and an existing file at path is
-// left untouched.
+// Writes image to path as a PNG, atomically, through writeOutputFile (io/output_file.hpp): the
+// bytes go to a temporary file in the same folder (".<name>.tmp-<pid>-<n>"), which is then renamed
+// onto path. A reader sees either the old file or the complete new one; on failure the temporary
+// is removed and an existing file at path is left untouched.
 // Throws EnvironmentError("png: cannot write '<path>': <reason>") when the folder is missing or
 // not writable, the disk is full, or the rename fails; std::invalid_argument as encodePng.
 void writePng(const image::Image& image, const std::filesystem::path& path,
               const PngOptions& options = {});
+
+// A 16-bit PNG of a 1-channel (grey) or 3-channel (RGB) image, samples as they are (no gamma, no
+// scaling), options.text as tEXt chunks; options.alpha is ignored. Throws as encodePng, and
+// std::invalid_argument for another channel count.
+std::vector<std::uint8_t> encodePng16(const image::Image16& image, const PngOptions& options = {});
+// The same written to path atomically, as writePng.
+void writePng16(const image::Image16& image, const std::filesystem::path& path, const PngOptions& options = {});
+
+// Decodes a 16-bit grey (1 channel) or RGB (3 channels) PNG, interlaced or not, samples as
+// stored. Throws InputError("<name>: not a valid PNG: ...") on corrupt data and ("<name>: not a
+// 16-bit grey or RGB PNG ...") for any other kind of PNG, and on images over the limits of
+// decodePng.
+image::Image16 decodePng16(std::span<const std::uint8_t> bytes, const std::filesystem::path& name);
+// Reads and decodes the file at path as decodePng16 does; a missing file is an InputError.
+image::Image16 readPng16(const std::filesystem::path& path);
 
 // Decodes any PNG (grey, palette, RGB, with or without alpha, 8 or 16 bits, interlaced) into
 // 8-bit sRGB RGBA, rows top-down, alpha not premultiplied; a file without alpha gives 255.

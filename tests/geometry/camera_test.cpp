@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace articula::geometry {
 namespace {
@@ -92,6 +93,55 @@ TEST(Camera, KeyLightIsHighOverTheViewersLeftShoulderAndFillFromTheRight) {
   EXPECT_GT(keyEye.z(), 0);  // from the camera's side
   EXPECT_GT(fillEye.x(), 0);
   EXPECT_LT(fill.z(), key.z());
+}
+
+// The sidecar's camera: OpenCV axes (x right, y down, z forward) and pixel centres at integers.
+TEST(Camera, CameraPoseHasZAlongTheViewXToTheRightAndYDownTheImage) {
+  Camera c;
+  c.position = {3, -3, 2};
+  c.target = {0, 0, 0.5};
+  const Eigen::Isometry3d X_WC = cameraPose(c);
+  EXPECT_TRUE(X_WC.translation().isApprox(c.position, 1e-12));
+  const Eigen::Matrix3d R = X_WC.linear();
+  EXPECT_TRUE(R.isUnitary(1e-12));
+  EXPECT_NEAR(R.determinant(), 1, 1e-12);
+  EXPECT_TRUE(R.col(2).isApprox((c.target - c.position).normalized(), 1e-12));
+  EXPECT_LT(R.col(1).z(), -0.5) << "y points down the image: against world up";
+  // Right, seen from (3, -3, 2) looking towards the origin: towards +x, +y.
+  EXPECT_GT(R.col(0).x(), 0.5);
+  EXPECT_GT(R.col(0).y(), 0.5);
+}
+
+// For every pixel, projectToPixel with the intrinsics and pose lands where projectToImage (the
+// GL projection, pixel (i, j) covering [i, i + 1)) does, half a pixel up and left.
+TEST(Camera, IntrinsicsAndPoseProjectAsTheRenderersProjectionDoes) {
+  for (const Camera::Projection projection : {Camera::Projection::Perspective, Camera::Projection::Orthographic}) {
+    Camera c;
+    c.projection = projection;
+    c.fovYDegrees = 35;
+    c.orthoHeight = 3;
+    const int w = 320, h = 200;
+    const Intrinsics k = intrinsics(c, w, h);
+    EXPECT_EQ(k.orthographic, projection == Camera::Projection::Orthographic);
+    EXPECT_DOUBLE_EQ(k.cx, 159.5);
+    EXPECT_DOUBLE_EQ(k.cy, 99.5);
+    EXPECT_DOUBLE_EQ(k.fx, k.fy);
+    const Eigen::Isometry3d X_CW = cameraPose(c).inverse();
+    for (const Eigen::Vector3d& p_W : {Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(0.7, 0.2, 0.1),
+                                       Eigen::Vector3d(-0.4, 0.9, 1.3)}) {
+      const std::optional<Eigen::Vector2d> uv = projectToPixel(k, X_CW * p_W);
+      ASSERT_TRUE(uv);
+      const Eigen::Vector2d edge = projectToImage(c, w, h, p_W);
+      EXPECT_NEAR(uv->x(), edge.x() - 0.5, 1e-9) << p_W.transpose();
+      EXPECT_NEAR(uv->y(), edge.y() - 0.5, 1e-9) << p_W.transpose();
+    }
+  }
+  const Camera c;
+  const Intrinsics k = intrinsics(c, 320, 240);
+  EXPECT_NEAR(k.fy, 120 / std::tan(20 * std::numbers::pi / 180), 1e-9);
+  EXPECT_TRUE(k.matrix().isApprox((Eigen::Matrix3d() << k.fx, 0, 159.5, 0, k.fy, 119.5, 0, 0, 1).finished()));
+  EXPECT_EQ(projectToPixel(k, Eigen::Vector3d(0.1, 0.1, -1)), std::nullopt) << "behind the camera";
+  EXPECT_EQ(projectToPixel(k, Eigen::Vector3d(0.1, 0.1, 0)), std::nullopt) << "on its plane";
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
-#include "cli/json.hpp"
+#include "io/json.hpp"
 
 #include <charconv>
 #include <cmath>
 
-namespace articula::cli::json {
+namespace articula::io::json {
 
 void number(std::ostream& out, double value) {
   if (!std::isfinite(value)) {  // not representable in JSON; validation keeps these out
@@ -37,11 +37,14 @@ void string(std::ostream& out, std::string_view value) {
 }
 
 void matrix(std::ostream& out, const Eigen::Isometry3d& X) {
-  const Eigen::Matrix4d& m = X.matrix();
+  matrix(out, Eigen::Ref<const Eigen::MatrixXd>(X.matrix()));
+}
+
+void matrix(std::ostream& out, const Eigen::Ref<const Eigen::MatrixXd>& m) {
   out << '[';
-  for (int r = 0; r < 4; ++r) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
     out << (r ? ", [" : "[");
-    for (int c = 0; c < 4; ++c) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
       if (c) out << ", ";
       number(out, m(r, c));
     }
@@ -50,4 +53,4 @@ void matrix(std::ostream& out, const Eigen::Isometry3d& X) {
   out << ']';
 }
 
-}  // namespace articula::cli::json
+}  // namespace articula::io::json
