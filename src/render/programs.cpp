@@ -117,6 +117,28 @@ void MeshProgram::setBaseColor(const Eigen::Vector3f& linearRgb) const {
   setVec3(baseColor_, linearRgb);
 }
 
+PassesProgram::PassesProgram(std::string_view name)
+    : ShaderProgram(name, "passes.vert", "passes.frag", false, ""),
+      model_(location("uModel")),
+      normalMatrix_(location("uNormalMatrix")),
+      viewProjection_(location("uViewProjection")),
+      view_(location("uView")),
+      id_(location("uId")) {}
+
+void PassesProgram::setView(const Eigen::Matrix4d& worldToEye, const Eigen::Matrix4d& worldToClip) const {
+  setMat4(view_, worldToEye);
+  setMat4(viewProjection_, worldToClip);
+}
+void PassesProgram::setModel(const Eigen::Matrix4d& X_WM) const {
+  setMat4(model_, X_WM);
+}
+void PassesProgram::setNormalMatrix(const Eigen::Matrix3d& normal_WM) const {
+  setMat3(normalMatrix_, normal_WM);
+}
+void PassesProgram::setId(unsigned id) const {
+  glUniform1ui(id_, id);
+}
+
 GroundProgram::GroundProgram(std::string_view name, bool shadows, bool transparentBackground)
     : ShaderProgram(name, "ground.vert", "ground.frag", true,
                     define("SHADOWS", shadows) + define("TRANSPARENT", transparentBackground)),

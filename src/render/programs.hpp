@@ -75,6 +75,21 @@ class MeshProgram : public ShaderProgram {
   GLint model_ = -1, normalMatrix_ = -1, viewProjection_ = -1, baseColor_ = -1;
 };
 
+// passes.vert + passes.frag: depth, ids and normals of the figure, into three targets at once.
+class PassesProgram : public ShaderProgram {
+ public:
+  PassesProgram() = default;
+  explicit PassesProgram(std::string_view name);
+
+  void setView(const Eigen::Matrix4d& worldToEye, const Eigen::Matrix4d& worldToClip) const;
+  void setModel(const Eigen::Matrix4d& X_WM) const;
+  void setNormalMatrix(const Eigen::Matrix3d& normal_WM) const;  // inverse transpose of X_WM's
+  void setId(unsigned id) const;
+
+ private:
+  GLint model_ = -1, normalMatrix_ = -1, viewProjection_ = -1, view_ = -1, id_ = -1;
+};
+
 // ground.vert + ground.frag: a rectangle of the ground with its grid, fading into the background.
 class GroundProgram : public ShaderProgram {
  public:

@@ -12,18 +12,42 @@ image::Image readPixelsTopDown(int width, int height) {
   return out;
 }
 
-void readPixelsTopDown(image::Image& out) {
-  const int width = out.width, height = out.height;
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
+namespace {
+
+// Reads GL's bottom-up rows into `data` and flips them in place (no second buffer).
+void readRows(GLenum attachment, GLenum format, GLenum type, int width, int height, std::size_t rowBytes,
+              std::uint8_t* data) {
+  glReadBuffer(attachment);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
-  // Flip in place: no second buffer.
-  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  glReadPixels(0, 0, width, height, format, type, data);
   for (int y = 0; y < height / 2; ++y) {
-    std::uint8_t* top = out.pixel(0, y);
-    std::swap_ranges(top, top + row, out.pixel(0, height - 1 - y));
+    std::uint8_t* top = data + rowBytes * static_cast<std::size_t>(y);
+    std::swap_ranges(top, top + rowBytes, data + rowBytes * static_cast<std::size_t>(height - 1 - y));
   }
+}
+
+template <typename T>
+void readRaster(GLenum attachment, GLenum format, GLenum type, image::Raster<T>& out) {
+  const std::size_t rowBytes =
+      static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.channels) * sizeof(T);
+  readRows(attachment, format, type, out.width, out.height, rowBytes,
+           reinterpret_cast<std::uint8_t*>(out.samples.data()));
+}
+
+}  // namespace
+
+void readPixelsTopDown(image::Image& out) {
+  readRows(GL_COLOR_ATTACHMENT0, GL_RGBA, GL_UNSIGNED_BYTE, out.width, out.height,
+           static_cast<std::size_t>(out.width) * 4, out.rgba.data());
+}
+
+void readPixelsTopDown(GLenum attachment, GLenum format, GLenum type, image::Raster<float>& out) {
+  readRaster(attachment, format, type, out);
+}
+
+void readPixelsTopDown(GLenum attachment, GLenum format, GLenum type, image::Image16& out) {
+  readRaster(attachment, format, type, out);
 }
 
 void unpremultiplyAlpha(image::Image& image) {

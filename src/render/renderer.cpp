@@ -76,6 +76,7 @@ struct Renderer::Impl {
   GroundProgram groundProgram, groundShadowProgram;
   BackgroundProgram backgroundProgram;
   FxaaProgram fxaaProgram;
+  PassesProgram passesProgram;
 
   std::vector<GpuMesh> meshes;
   GpuMesh shaft, head;   // unit cylinder and cone along +z, centred, for axis triads
@@ -83,6 +84,7 @@ struct Renderer::Impl {
 
   ShadowMap shadowMap;
   RenderTargets targets;
+  PassTargets passTargets;
 
   std::vector<Instance> instances;
   std::vector<DrawItem> items;
@@ -100,6 +102,8 @@ struct Renderer::Impl {
     emptyVao = VertexArray::create();
     shadowMap = ShadowMap(ShadowMap::sizeFor(settings));
     targets = RenderTargets(settings.width, settings.height, settings.aa);
+    if (settings.passes.anyBesidesColor())
+      passTargets = PassTargets(settings.width, settings.height, settings.passes);
     checkGlError("creating the renderer's resources");
   }
 
@@ -127,6 +131,7 @@ struct Renderer::Impl {
     }
     if (!settings.transparentBackground) backgroundProgram = BackgroundProgram("background");
     if (settings.aa == AntiAliasing::Fxaa) fxaaProgram = FxaaProgram("fxaa");
+    if (settings.passes.anyBesidesColor()) passesProgram = PassesProgram("passes");
 
     // Constant uniforms: texture units and the look (glUniform on program 0 is a harmless error,
     // so programs that this variant does not build are skipped).
@@ -381,21 +386,86 @@ struct Renderer::Impl {
     if (settings.transparentBackground) unpremultiplyAlpha(out);
   }
 
-  void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, image::Image& out) {
+  // Depth, ids and normals: the figure's items again, single-sample, into their own targets.
+  void passesPass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f,
+                  const geometry::Camera& camera) {
+    passTargets.bindAndClear();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    if (settings.backFaceCulling) glEnable(GL_CULL_FACE);
+    passesProgram.use();
+    passesProgram.setView(geometry::viewMatrix(camera), f.viewProjection);
+    GLuint boundVao = 0;
+    for (const DrawItem& item : items) {
+      const Eigen::Isometry3d& X_WL_i = X_WL[static_cast<std::size_t>(item.link)];
+      passesProgram.setModel(X_WL_i.matrix() * item.X_LM);
+      passesProgram.setNormalMatrix(X_WL_i.linear() * item.normal_LM);
+      passesProgram.setId(static_cast<unsigned>(item.link) + 1);
+      glFrontFace(item.mirrored ? GL_CW : GL_CCW);
+      drawElements(boundVao, item.vao, item.count, item.offsetBytes);
+    }
+    glFrontFace(GL_CCW);
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(0);
+    glDisable(GL_DEPTH_TEST);
+  }
+
+  void readBackPasses(FrameImages& out) {
+    const int w = settings.width, h = settings.height;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, passTargets.framebuffer());
+    if (settings.passes.has(Pass::Depth)) {
+      out.depth.resize(w, h, 1);
+      readPixelsTopDown(PassTargets::kDepthAttachment, GL_RED, GL_FLOAT, out.depth);
+    }
+    if (settings.passes.has(Pass::Ids)) {
+      out.ids.resize(w, h, 1);
+      readPixelsTopDown(PassTargets::kIdsAttachment, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.ids);
+    }
+    if (settings.passes.has(Pass::Normals)) {
+      out.normals.resize(w, h, 3);
+      readPixelsTopDown(PassTargets::kNormalsAttachment, GL_RGB, GL_UNSIGNED_SHORT, out.normals);
+    }
+  }
+
+  void checkPoses(std::span<const Eigen::Isometry3d> X_WL) const {
     if (maxLink >= static_cast<int>(X_WL.size()))
       throw std::invalid_argument("render: an instance is on link " + std::to_string(maxLink) +
                                   " but only " + std::to_string(X_WL.size()) +
                                   " link poses were given");
-    context->makeCurrent();
-    const FrameSetup f = setUpFrame(X_WL, camera);
+  }
+
+  void drawColor(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f, image::Image& out) {
     if (settings.shadows) shadowPass(X_WL, f);
     mainPass(X_WL, f);
     targets.resolve(fxaaProgram, emptyVao.id());
     readBack(out);
+  }
 
+  void finishFrame() {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glUseProgram(0);
     checkGlError("drawing a frame");
+  }
+
+  void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, image::Image& out) {
+    if (!settings.passes.has(Pass::Color))
+      throw std::invalid_argument("render: draw(image) draws colour, which these settings leave out");
+    checkPoses(X_WL);
+    context->makeCurrent();
+    drawColor(X_WL, setUpFrame(X_WL, camera), out);
+    finishFrame();
+  }
+
+  void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, FrameImages& out) {
+    checkPoses(X_WL);
+    context->makeCurrent();
+    const FrameSetup f = setUpFrame(X_WL, camera);
+    if (settings.passes.has(Pass::Color)) drawColor(X_WL, f, out.color);
+    if (settings.passes.anyBesidesColor()) {
+      passesPass(X_WL, f, camera);
+      readBackPasses(out);
+    }
+    finishFrame();
   }
 };
 
@@ -435,6 +505,9 @@ void Renderer::setInstances(std::vector<Instance> instances) {
     if (instance.attachment.link < 0)
       throw std::invalid_argument("render: instance on negative link " +
                                   std::to_string(instance.attachment.link));
+    if (impl_->settings.passes.has(Pass::Ids) && instance.attachment.link >= 65535)
+      throw std::invalid_argument("render: the ids pass has 16 bits: link " +
+                                  std::to_string(instance.attachment.link) + " has no id");
   }
   impl_->instances = std::move(instances);
   impl_->rebuildItems();
@@ -460,6 +533,11 @@ image::Image Renderer::draw(std::span<const Eigen::Isometry3d> X_WL, const geome
 
 void Renderer::draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera,
                     image::Image& out) {
+  impl_->draw(X_WL, camera, out);
+}
+
+void Renderer::draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera,
+                    FrameImages& out) {
   impl_->draw(X_WL, camera, out);
 }
 

@@ -11,8 +11,10 @@
 #include "geometry/mesh.hpp"
 #include "image/color.hpp"
 #include "image/image.hpp"
+#include "image/raster.hpp"
 #include "geometry/camera.hpp"
 #include "render/gl_context.hpp"
+#include "render/passes.hpp"
 
 namespace articula::render {
 
@@ -34,6 +36,21 @@ struct Settings {
   // drawn (a third less time with MSAA). Turn off for open or inconsistently wound meshes.
   bool backFaceCulling = true;
   GlRequest gl{};  // which GL back end (and device) to draw with; empty = auto
+  // What draw() makes of a frame (render/passes.hpp). Depth, ids and normals see the figure's
+  // meshes only: the ground, the background and the frame triads are 0 in them.
+  PassSet passes{Pass::Color};
+};
+
+// One frame's passes, each settings().width x height, rows top-down (as image::Image).
+struct FrameImages {
+  image::Image color;         // Pass::Color: as Renderer::draw's image
+  image::DepthImage depth;    // Pass::Depth: planar depth in metres (the distance from the camera's
+                              // plane along its view axis, not from its centre), 0 = nothing drawn
+  image::Image16 ids;         // Pass::Ids: 1 channel, link i's meshes are i + 1, 0 = nothing drawn
+  image::Image16 normals;     // Pass::Normals: 3 channels, the unit normal n of the surface seen
+                              // (turned towards the camera on a back face), in the camera frame of
+                              // geometry::cameraPose (OpenCV axes: x right, y down, z forward),
+                              // each channel round((n * 0.5 + 0.5) * 65535); 0, 0, 0 = nothing drawn
 };
 
 // One mesh drawn on one link.
@@ -81,7 +98,8 @@ class Renderer {
   int addMesh(const geometry::Mesh& mesh);
 
   // What to draw: replaces the previous instances. Throws std::invalid_argument for a mesh index
-  // that addMesh did not return or a negative link.
+  // that addMesh did not return, a negative link, or, with the ids pass, a link whose id would not
+  // fit in 16 bits (link 65535 or more).
   void setInstances(std::vector<Instance> instances);
 
   // The world bounds of the figure over the whole clip (metres). They place the ground at
@@ -96,15 +114,22 @@ class Renderer {
   // World bounds of every instance in the given pose (each mesh's box, transformed: conservative).
   geometry::Bounds posedBounds(std::span<const Eigen::Isometry3d> X_WL) const;
 
-  // Renders one frame: X_WL[i] is link i's pose in the world. Returns settings().width x height
-  // RGBA8, rows top-down, straight (not premultiplied) alpha, sRGB-encoded colour. The same input
-  // always gives the same bytes. Throws std::invalid_argument if an instance's link has no pose.
+  // Renders one frame's colour: X_WL[i] is link i's pose in the world. Returns settings().width x
+  // height RGBA8, rows top-down, straight (not premultiplied) alpha, sRGB-encoded colour. The same
+  // input always gives the same bytes. Throws std::invalid_argument if an instance's link has no
+  // pose, or if settings().passes has no colour.
   image::Image draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera);
 
   // The same into `out`, reusing its storage when it already has the settings' size: a frame
   // loop that recycles its images allocates nothing per frame (fresh pages of a new 1280x720
   // image cost more than the read-back itself).
   void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, image::Image& out);
+
+  // Renders every pass of settings().passes of one frame into `out`, reusing its images' storage;
+  // the images of other passes are left as they are. Colour is drawn as above; depth, ids and
+  // normals in one more single-sample pass from the same poses and camera, so a pixel of theirs
+  // is never a blend of two surfaces, whatever the colour's anti-aliasing. Throws as above.
+  void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, FrameImages& out);
 
  private:
   struct Impl;

@@ -1,6 +1,7 @@
 #include "render/targets.hpp"
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include "common/error.hpp"
@@ -144,6 +145,39 @@ void RenderTargets::resolve(const FxaaProgram& fxaa, GLuint emptyVao) const {
       glBindVertexArray(0);
       break;
   }
+}
+
+PassTargets::PassTargets(int width, int height, PassSet passes) : width_(width), height_(height) {
+  framebuffer_ = Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  const auto attach = [&](Renderbuffer& rb, bool wanted, GLenum format, GLenum attachment) {
+    if (!wanted) return GLenum{GL_NONE};
+    rb = makeRenderbuffer(format, width, height, 1);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb.id());
+    return attachment;
+  };
+  const std::array<GLenum, 3> drawBuffers = {
+      attach(depth_, passes.has(Pass::Depth), GL_R32F, kDepthAttachment),
+      attach(ids_, passes.has(Pass::Ids), GL_R16UI, kIdsAttachment),
+      attach(normals_, passes.has(Pass::Normals), GL_RGBA16, kNormalsAttachment)};
+  zBuffer_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height, 1);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, zBuffer_.id());
+  glDrawBuffers(static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
+  checkFramebuffer(GL_FRAMEBUFFER, "passes");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void PassTargets::bindAndClear() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  glViewport(0, 0, width_, height_);
+  const GLfloat zero[4] = {0, 0, 0, 0};
+  const GLuint none[4] = {0, 0, 0, 0};
+  const GLfloat far = 1;
+  // Draw buffers that are GL_NONE ignore their clear.
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glClearBufferuiv(GL_COLOR, 1, none);
+  glClearBufferfv(GL_COLOR, 2, zero);
+  glClearBufferfv(GL_DEPTH, 0, &far);
 }
 
 }  // namespace articula::render

@@ -1,9 +1,11 @@
 #pragma once
 // Where the passes draw: the key light's shadow map, the scene target for the chosen
 // anti-aliasing (4x multisampled renderbuffers, a texture for FXAA, or the output itself), the
-// single-sample output that is read back, and the resolve from the one into the other.
+// single-sample output that is read back, the resolve from the one into the other, and the
+// single-sample targets of depth, ids and normals.
 #include "render/gl.hpp"
 #include "render/gl_objects.hpp"
+#include "render/passes.hpp"
 #include "render/programs.hpp"
 #include "render/renderer.hpp"
 
@@ -56,6 +58,29 @@ class RenderTargets {
   Renderbuffer msaaColor_, msaaDepth_, outputColor_, outputDepth_, sceneDepth_;
   Texture sceneColor_;
   Framebuffer msaaFbo_, sceneFbo_, outputFbo_;
+};
+
+// The targets of the depth, ids and normals pass: single-sample renderbuffers, one colour
+// attachment per pass (depth R32F at attachment 0, ids R16UI at 1, normals RGBA16 at 2, the
+// passes not asked for absent and their draw buffers GL_NONE) and a depth buffer of their own.
+class PassTargets {
+ public:
+  static constexpr GLenum kDepthAttachment = GL_COLOR_ATTACHMENT0, kIdsAttachment = GL_COLOR_ATTACHMENT1,
+                          kNormalsAttachment = GL_COLOR_ATTACHMENT2;
+
+  PassTargets() = default;
+  // Throws EnvironmentError ("GL: framebuffer 'passes' is incomplete ...").
+  PassTargets(int width, int height, PassSet passes);
+
+  explicit operator bool() const { return static_cast<bool>(framebuffer_); }
+  GLuint framebuffer() const { return framebuffer_.id(); }
+  // Binds the framebuffer for drawing and clears every target to 0 (depth buffer to 1).
+  void bindAndClear() const;
+
+ private:
+  int width_ = 0, height_ = 0;
+  Renderbuffer depth_, ids_, normals_, zBuffer_;
+  Framebuffer framebuffer_;
 };
 
 }  // namespace articula::render
