@@ -11,9 +11,17 @@
 //     of 8 of the rendered frames, and on 1 thread for the per-frame cost. Prints one line
 //     "key=value ...": medians over the repeats, and the ratio end-to-end / render-only of each
 //     pair (median, min, max).
-//   bench_render_stages png SCENE WxH [ALLOW_DIR]
+//   bench_render_stages png SCENE WxH [ALLOW_DIR] [passes]
 //     renders the clip's middle frame with 4x MSAA and prints, for several zlib levels and row
-//     filters, the median single-thread encode time (of 5) and the PNG's size, as Markdown rows.
+//     filters, the median single-thread encode time (of 5) and the PNG's size, as Markdown rows;
+//     with `passes`, also for its 16-bit depth (0.1 mm) and ids images, a column naming the image.
+//   bench_render_stages passes SCENE WxH AA FRAMES REPEATS [ALLOW_DIR] [PASSES]
+//     the cost of the passes besides colour (docs/PERFORMANCE.md, "Passes (issue 15)"): two
+//     renderers, colour alone and PASSES (default color,depth,ids), each with one untimed first
+//     frame, then REPEATS rounds of render only and end to end (as in `stages`) for both, their
+//     order alternated from round to round. Prints one line "key=value ...": medians of the
+//     frames/s and of the per-round cost (time with passes / time of colour alone - 1), with
+//     its min and max.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -24,8 +32,12 @@
 #include <thread>
 #include <vector>
 
+#include "image/passes.hpp"
 #include "io/png.hpp"
 #include "pipeline/encoder.hpp"
+#include "pipeline/frame_writer.hpp"
+#include "pipeline/frames.hpp"
+#include "pipeline/outputs.hpp"
 #include "pipeline/renderer_setup.hpp"
 #include "pipeline/sequence.hpp"
 #include "pipeline/stage.hpp"
@@ -46,7 +58,8 @@ struct Setup {
   geometry::Camera camera;
 };
 
-Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, const std::string& allow) {
+Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, const std::string& allow,
+                render::PassSet passes = {render::Pass::Color}) {
   scene::LoadOptions load;
   if (!allow.empty()) load.allowedPaths.push_back(allow);
   scene::Scene sc = scene::loadScene(file, load);
@@ -55,6 +68,7 @@ Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, 
   settings.width = w;
   settings.height = h;
   settings.aa = aa;
+  settings.passes = passes;
   render::Renderer renderer = pipeline::makeRenderer(sc, stage, settings);
   geometry::Camera camera = pipeline::cameraFor(sc, stage, w, h);
   return Setup{std::move(sc), std::move(stage), std::move(renderer), camera};
@@ -74,13 +88,57 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
+// Render only: what the CLI's loop does without the encoder (pose, draw every pass of the
+// renderer's settings into a recycled frame). Returns seconds; calls keep(frame, f) after each.
+template <class Keep>
+double renderOnly(Setup& s, const std::vector<int>& sequence, pipeline::RenderedFrame& frame, Keep keep) {
+  const auto a = Clock::now();
+  for (const int f : sequence) {
+    pipeline::poseAt(s.scene, s.scene.frameTime(f), frame.q, frame.X_WL);
+    s.renderer.draw(frame.X_WL, s.camera, frame.images);
+    keep(frame, f);
+  }
+  return seconds(a, Clock::now());
+}
+
+// End to end: the CLI's own loop, encoder and frame writer, files written (temporary, then
+// renamed) into `folder`, from the first frame's start to the last file in place.
+double endToEnd(Setup& s, const std::vector<int>& sequence, const io::PngOptions& png,
+                const pipeline::OutputSettings& outputs, const std::filesystem::path& folder) {
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const auto a = Clock::now();
+  {
+    pipeline::FrameWriter writer(s.scene, pipeline::FrameOutputs(pipeline::OutputPattern((folder / "frame_%d.png").string()), outputs),
+                                 png, "bench", s.renderer.settings().width, s.renderer.settings().height);
+    pipeline::Encoder encoder(pipeline::kEncoderThreads, pipeline::kEncoderQueue,
+                              [&](const pipeline::RenderedFrame& frame) { writer.write(frame); }, nullptr);
+    pipeline::renderSequence(s.scene, s.renderer, s.camera, sequence, encoder, [] { return 0; });
+    encoder.finish();
+  }
+  const double t = seconds(a, Clock::now());
+  std::filesystem::remove_all(folder);
+  return t;
+}
+
+// The arguments `stages` and `passes` share: MODE SCENE WxH AA FRAMES REPEATS [ALLOW_DIR].
+struct RunArgs {
+  int w = 0, h = 0, frames = 0, repeats = 0;
+  std::string allow;
+};
+bool parseRunArgs(int argc, char** argv, RunArgs& a) {
+  if (argc < 7 || !parseSize(argv[3], a.w, a.h)) return false;
+  a.frames = std::atoi(argv[5]);
+  a.repeats = std::atoi(argv[6]);
+  a.allow = argc > 7 ? argv[7] : "";
+  return a.frames >= 1 && a.repeats >= 1;
+}
+
 int stages(int argc, char** argv) {
-  int w = 0, h = 0;
-  if (argc < 7 || !parseSize(argv[3], w, h)) return 2;
-  const int frames = std::atoi(argv[5]);
-  const int repeats = std::atoi(argv[6]);
-  if (frames < 1 || repeats < 1) return 2;
-  const std::string allow = argc > 7 ? argv[7] : "";
+  RunArgs args;
+  if (!parseRunArgs(argc, argv, args)) return 2;
+  const int w = args.w, h = args.h, frames = args.frames, repeats = args.repeats;
+  const std::string& allow = args.allow;
   io::PngOptions png;
   if (argc > 8) png.level = std::atoi(argv[8]);
 
@@ -90,56 +148,33 @@ int stages(int argc, char** argv) {
   const int clip = s.scene.frameCount();
   std::vector<int> sequence;
   for (int i = 0; i < frames; ++i) sequence.push_back(i % clip);
-  std::vector<double> q;
-  std::vector<Eigen::Isometry3d> X_WL;
-  image::Image frame;
+  pipeline::RenderedFrame frame;
 
   // The first frame alone: shader compilation and first-use costs.
-  pipeline::poseAt(s.scene, s.scene.frameTime(0), q, X_WL);
-  s.renderer.draw(X_WL, s.camera, frame);
+  pipeline::poseAt(s.scene, s.scene.frameTime(0), frame.q, frame.X_WL);
+  s.renderer.draw(frame.X_WL, s.camera, frame.images);
   const auto t2 = Clock::now();
 
-  // Render only: what the CLI's loop does without the encoder (pose, draw into a recycled image).
   std::vector<image::Image> kept;  // 8 frames spread over the clip, for the encode stage
-  const auto renderOnly = [&] {
-    const auto a = Clock::now();
-    for (const int f : sequence) {
-      pipeline::poseAt(s.scene, s.scene.frameTime(f), q, X_WL);
-      s.renderer.draw(X_WL, s.camera, frame);
-      if (kept.size() < 8 && f % std::max(1, std::min(frames, clip) / 8) == 0) kept.push_back(frame);
-    }
-    return seconds(a, Clock::now());
+  const auto renderOnlyStage = [&] {
+    return renderOnly(s, sequence, frame, [&](const pipeline::RenderedFrame& rendered, int f) {
+      if (kept.size() < 8 && f % std::max(1, std::min(frames, clip) / 8) == 0) kept.push_back(rendered.images.color);
+    });
   };
-  // End to end: the CLI's own loop and encoder, PNG files written (temporary, then renamed) into
-  // a folder next to the scene, from the first frame's start to the last file in place.
   const std::filesystem::path folder =
       (allow.empty() ? std::filesystem::path(argv[2]).parent_path() : std::filesystem::path(allow)) / "bench-e2e";
-  const auto endToEnd = [&] {
-    std::filesystem::remove_all(folder);
-    std::filesystem::create_directories(folder);
-    const auto a = Clock::now();
-    {
-      pipeline::Encoder encoder(pipeline::kEncoderThreads, pipeline::kEncoderQueue, png, nullptr);
-      pipeline::renderSequence(
-          s.scene, s.renderer, s.camera, sequence,
-          [&](int f) { return folder / ("frame_" + std::to_string(f) + ".png"); }, encoder, [] { return 0; });
-      encoder.finish();
-    }
-    const double t = seconds(a, Clock::now());
-    std::filesystem::remove_all(folder);
-    return t;
-  };
+  const auto endToEndStage = [&] { return endToEnd(s, sequence, png, {}, folder); };
   // Alternated, so that a change in the machine's load between them shows in the spread of the
   // ratios rather than biasing one side.
   std::vector<double> renderFps, e2eFps, ratios;
   for (int r = 0; r < repeats; ++r) {
     double render = 0, e2e = 0;
     if (r % 2 == 0) {
-      render = renderOnly();
-      e2e = endToEnd();
+      render = renderOnlyStage();
+      e2e = endToEndStage();
     } else {
-      e2e = endToEnd();
-      render = renderOnly();
+      e2e = endToEndStage();
+      render = renderOnlyStage();
     }
     renderFps.push_back(frames / render);
     e2eFps.push_back(frames / e2e);
@@ -174,14 +209,67 @@ int stages(int argc, char** argv) {
   return 0;
 }
 
+int passes(int argc, char** argv) {
+  RunArgs args;
+  if (!parseRunArgs(argc, argv, args)) return 2;
+  pipeline::OutputSettings withPasses;
+  withPasses.passes = pipeline::parsePassList(argc > 8 ? argv[8] : "color,depth,ids");
+  const io::PngOptions png;
+
+  Setup colourRig = makeSetup(argv[2], args.w, args.h, parseAa(argv[4]), args.allow);
+  Setup passRig = makeSetup(argv[2], args.w, args.h, parseAa(argv[4]), args.allow, withPasses.passes);
+  const int clip = colourRig.scene.frameCount();
+  std::vector<int> sequence;
+  for (int i = 0; i < args.frames; ++i) sequence.push_back(i % clip);
+  pipeline::RenderedFrame frame;
+  for (Setup* s : {&colourRig, &passRig}) {  // first frames: shader compilation
+    pipeline::poseAt(s->scene, s->scene.frameTime(0), frame.q, frame.X_WL);
+    s->renderer.draw(frame.X_WL, s->camera, frame.images);
+  }
+  const std::filesystem::path folder =
+      (args.allow.empty() ? std::filesystem::path(argv[2]).parent_path() : std::filesystem::path(args.allow)) / "bench-passes";
+  const auto nothing = [](const pipeline::RenderedFrame&, int) {};
+  std::vector<double> renderColour, renderPasses, e2eColour, e2ePasses, renderCost, e2eCost;
+  for (int r = 0; r < args.repeats; ++r) {
+    double rc = 0, rp = 0, ec = 0, ep = 0;
+    if (r % 2 == 0) {
+      rc = renderOnly(colourRig, sequence, frame, nothing);
+      rp = renderOnly(passRig, sequence, frame, nothing);
+      ec = endToEnd(colourRig, sequence, png, {}, folder);
+      ep = endToEnd(passRig, sequence, png, withPasses, folder);
+    } else {
+      ep = endToEnd(passRig, sequence, png, withPasses, folder);
+      ec = endToEnd(colourRig, sequence, png, {}, folder);
+      rp = renderOnly(passRig, sequence, frame, nothing);
+      rc = renderOnly(colourRig, sequence, frame, nothing);
+    }
+    renderColour.push_back(args.frames / rc);
+    renderPasses.push_back(args.frames / rp);
+    e2eColour.push_back(args.frames / ec);
+    e2ePasses.push_back(args.frames / ep);
+    renderCost.push_back(rp / rc - 1);
+    e2eCost.push_back(ep / ec - 1);
+  }
+  const auto lo = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
+  const auto hi = [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); };
+  std::printf(
+      "render_color_fps=%.2f render_passes_fps=%.2f render_cost=%.3f render_cost_min=%.3f render_cost_max=%.3f "
+      "e2e_color_fps=%.2f e2e_passes_fps=%.2f e2e_cost=%.3f e2e_cost_min=%.3f e2e_cost_max=%.3f\n",
+      median(renderColour), median(renderPasses), median(renderCost), lo(renderCost), hi(renderCost),
+      median(e2eColour), median(e2ePasses), median(e2eCost), lo(e2eCost), hi(e2eCost));
+  return 0;
+}
+
 int pngTable(int argc, char** argv) {
   int w = 0, h = 0;
   if (argc < 4 || !parseSize(argv[3], w, h)) return 2;
-  Setup s = makeSetup(argv[2], w, h, render::AntiAliasing::Msaa, argc > 4 ? argv[4] : "");
-  std::vector<double> q;
-  std::vector<Eigen::Isometry3d> X_WL;
-  pipeline::poseAt(s.scene, s.scene.frameTime(s.scene.frameCount() / 2), q, X_WL);
-  const image::Image frame = s.renderer.draw(X_WL, s.camera);
+  Setup s = makeSetup(argv[2], w, h, render::AntiAliasing::Msaa, argc > 4 ? argv[4] : "",
+                      {render::Pass::Color, render::Pass::Depth, render::Pass::Ids});
+  pipeline::RenderedFrame frame;
+  pipeline::poseAt(s.scene, s.scene.frameTime(s.scene.frameCount() / 2), frame.q, frame.X_WL);
+  s.renderer.draw(frame.X_WL, s.camera, frame.images);
+  image::Image16 depth;
+  image::quantizeDepth(frame.images.depth, 1e-4, depth);
   struct Choice {
     int level;
     io::PngFilter filter;
@@ -193,19 +281,27 @@ int pngTable(int argc, char** argv) {
       {3, io::PngFilter::None, "None"},          {6, io::PngFilter::None, "None"},    {6, io::PngFilter::Adaptive, "adaptive (libpng default)"},
       {9, io::PngFilter::Adaptive, "adaptive"},
   };
-  for (const Choice& c : choices) {
-    io::PngOptions o;
-    o.level = c.level;
-    o.filter = c.filter;
-    std::vector<double> ms;
-    std::size_t size = 0;
-    for (int r = 0; r < 5; ++r) {
-      const auto a = Clock::now();
-      size = io::encodePng(frame, o).size();
-      ms.push_back(1000.0 * seconds(a, Clock::now()));
+  // The colour frame, then (PASSES) the 16-bit depth (0.1 mm) and ids passes of the same frame.
+  const bool passes = argc > 5 && std::string(argv[5]) == "passes";
+  for (const char* image : {"colour", "depth", "ids"}) {
+    if (!passes && std::string(image) != "colour") break;
+    for (const Choice& c : choices) {
+      io::PngOptions o;
+      o.level = c.level;
+      o.filter = c.filter;
+      std::vector<double> ms;
+      std::size_t size = 0;
+      for (int r = 0; r < 5; ++r) {
+        const auto a = Clock::now();
+        size = std::string(image) == "colour" ? io::encodePng(frame.images.color, o).size()
+               : std::string(image) == "depth" ? io::encodePng16(depth, o).size()
+                                               : io::encodePng16(frame.images.ids, o).size();
+        ms.push_back(1000.0 * seconds(a, Clock::now()));
+      }
+      std::sort(ms.begin(), ms.end());
+      std::printf("| %s%dx%d | %d | %s | %.1f | %.0f |\n", passes ? (std::string(image) + " | ").c_str() : "", w, h,
+                  c.level, c.name, ms[ms.size() / 2], static_cast<double>(size) / 1024.0);
     }
-    std::sort(ms.begin(), ms.end());
-    std::printf("| %dx%d | %d | %s | %.1f | %.0f |\n", w, h, c.level, c.name, ms[ms.size() / 2], static_cast<double>(size) / 1024.0);
   }
   return 0;
 }
@@ -217,8 +313,10 @@ int main(int argc, char** argv) {
   int rc = 2;
   if (mode == "stages") rc = stages(argc, argv);
   if (mode == "png") rc = pngTable(argc, argv);
+  if (mode == "passes") rc = passes(argc, argv);
   if (rc == 2)
     std::fprintf(stderr, "usage: bench_render_stages stages SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [PNG_LEVEL]\n"
-                         "       bench_render_stages png SCENE WxH [ALLOW_DIR]\n");
+                         "       bench_render_stages png SCENE WxH [ALLOW_DIR] [passes]\n"
+                         "       bench_render_stages passes SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [PASSES]\n");
   return rc;
 }

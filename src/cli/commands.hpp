@@ -55,6 +55,10 @@ struct RenderOptions {
   int pngLevel = -1;                  // -1: the measured default
   std::string background = "default"; // default | transparent
   bool showFrames = false;
+  std::string passes = "color";       // --pass: pass names, comma-separated
+  std::optional<std::string> depthScale;  // --depth-scale: metres per unit of 16-bit depth
+  std::string depthFormat = "png";    // png | exr
+  bool sidecar = false;
   bool skipExisting = false;
   bool quiet = false;
   SceneInput input;  // --allow-path, --package-path, --collision
@@ -79,6 +83,14 @@ struct PreviewOptions {
 // mesh files on its links, labelled by link. A file that fails to load gets a cell
 // that says why; the command then returns kNegative and names the files on err.
 int previewCommand(const PreviewOptions&, std::ostream& out, std::ostream& err);
+
+struct VisualizeOptions {
+  std::vector<std::filesystem::path> files;    // depth, ids or normals images that render wrote
+  std::optional<std::filesystem::path> output;  // with one file; default: beside it, .vis.png
+};
+// Writes an 8-bit picture of each depth (16-bit PNG or EXR), ids or normals image for people to
+// look at (image/passes.hpp): FILE's name with its extension replaced by .vis.png, or -o.
+int visualizeCommand(const VisualizeOptions&, std::ostream& out);
 
 struct GlInfoOptions {
   GlOptions gl;  // only the device: gl-info tries every back end

@@ -1,9 +1,12 @@
 // `articula render`: the main job. Frames are rendered on this thread (one GL context per
-// process) and encoded to PNG on worker threads; every frame is a pure function of (scene, f).
+// process) and encoded on worker threads (colour PNGs, the other passes, sidecars); every frame
+// is a pure function of (scene, f).
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <exception>
 #include <cstdlib>
@@ -19,7 +22,9 @@
 #include "common/error.hpp"
 #include "io/png.hpp"
 #include "pipeline/encoder.hpp"
+#include "pipeline/frame_writer.hpp"
 #include "pipeline/frames.hpp"
+#include "pipeline/outputs.hpp"
 #include "pipeline/render_stamp.hpp"
 #include "pipeline/renderer_setup.hpp"
 #include "pipeline/sequence.hpp"
@@ -116,6 +121,54 @@ render::AntiAliasing parseAa(const std::string& name) {
   return render::AntiAliasing::Msaa;
 }
 
+// --pass, --depth-scale, --depth-format and --sidecar, checked together.
+pipeline::OutputSettings readOutputSettings(const RenderOptions& options) {
+  using render::Pass;
+  pipeline::OutputSettings settings;
+  settings.passes = pipeline::parsePassList(options.passes);
+  settings.depthFormat = options.depthFormat == "exr" ? pipeline::DepthFormat::Exr : pipeline::DepthFormat::Png16;
+  settings.sidecar = options.sidecar;
+  const bool depth = settings.passes.has(Pass::Depth);
+  if (settings.depthFormat == pipeline::DepthFormat::Exr && !depth)
+    throw InputError("--depth-format exr: the depth pass is not rendered (add it: --pass " + options.passes +
+                     ",depth)");
+  if (options.depthScale) {
+    const std::string& text = *options.depthScale;
+    double scale = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), scale);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(scale) || scale <= 0)
+      throw InputError("--depth-scale '" + text +
+                       "': not a positive number of metres per unit (e.g. 0.0001: a unit is 0.1 mm)");
+    if (!depth)
+      throw InputError("--depth-scale: the depth pass is not rendered (add it: --pass " + options.passes + ",depth)");
+    if (settings.depthFormat == pipeline::DepthFormat::Exr)
+      throw InputError("--depth-scale: EXR depth is in metres, without a scale (--depth-scale is for the 16-bit PNGs)");
+    settings.depthScale = scale;
+  }
+  return settings;
+}
+
+// "color, depth (16-bit PNG, 0.0001 m per unit) and ids, and a sidecar", for the header.
+std::string describeOutputs(const pipeline::OutputSettings& settings) {
+  std::ostringstream text;
+  text.precision(15);
+  std::size_t n = 0, count = 0;
+  for (const render::Pass pass : render::kAllPasses) count += settings.passes.has(pass) ? 1u : 0u;
+  for (const render::Pass pass : render::kAllPasses) {
+    if (!settings.passes.has(pass)) continue;
+    ++n;
+    text << (n == 1 ? "" : n == count ? " and " : ", ") << render::name(pass);
+    if (pass == render::Pass::Depth) {
+      if (settings.depthFormat == pipeline::DepthFormat::Exr)
+        text << " (32-bit float EXR, metres)";
+      else
+        text << " (16-bit PNG, " << settings.depthScale << " m per unit)";
+    }
+  }
+  if (settings.sidecar) text << ", and a JSON sidecar";
+  return text.str();
+}
+
 void removeTemporaries(const std::filesystem::path& folder) {
   // The PNG writer names its temporaries ".<name>.tmp-<pid>"; a stopped run removes its own.
   std::error_code ec;
@@ -131,8 +184,13 @@ void removeTemporaries(const std::filesystem::path& folder) {
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
   (void)out;
+  const pipeline::OutputSettings outputSettings = readOutputSettings(options);
   const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
   const pipeline::OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
+  const pipeline::FrameOutputs outputs(pattern, outputSettings);
+  if (outputSettings.passes.has(render::Pass::Ids) && scene.figure.linkCount() > 65535)
+    throw InputError("--pass ids: the figure has " + std::to_string(scene.figure.linkCount()) +
+                     " links, more than the 65535 ids of a 16-bit image");
   const int frameCount = scene.frameCount();
   std::vector<int> frames =
       pipeline::parseFrameList(options.frames.value_or("0-" + std::to_string(frameCount - 1)), frameCount);
@@ -151,6 +209,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   settings.aa = parseAa(options.aa);
   settings.transparentBackground = options.background == "transparent";
   settings.showFrames = options.showFrames;
+  settings.passes = outputSettings.passes;
   settings.gl = glRequest(options.gl, processEnvironment);
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
   const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);
@@ -168,17 +227,20 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   io::PngOptions png;
   if (options.pngLevel >= 0) png.level = options.pngLevel;
   png.alpha = settings.transparentBackground;
-  const std::string stamp = pipeline::renderStamp(scene, stage, settings, png);
-  png.text = {{pipeline::kStampKeyword, stamp}};
+  const std::string stamp = pipeline::renderStamp(scene, stage, settings, png, outputSettings);
 
-  // --skip-existing keeps a frame only if it carries this run's stamp: a frame left by a render
-  // of another version of the scene, its meshes or other settings is rendered again.
+  // --skip-existing keeps a frame only if all its files are there and carry this run's stamp: a
+  // frame left by a render of another version of the scene, its meshes or other settings, or
+  // one cut short, is rendered again.
   std::vector<int> todo;
   std::size_t stale = 0;
   for (const int f : frames) {
-    if (options.skipExisting && std::filesystem::exists(pattern.path(f))) {
-      if (pipeline::isCurrentFrame(pattern.path(f), stamp)) continue;
-      ++stale;
+    if (options.skipExisting) {
+      const std::vector<pipeline::FrameFile> files = outputs.files(f);
+      if (std::any_of(files.begin(), files.end(), [](const auto& file) { return std::filesystem::exists(file.path); })) {
+        if (pipeline::isCurrentFrame(outputs, f, stamp)) continue;
+        ++stale;
+      }
     }
     todo.push_back(f);
   }
@@ -188,6 +250,8 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   progress.line("articula: " + scene.file.string() + ": " + std::to_string(todo.size()) + " of " +
                 std::to_string(frameCount) + " frames at " + std::to_string(options.width) + "x" +
                 std::to_string(options.height) + " on " + describe(renderer.context()));
+  if (outputSettings != pipeline::OutputSettings{})
+    progress.line("articula: writing " + describeOutputs(outputSettings) + " of each frame");
   const auto count = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); };
   if (todo.size() < frames.size())
     progress.line("articula: skipping " + count(frames.size() - todo.size()) + " already rendered");
@@ -198,12 +262,15 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   StopSignals signals;
   int stopped = 0;
   std::exception_ptr failure;
+  pipeline::FrameWriter writer(scene, outputs, png, stamp, options.width, options.height);
   {
-    pipeline::Encoder encoder(pipeline::kEncoderThreads, pipeline::kEncoderQueue, png,
-                              [&](int f) { progress.written(f, pattern.path(f)); });
+    pipeline::Encoder encoder(
+        pipeline::kEncoderThreads, pipeline::kEncoderQueue,
+        [&](const pipeline::RenderedFrame& frame) { writer.write(frame); },
+        [&](int f) { progress.written(f, outputs.last(f)); });
     try {
-      stopped = pipeline::renderSequence(
-          scene, renderer, camera, todo, [&](int f) { return pattern.path(f); }, encoder, [] { return StopSignals::received(); });
+      stopped = pipeline::renderSequence(scene, renderer, camera, todo, encoder,
+                                         [] { return StopSignals::received(); });
       encoder.finish();
     } catch (...) {
       failure = std::current_exception();
@@ -211,6 +278,9 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     if (!failure && !stopped) stopped = StopSignals::received();
   }  // the encoder's workers have stopped: no temporary is being written any more
   progress.finish();
+  // One warning for the whole render, even with -q: saturated depth is wrong data.
+  if (const pipeline::DepthSaturation saturation = writer.saturation(); saturation.frames > 0)
+    err << "articula: warning: " << pipeline::depthSaturationWarning(saturation, outputSettings.depthScale) << '\n';
   if (failure) {
     removeTemporaries(folder);
     std::rethrow_exception(failure);

@@ -40,6 +40,14 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   renderCmd->add_option("--background", render.background, "background [default]")
       ->check(CLI::IsMember({"default", "transparent"}));
   renderCmd->add_flag("--show-frames", render.showFrames, "draw each link's body frame as an RGB axis triad");
+  renderCmd->add_option("--pass", render.passes,
+                        "what to write of each frame, comma-separated: color, depth, ids, normals [color]");
+  renderCmd->add_option("--depth-scale", render.depthScale,
+                        "metres per unit of the 16-bit depth PNGs [0.0001, i.e. 0.1 mm]");
+  renderCmd->add_option("--depth-format", render.depthFormat, "depth as 16-bit PNG or 32-bit float EXR metres [png]")
+      ->check(CLI::IsMember({"png", "exr"}));
+  renderCmd->add_flag("--sidecar", render.sidecar,
+                      "write a JSON file beside each frame: camera K and pose, link poses, joint values");
   renderCmd->add_flag("--skip-existing", render.skipExisting, "keep frames that already exist (resume a run)");
   renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors");
   addSceneInputOptions(*renderCmd, render.input);
@@ -93,6 +101,13 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   previewCmd->add_option("--frames", preview.frames, "frames per turntable [36]")->check(CLI::Range(1, 100000));
   addSceneInputOptions(*previewCmd, preview.input);
   addGlOptions(*previewCmd, preview.gl);
+
+  VisualizeOptions visualize;
+  CLI::App* visualizeCmd =
+      app.add_subcommand("visualize", "write 8-bit pictures of depth, ids or normals images that render wrote");
+  visualizeCmd->add_option("files", visualize.files, "*.depth.png, *.depth.exr, *.ids.png or *.normals.png files")
+      ->required();
+  visualizeCmd->add_option("-o,--output", visualize.output, "the picture, with one file [FILE with .vis.png]");
 
   GlInfoOptions glInfo;
   CLI::App* glInfoCmd =
@@ -153,6 +168,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       }
       return previewCommand(preview, out, err);
     }
+    if (visualizeCmd->parsed()) return visualizeCommand(visualize, out);
     if (glInfoCmd->parsed()) return glInfoCommand(glInfo, out, err);
     err << "articula: error: no command\n" << kUsage;
     return kBadInput;

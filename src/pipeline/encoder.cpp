@@ -9,8 +9,8 @@
 
 namespace articula::pipeline {
 
-Encoder::Encoder(int threads, std::size_t capacity, io::PngOptions options, std::function<void(int)> onWritten)
-    : options_(std::move(options)), onWritten_(std::move(onWritten)), capacity_(capacity) {
+Encoder::Encoder(int threads, std::size_t capacity, WriteFrame write, std::function<void(int)> onWritten)
+    : write_(std::move(write)), onWritten_(std::move(onWritten)), capacity_(capacity) {
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -27,11 +27,11 @@ void Encoder::rethrow() {
   if (error_) std::rethrow_exception(error_);
 }
 
-void Encoder::push(int frame, image::Image image, std::filesystem::path path) {
+void Encoder::push(RenderedFrame frame) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() < capacity_ || error_; });
   rethrow();
-  queue_.push_back({frame, std::move(image), std::move(path)});
+  queue_.push_back(std::move(frame));
   lock.unlock();
   changed_.notify_all();
 }
@@ -42,10 +42,10 @@ void Encoder::finish() {
   rethrow();
 }
 
-image::Image Encoder::takeSpare() {
+RenderedFrame Encoder::takeSpare() {
   std::lock_guard lock(mutex_);
   if (spares_.empty()) return {};
-  image::Image spare = std::move(spares_.back());
+  RenderedFrame spare = std::move(spares_.back());
   spares_.pop_back();
   return spare;
 }
@@ -81,20 +81,20 @@ void Encoder::work() {
       changed_.notify_all();
       continue;
     }
-    Job job = std::move(queue_.front());
+    RenderedFrame job = std::move(queue_.front());
     queue_.pop_front();
     ++busy_;
     lock.unlock();
     changed_.notify_all();
     std::exception_ptr failure;
     try {
-      io::writePng(job.image, job.path, options_);
+      write_(job);
       if (onWritten_) onWritten_(job.frame);
     } catch (...) {
       failure = std::current_exception();
     }
     lock.lock();
-    if (spares_.size() < capacity_ + workers_.size()) spares_.push_back(std::move(job.image));
+    if (spares_.size() < capacity_ + workers_.size()) spares_.push_back(std::move(job));
     --busy_;
     if (failure && !error_) error_ = failure;
     lock.unlock();

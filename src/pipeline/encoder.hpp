@@ -1,6 +1,6 @@
 #pragma once
-// PNG encoding on worker threads while the next frame renders. The queue is bounded, so memory
-// stays flat however many frames a run has: push() blocks while `capacity` frames wait.
+// Encoding and writing on worker threads while the next frame renders. The queue is bounded, so
+// memory stays flat however many frames a run has: push() blocks while `capacity` frames wait.
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -10,8 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "image/image.hpp"
-#include "io/png.hpp"
+#include "pipeline/rendered_frame.hpp"
 
 namespace articula::pipeline {
 
@@ -19,39 +18,38 @@ namespace articula::pipeline {
 inline constexpr int kEncoderThreads = 2;
 inline constexpr std::size_t kEncoderQueue = 3;
 
+// Writes every file of one frame (FrameWriter::write); called on several worker threads at once.
+using WriteFrame = std::function<void(const RenderedFrame&)>;
+
 class Encoder {
  public:
-  // onWritten(frame) runs on a worker thread after a frame's PNG is in place.
-  Encoder(int threads, std::size_t capacity, io::PngOptions options, std::function<void(int)> onWritten);
+  // write(frame) encodes and writes a frame's files; onWritten(frame number) runs on the same
+  // worker thread after it returns.
+  Encoder(int threads, std::size_t capacity, WriteFrame write, std::function<void(int)> onWritten);
   ~Encoder();  // finishes the queued frames
   Encoder(const Encoder&) = delete;
   Encoder& operator=(const Encoder&) = delete;
 
   // Queues one frame. Rethrows the first error a worker met (e.g. a full disk), so the render
   // loop stops at once.
-  void push(int frame, image::Image image, std::filesystem::path path);
+  void push(RenderedFrame frame);
   // Waits for every queued frame; rethrows the first error.
   void finish();
-  // An image whose storage a written frame has given back (or an empty one): reusing it spares
-  // the page faults of a fresh frame-sized allocation on every frame.
-  image::Image takeSpare();
+  // A frame whose storage a written frame has given back (or an empty one): reusing it spares
+  // the page faults of fresh frame-sized allocations on every frame.
+  RenderedFrame takeSpare();
 
  private:
-  struct Job {
-    int frame;
-    image::Image image;
-    std::filesystem::path path;
-  };
   void work();
   void rethrow();
 
-  io::PngOptions options_;
+  WriteFrame write_;
   std::function<void(int)> onWritten_;
   std::size_t capacity_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<Job> queue_;
-  std::vector<image::Image> spares_;
+  std::deque<RenderedFrame> queue_;
+  std::vector<RenderedFrame> spares_;
   int busy_ = 0;
   bool closing_ = false;
   std::exception_ptr error_;

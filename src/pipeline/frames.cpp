@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "common/error.hpp"
+#include "scene/diagnostics.hpp"
 
 namespace articula::pipeline {
 namespace {
@@ -65,6 +66,7 @@ OutputPattern::OutputPattern(std::string pattern) : pattern_(std::move(pattern))
     while (end < pattern_.size() && pattern_[end] == '#') ++end;
     if (pattern_.find('#', end) != std::string::npos) throw bad("has more than one run of '#'");
     prefix_ = pattern_.substr(0, hash);
+    field_ = pattern_.substr(hash, end - hash);
     suffix_ = pattern_.substr(end);
     width_ = static_cast<int>(end - hash);
   } else if (percent != std::string::npos) {
@@ -77,6 +79,7 @@ OutputPattern::OutputPattern(std::string pattern) : pattern_(std::move(pattern))
       throw bad("has a field width over 12");
     if (pattern_.find('%', i) != std::string::npos) throw bad("has more than one '%' field");
     prefix_ = pattern_.substr(0, percent);
+    field_ = pattern_.substr(percent, i + 1 - percent);
     suffix_ = pattern_.substr(i + 1);
     width_ = static_cast<int>(w);
   } else {
@@ -91,6 +94,36 @@ std::string OutputPattern::path(int frame) const {
   std::string number = std::to_string(frame);
   if (static_cast<int>(number.size()) < width_) number.insert(0, static_cast<std::size_t>(width_) - number.size(), '0');
   return prefix_ + number + suffix_;
+}
+
+OutputPattern OutputPattern::beside(std::string_view tail) const {
+  const std::size_t dot = suffix_.rfind('.');
+  return OutputPattern(prefix_ + field_ + suffix_.substr(0, dot) + std::string(tail));
+}
+
+render::PassSet parsePassList(std::string_view spec) {
+  std::vector<std::string_view> names;
+  for (const render::Pass pass : render::kAllPasses) names.push_back(render::name(pass));
+  const auto list = [&] { return scene::nameList(names, " or "); };
+  render::PassSet passes;
+  std::size_t start = 0;
+  while (start <= spec.size()) {
+    std::size_t comma = spec.find(',', start);
+    if (comma == std::string_view::npos) comma = spec.size();
+    const std::string_view part = spec.substr(start, comma - start);
+    if (part.empty())
+      throw InputError("--pass '" + std::string(spec) + "': an empty pass name (use " + list() +
+                       ", separated by commas)");
+    const std::optional<render::Pass> pass = render::passNamed(part);
+    if (!pass) {
+      const std::string suggestion = scene::didYouMean(part, names);
+      throw InputError("--pass '" + std::string(spec) + "': unknown pass " + scene::quote(part) +
+                       (suggestion.empty() ? " (use " + list() + ")" : suggestion));
+    }
+    passes.add(*pass);
+    start = comma + 1;
+  }
+  return passes;
 }
 
 Shard parseShard(std::string_view spec) {

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "render/passes.hpp"
+
 namespace articula::pipeline {
 
 // "A-B" (inclusive), "A-BxS" (every S-th from A), "N", and comma lists of these, e.g. "0-10,20,30-40x5".
@@ -20,9 +22,15 @@ class OutputPattern {
   std::string path(int frame) const;
   const std::string& text() const { return pattern_; }
 
+  // The pattern of a file beside each frame: the file name's extension (from its last '.' after
+  // the frame number; none when there is no '.' there) replaced by `tail`:
+  // out/frame_####.png with ".depth.png" gives out/frame_####.depth.png, out/frame_#### gives
+  // out/frame_####.depth.png too.
+  OutputPattern beside(std::string_view tail) const;
+
  private:
   std::string pattern_;
-  std::string prefix_, suffix_;
+  std::string prefix_, field_, suffix_;  // field_: the frame number's field as written ("####")
   int width_ = 0;
 };
 
@@ -39,6 +47,11 @@ Shard parseShard(std::string_view spec);
 // Kubernetes' JOB_COMPLETION_INDEX with count (required then). getenv is passed in for tests.
 Shard shardFromEnvironment(const char* (*getenv)(const char*), int count);
 std::vector<int> shardFrames(const std::vector<int>& frames, const Shard& shard);
+
+// "color,depth,ids,normals": render pass names (render::name) separated by commas, in any order,
+// at least one; a name given twice counts once. An unknown name is an InputError that suggests
+// the closest pass.
+render::PassSet parsePassList(std::string_view spec);
 
 // "WxH" with 1 <= W, H <= kMaxImageSide (checked before anything is allocated).
 constexpr int kMaxImageSide = 8192;

@@ -1,13 +1,14 @@
 #include "pipeline/render_stamp.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "common/fingerprint.hpp"
 
 namespace articula::pipeline {
 std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
-                        const io::PngOptions& png) {
+                        const io::PngOptions& png, const OutputSettings& outputs) {
   // Continued from the scene text's fingerprint: the same value as hashing the text itself here.
   Fingerprint f(scene.textFingerprint);
   for (const geometry::Mesh& mesh : stage.meshes)
@@ -23,11 +24,29 @@ std::string renderStamp(const scene::Scene& scene, const Stage& stage, const ren
                                std::int64_t{settings.backFaceCulling}, std::int64_t{png.level}, std::int64_t(png.filter),
                                std::int64_t{png.alpha}})
     f.add(v);
+  // Only what differs from colour alone: those renders keep the stamps they had before.
+  if (outputs != OutputSettings{}) {
+    double scale = outputs.depthScale;
+    std::int64_t scaleBits = 0;
+    std::memcpy(&scaleBits, &scale, sizeof scale);
+    for (const std::int64_t v : {std::int64_t{outputs.passes.bits()}, std::int64_t(outputs.depthFormat), scaleBits,
+                                 std::int64_t{outputs.sidecar}})
+      f.add(v);
+  }
   return "articula " ARTICULA_VERSION " render " + f.hex();
 }
 
 bool isCurrentFrame(const std::filesystem::path& path, const std::string& stamp) {
   return io::readPngText(path, kStampKeyword) == stamp;
+}
+
+bool isCurrentFrame(const FrameOutputs& outputs, int frame, const std::string& stamp) {
+  for (const FrameFile& file : outputs.files(frame)) {
+    const bool png = file.kind != FileKind::Sidecar &&
+                     !(file.kind == FileKind::Depth && outputs.settings().depthFormat == DepthFormat::Exr);
+    if (png ? !isCurrentFrame(file.path, stamp) : !std::filesystem::exists(file.path)) return false;
+  }
+  return true;
 }
 
 }  // namespace articula::pipeline

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "io/png.hpp"
+#include "pipeline/outputs.hpp"
 #include "pipeline/stage.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
@@ -15,13 +16,19 @@ namespace articula::pipeline {
 inline constexpr const char* kStampKeyword = "articula";
 
 // "articula <version> render <16 hex digits>": a fingerprint (not a defence against forgery) of
-// articula's version, the scene file's text (its fingerprint), the meshes as loaded, and the render and PNG
-// settings. Equal inputs give equal stamps.
+// articula's version, the scene file's text (its fingerprint), the meshes as loaded, the render
+// and PNG settings, and what else a frame writes (its passes, their formats, the sidecar; a
+// render of colour alone has the stamp it had before passes existed). Equal inputs give equal
+// stamps.
 std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
-                        const io::PngOptions& png);
+                        const io::PngOptions& png, const OutputSettings& outputs = {});
 
 // Whether the PNG at path carries this stamp, i.e. is a frame this run would write as it is.
 // False for a missing, unreadable or unstamped file.
 bool isCurrentFrame(const std::filesystem::path& path, const std::string& stamp);
+
+// Whether every file of frame f is in place and made by the render of this stamp: all exist and
+// the PNGs among them carry the stamp (the last one written, always an image, among them).
+bool isCurrentFrame(const FrameOutputs& outputs, int frame, const std::string& stamp);
 
 }  // namespace articula::pipeline

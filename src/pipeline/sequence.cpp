@@ -5,17 +5,17 @@
 namespace articula::pipeline {
 
 int renderSequence(const scene::Scene& scene, render::Renderer& renderer,
-                   const geometry::Camera& camera, const std::vector<int>& frames,
-                   const std::function<std::filesystem::path(int)>& pathOf, Encoder& encoder,
+                   const geometry::Camera& camera, const std::vector<int>& frames, Encoder& encoder,
                    const std::function<int()>& stop) {
-  std::vector<double> q;
-  std::vector<Eigen::Isometry3d> X_WL;
   for (const int f : frames) {
     if (const int signal = stop(); signal != 0) return signal;
-    poseAt(scene, scene.frameTime(f), q, X_WL);
-    image::Image frame = encoder.takeSpare();  // a written frame's storage: no page faults
-    renderer.draw(X_WL, camera, frame);
-    encoder.push(f, std::move(frame), pathOf(f));
+    RenderedFrame frame = encoder.takeSpare();  // a written frame's storage: no page faults
+    frame.frame = f;
+    frame.time = scene.frameTime(f);
+    frame.camera = camera;
+    poseAt(scene, frame.time, frame.q, frame.X_WL);
+    renderer.draw(frame.X_WL, camera, frame.images);
+    encoder.push(std::move(frame));
   }
   return 0;
 }

@@ -1,4 +1,4 @@
-// The PNG encoder behind `articula render`: frames written whole and in place, a worker's error
+// The encoder behind `articula render`: frames written whole and in place, a worker's error
 // rethrown on the render thread, storage recycled, and the workers below the caller's priority.
 #include "pipeline/encoder.hpp"
 
@@ -48,6 +48,18 @@ class EncoderTest : public ::testing::Test {
   }
   fs::path path(int f) const { return dir_ / ("frame_" + std::to_string(f) + ".png"); }
 
+  // A frame to queue, its colour frameImage(f).
+  static RenderedFrame frame(int f) {
+    RenderedFrame r;
+    r.frame = f;
+    r.images.color = frameImage(f);
+    return r;
+  }
+  // Writes a frame's colour to path(f), as the frame writer writes colour frames.
+  WriteFrame writeColour() const {
+    return [this](const RenderedFrame& r) { io::writePng(r.images.color, path(r.frame)); };
+  }
+
   fs::path dir_;
 };
 
@@ -55,11 +67,11 @@ TEST_F(EncoderTest, WritesEveryQueuedFrameAsItsOwnPngAndCallsBackOncePerFrame) {
   std::mutex mutex;
   std::multiset<int> written;
   {
-    Encoder encoder(kEncoderThreads, kEncoderQueue, {}, [&](int f) {
+    Encoder encoder(kEncoderThreads, kEncoderQueue, writeColour(), [&](int f) {
       std::lock_guard lock(mutex);
       written.insert(f);
     });
-    for (int f = 0; f < 12; ++f) encoder.push(f, frameImage(f), path(f));
+    for (int f = 0; f < 12; ++f) encoder.push(frame(f));
     encoder.finish();
   }
   std::multiset<int> expected;
@@ -75,11 +87,13 @@ TEST_F(EncoderTest, WritesEveryQueuedFrameAsItsOwnPngAndCallsBackOncePerFrame) {
 }
 
 TEST_F(EncoderTest, AWorkersErrorIsRethrownOnTheRenderThreadAndNothingMoreIsWritten) {
-  Encoder encoder(1, 1, {}, nullptr);
-  encoder.push(0, frameImage(0), dir_ / "missing-folder" / "frame_0.png");
+  Encoder encoder(1, 1, [this](const RenderedFrame& r) {
+    io::writePng(r.images.color, r.frame == 0 ? dir_ / "missing-folder" / "frame_0.png" : path(r.frame));
+  }, nullptr);
+  encoder.push(frame(0));
   bool threw = false;
   try {
-    for (int f = 1; f < 50; ++f) encoder.push(f, frameImage(f), path(f));
+    for (int f = 1; f < 50; ++f) encoder.push(frame(f));
     encoder.finish();
   } catch (const EnvironmentError& e) {
     threw = true;
@@ -92,22 +106,22 @@ TEST_F(EncoderTest, AWorkersErrorIsRethrownOnTheRenderThreadAndNothingMoreIsWrit
 }
 
 TEST_F(EncoderTest, AWrittenFramesStorageComesBackAsASpare) {
-  Encoder encoder(1, 2, {}, nullptr);
-  EXPECT_TRUE(encoder.takeSpare().rgba.empty()) << "nothing written yet";
-  encoder.push(0, frameImage(0), path(0));
+  Encoder encoder(1, 2, writeColour(), nullptr);
+  EXPECT_TRUE(encoder.takeSpare().images.color.rgba.empty()) << "nothing written yet";
+  encoder.push(frame(0));
   encoder.finish();
-  const image::Image spare = encoder.takeSpare();
-  EXPECT_EQ(spare.rgba.size(), frameImage(0).rgba.size());
+  const RenderedFrame spare = encoder.takeSpare();
+  EXPECT_EQ(spare.images.color.rgba.size(), frameImage(0).rgba.size());
 }
 
 TEST_F(EncoderTest, WorkersRunTenNiceLevelsBelowTheCaller) {
   const int caller = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)));
   std::atomic<int> worker{-100};
   {
-    Encoder encoder(1, 1, {}, [&](int) {
+    Encoder encoder(1, 1, writeColour(), [&](int) {
       worker = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)));
     });
-    encoder.push(0, frameImage(0), path(0));
+    encoder.push(frame(0));
     encoder.finish();
   }
   EXPECT_EQ(worker.load(), std::min(caller + 10, 19));

@@ -37,6 +37,41 @@ TEST(OutputPatternTest, RejectsPatternsWithoutOneField) {
     EXPECT_THROW(OutputPattern{bad}, InputError) << bad;
 }
 
+TEST(OutputPatternTest, BesideReplacesTheFileNamesExtension) {
+  EXPECT_EQ(OutputPattern("out/f_####.png").beside(".depth.png").path(42), "out/f_0042.depth.png");
+  EXPECT_EQ(OutputPattern("out/f_%04d.png").beside(".json").path(42), "out/f_0042.json");
+  EXPECT_EQ(OutputPattern("out/f_####").beside(".ids.png").path(7), "out/f_0007.ids.png");
+  EXPECT_EQ(OutputPattern("out.v2/f_####_left.png").beside(".json").path(7), "out.v2/f_0007_left.json");
+  EXPECT_EQ(OutputPattern("out/f.####.x.png").beside(".json").path(7), "out/f.0007.x.json");
+  // A dot before the number is not the extension: the frame number stays.
+  EXPECT_EQ(OutputPattern("out/f.%d").beside(".json").path(7), "out/f.7.json");
+}
+
+TEST(PassList, TakesNamesInAnyOrderOnceEach) {
+  using render::Pass;
+  EXPECT_EQ(parsePassList("color"), (render::PassSet{Pass::Color}));
+  EXPECT_EQ(parsePassList("ids,depth"), (render::PassSet{Pass::Depth, Pass::Ids}));
+  EXPECT_EQ(parsePassList("normals,color,depth,ids,depth"),
+            (render::PassSet{Pass::Color, Pass::Depth, Pass::Ids, Pass::Normals}));
+}
+
+TEST(PassList, AnUnknownNameSuggestsTheClosestPass) {
+  const auto message = [](const char* spec) {
+    try {
+      parsePassList(spec);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("color,dpeth"), "--pass 'color,dpeth': unknown pass 'dpeth' (did you mean 'depth'?)");
+  EXPECT_EQ(message("colour"), "--pass 'colour': unknown pass 'colour' (did you mean 'color'?)");
+  EXPECT_EQ(message("segmentation"),
+            "--pass 'segmentation': unknown pass 'segmentation' (use color, depth, ids or normals)");
+  EXPECT_EQ(message("color,"), "--pass 'color,': an empty pass name (use color, depth, ids or normals, separated by commas)");
+  EXPECT_EQ(message(""), "--pass '': an empty pass name (use color, depth, ids or normals, separated by commas)");
+}
+
 TEST(ImageSize, IsRefusedBeforeAllocating) {
   int w = 0, h = 0;
   parseSize("320x240", w, h);

@@ -1,0 +1,63 @@
+#pragma once
+// Which files a rendered frame produces and what they are called: the one place that knows. The
+// colour frame is named by the output pattern; every other file of the frame sits beside it, its
+// kind before the extension (frame_0042.png, frame_0042.depth.png, frame_0042.ids.png,
+// frame_0042.normals.png, frame_0042.json). A new kind of output is a FileKind, a row in
+// FrameOutputs' constructor and a branch in FrameWriter::write.
+#include <filesystem>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "pipeline/frames.hpp"
+#include "render/passes.hpp"
+
+namespace articula::pipeline {
+
+// How the depth pass is stored.
+enum class DepthFormat {
+  Png16,  // 16-bit grey PNG, round(depth / depthScale), 0 = nothing drawn
+  Exr,    // OpenEXR, 32-bit float metres in channel Z, 0 = nothing drawn
+};
+std::string_view name(DepthFormat format);  // "png", "exr", as --depth-format spells them
+
+// What `articula render` writes besides the frame numbers and the pattern.
+struct OutputSettings {
+  render::PassSet passes{render::Pass::Color};
+  DepthFormat depthFormat = DepthFormat::Png16;
+  double depthScale = 1e-4;  // metres per unit of a 16-bit depth PNG (0.1 mm, as the BOP benchmark)
+  bool sidecar = false;      // a JSON file of the frame's camera, poses and joint values
+  bool operator==(const OutputSettings&) const = default;
+};
+
+// The kinds of file a frame can produce, in the order a frame's files are written.
+enum class FileKind { Sidecar, Depth, Ids, Normals, Color };
+std::string_view name(FileKind kind);  // "sidecar", "depth", "ids", "normals", "color"
+
+struct FrameFile {
+  FileKind kind;
+  std::filesystem::path path;
+};
+
+class FrameOutputs {
+ public:
+  // The files of `settings` named from `pattern` (the colour frames'). Throws InputError when two
+  // kinds would get the same name (e.g. a pattern ending in .json with the sidecar on).
+  FrameOutputs(const OutputPattern& pattern, const OutputSettings& settings);
+
+  const OutputSettings& settings() const { return settings_; }
+  // Every file frame f produces, in the order they are written: the sidecar, depth, ids, normals,
+  // colour (those asked for). The last is always an image: a frame whose last file is in place
+  // was written whole.
+  std::vector<FrameFile> files(int frame) const;
+  // The file of one kind for frame f (a kind that `settings` produces).
+  std::filesystem::path path(int frame, FileKind kind) const;
+  // The last file written of frame f (see files).
+  std::filesystem::path last(int frame) const;
+
+ private:
+  OutputSettings settings_;
+  std::vector<std::pair<FileKind, OutputPattern>> patterns_;  // in writing order
+};
+
+}  // namespace articula::pipeline

@@ -1,0 +1,98 @@
+// The files a frame produces: their names beside the colour frame, the order they are written
+// in (the last always an image), names that would clash refused, and the docs naming them all.
+#include "pipeline/outputs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/error.hpp"
+#include "support/paths.hpp"
+
+namespace articula::pipeline {
+namespace {
+
+using render::Pass;
+
+std::vector<std::string> names(const FrameOutputs& outputs, int frame) {
+  std::vector<std::string> list;
+  for (const FrameFile& file : outputs.files(frame)) list.push_back(std::string(name(file.kind)) + " " + file.path.string());
+  return list;
+}
+
+TEST(FrameOutputs, ColourAloneIsThePatternsFile) {
+  const FrameOutputs outputs(OutputPattern("out/ur5/frame_####.png"), {});
+  EXPECT_EQ(names(outputs, 42), std::vector<std::string>{"color out/ur5/frame_0042.png"});
+  EXPECT_EQ(outputs.last(42), "out/ur5/frame_0042.png");
+}
+
+TEST(FrameOutputs, EveryPassSitsBesideTheColourFrameWrittenBeforeIt) {
+  OutputSettings settings;
+  settings.passes = {Pass::Color, Pass::Depth, Pass::Ids, Pass::Normals};
+  settings.sidecar = true;
+  const FrameOutputs outputs(OutputPattern("out/ur5/frame_####.png"), settings);
+  EXPECT_EQ(names(outputs, 42), (std::vector<std::string>{
+                                    "sidecar out/ur5/frame_0042.json", "depth out/ur5/frame_0042.depth.png",
+                                    "ids out/ur5/frame_0042.ids.png", "normals out/ur5/frame_0042.normals.png",
+                                    "color out/ur5/frame_0042.png"}));
+  EXPECT_EQ(outputs.path(42, FileKind::Ids), "out/ur5/frame_0042.ids.png");
+  settings.depthFormat = DepthFormat::Exr;
+  EXPECT_EQ(FrameOutputs(OutputPattern("out/f_%03d.png"), settings).path(7, FileKind::Depth), "out/f_007.depth.exr");
+}
+
+TEST(FrameOutputs, WithoutColourTheNamesStillComeFromThePatternAndTheLastIsAnImage) {
+  OutputSettings settings;
+  settings.passes = {Pass::Depth, Pass::Ids};
+  settings.sidecar = true;
+  const FrameOutputs outputs(OutputPattern("data/f_####.png"), settings);
+  EXPECT_EQ(names(outputs, 3), (std::vector<std::string>{"sidecar data/f_0003.json", "depth data/f_0003.depth.png",
+                                                         "ids data/f_0003.ids.png"}));
+  EXPECT_EQ(outputs.last(3), "data/f_0003.ids.png");
+  EXPECT_THROW(outputs.path(3, FileKind::Color), std::invalid_argument);
+}
+
+TEST(FrameOutputs, NamesThatWouldClashAreAnInputError) {
+  OutputSettings settings;
+  settings.sidecar = true;
+  try {
+    FrameOutputs(OutputPattern("out/f_####.json"), settings);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "output pattern 'out/f_####.json': the sidecars and the colour frames would both be named "
+              "'out/f_0000.json' (use a pattern ending in .png)");
+  }
+  // A pattern that looks like a pass's file is no clash: its passes get their own names.
+  settings.sidecar = false;
+  settings.passes = {Pass::Color, Pass::Depth};
+  EXPECT_EQ(FrameOutputs(OutputPattern("out/f_####.depth.png"), settings).path(0, FileKind::Depth),
+            "out/f_0000.depth.depth.png");
+}
+
+// Each pass is one table (render::kAllPasses): the CLI's documentation must name every pass and
+// the file it is written to.
+TEST(FrameOutputs, TheCliDocsNameEveryPassAndItsFile) {
+  std::ifstream file(test::sourcePath("docs/cli.md"));
+  ASSERT_TRUE(file) << "cannot read docs/cli.md";
+  std::stringstream text;
+  text << file.rdbuf();
+  OutputSettings settings;
+  for (const Pass pass : render::kAllPasses) {
+    settings.passes.add(pass);
+    EXPECT_NE(text.str().find("`" + std::string(render::name(pass)) + "`"), std::string::npos)
+        << "docs/cli.md does not name the pass " << render::name(pass);
+  }
+  settings.sidecar = true;
+  for (const FrameFile& f : FrameOutputs(OutputPattern("frame_####.png"), settings).files(42))
+    EXPECT_NE(text.str().find("`" + f.path.string() + "`"), std::string::npos)
+        << "docs/cli.md does not name the file " << f.path;
+  settings.depthFormat = DepthFormat::Exr;
+  EXPECT_NE(text.str().find("`" + FrameOutputs(OutputPattern("frame_####.png"), settings).path(42, FileKind::Depth).string() + "`"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace articula::pipeline
