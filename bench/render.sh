@@ -3,6 +3,7 @@
 #
 #   bench/render.sh BUILD_DIR [REPEATS] [BACKEND]
 #   bench/render.sh BUILD_DIR --compare-backends [PAIRS]
+#   bench/render.sh BUILD_DIR --passes [PAIRS]
 #
 # BUILD_DIR must hold a Release build of `articula` and, for the stage figures, of
 # `bench/bench_render_stages` (configure with -DARTICULA_BUILD_BENCH=ON). Generates the reference
@@ -16,6 +17,11 @@
 # --compare-backends: only egl-surfaceless against osmesa, alternated in one run (A B A B, PAIRS
 # pairs, default 3): the whole process's frames/s (120 frames, 1280x720, msaa) and the time to
 # the first PNG (median of 5 per pair), each back end's median and range over the pairs.
+#
+# --passes: only the cost of the depth and ids passes (docs/PERFORMANCE.md, "Passes (issue 15)"):
+# 1280x720, msaa, colour alone against --pass color,depth,ids, PAIRS alternated pairs (default 5)
+# of render only and end to end (bench_render_stages passes, 120 frames) and of the whole
+# `articula render` process, then the 16-bit PNG encode times of one frame's depth and ids.
 set -euo pipefail
 
 if [[ $# -lt 1 ]]; then
@@ -24,9 +30,14 @@ if [[ $# -lt 1 ]]; then
 fi
 build=$(cd "$1" && pwd)
 compare=0
+passes=0
 if [[ ${2:-} == --compare-backends ]]; then
   compare=1
   pairs=${3:-3}
+  repeats=1
+elif [[ ${2:-} == --passes ]]; then
+  passes=1
+  pairs=${3:-5}
   repeats=1
 else
   repeats=${2:-3}
@@ -77,6 +88,8 @@ echo
 echo "- CPU: $(lscpu | sed -n 's/^Model name:[[:space:]]*//p'), nproc $(nproc)"
 if ((compare)); then
   for backend in egl-surfaceless osmesa; do echo "- $backend: \`$(header_line --gl "$backend")\`"; done
+elif ((passes)); then
+  echo "- GL back end (${ARTICULA_GL:-auto}), articula's first line: \`$(header_line)\`"
 else
   echo "- GL back end (${ARTICULA_GL:-auto}), articula's first line: \`$(header_line)\`"
 fi
@@ -105,6 +118,43 @@ if ((compare)); then
   for backend in egl-surfaceless osmesa; do
     echo "| $backend | $(summary <<<"${fps[$backend]}") | $(summary <<<"${ttf[$backend]}") | ${fps[$backend]% } |"
   done
+  echo
+  echo "Load average at the end: $(load)"
+  exit 0
+fi
+
+if ((passes)); then
+  ((have_stages)) || { echo "render.sh: --passes needs $stages" >&2; exit 2; }
+  echo "## Passes: colour alone vs --pass color,depth,ids, $frames frames at $size, msaa, $pairs alternated pairs"
+  echo
+  line=$("$stages" passes "$scene" "$size" msaa "$frames" "$pairs" "$data" color,depth,ids)
+  f() { echo "$line" | field "$1"; }
+  cost() { awk -v c="$(f "$1")" -v a="$(f "$1_min")" -v b="$(f "$1_max")" 'BEGIN {printf "%+.0f%% (%+.0f to %+.0f%%)", 100 * c, 100 * a, 100 * b}'; }
+  whole_seconds() { render_seconds "$scene" --frames "0-$((frames - 1))" --size "$size" --aa msaa "$@"; }
+  colour_runs="" passes_runs="" pair_costs=""
+  for pair in $(seq "$pairs"); do
+    if ((pair % 2)); then
+      a=$(whole_seconds); b=$(whole_seconds --pass color,depth,ids)
+    else
+      b=$(whole_seconds --pass color,depth,ids); a=$(whole_seconds)
+    fi
+    colour_runs+="$a " passes_runs+="$b " pair_costs+="$(awk -v a="$a" -v b="$b" 'BEGIN {printf "%.4f", b / a - 1}') "
+    echo "whole-process pair $pair done, load $(load)" >&2
+  done
+  colour_s=$(tr ' ' '\n' <<<"$colour_runs" | grep . | median)
+  passes_s=$(tr ' ' '\n' <<<"$passes_runs" | grep . | median)
+  whole_cost=$(tr ' ' '\n' <<<"$pair_costs" | grep . | sort -g | awk '{a[NR]=$1} END {m = NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2; printf "%+.0f%% (%+.0f to %+.0f%%)", 100 * m, 100 * a[1], 100 * a[NR]}')
+  echo "| measurement | colour alone (frames/s) | colour + depth + ids (frames/s) | cost (range over the pairs) |"
+  echo "|---|---|---|---|"
+  echo "| render only (pose, draw, read back) | $(f render_color_fps) | $(f render_passes_fps) | $(cost render_cost) |"
+  echo "| end to end (the CLI's loop, encoder and files) | $(f e2e_color_fps) | $(f e2e_passes_fps) | $(cost e2e_cost) |"
+  echo "| whole process (\`articula render\`, median of $pairs) | $(awk -v n="$frames" -v s="$colour_s" 'BEGIN {printf "%.2f", n / s}') | $(awk -v n="$frames" -v s="$passes_s" 'BEGIN {printf "%.2f", n / s}') | $whole_cost |"
+  echo
+  echo "One frame's PNGs, one thread, median of 5 (ms, KiB):"
+  echo
+  echo "| image | size | zlib level | filter | encode (ms) | size (KiB) |"
+  echo "|---|---|---|---|---|---|"
+  "$stages" png "$scene" "$size" "$data" passes | grep -E '^\| (colour|depth|ids) \| [^|]* \| 1 \| None'
   echo
   echo "Load average at the end: $(load)"
   exit 0

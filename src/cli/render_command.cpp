@@ -148,7 +148,7 @@ pipeline::OutputSettings readOutputSettings(const RenderOptions& options) {
   return settings;
 }
 
-// "color, depth (16-bit PNG, 0.0001 m per unit) and ids, and a sidecar", for the header.
+// "color, depth (16-bit PNG, 0.0001 m per unit) and ids, and a JSON sidecar", for the header.
 std::string describeOutputs(const pipeline::OutputSettings& settings) {
   std::ostringstream text;
   text.precision(15);
