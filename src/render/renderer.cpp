@@ -434,11 +434,10 @@ struct Renderer::Impl {
                                   " link poses were given");
   }
 
-  void drawColor(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f, image::Image& out) {
+  void drawColorPasses(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
     if (settings.shadows) shadowPass(X_WL, f);
     mainPass(X_WL, f);
     targets.resolve(fxaaProgram, emptyVao.id());
-    readBack(out);
   }
 
   void finishFrame() {
@@ -452,7 +451,8 @@ struct Renderer::Impl {
       throw std::invalid_argument("render: draw(image) draws colour, which these settings leave out");
     checkPoses(X_WL);
     context->makeCurrent();
-    drawColor(X_WL, setUpFrame(X_WL, camera), out);
+    drawColorPasses(X_WL, setUpFrame(X_WL, camera));
+    readBack(out);
     finishFrame();
   }
 
@@ -460,11 +460,13 @@ struct Renderer::Impl {
     checkPoses(X_WL);
     context->makeCurrent();
     const FrameSetup f = setUpFrame(X_WL, camera);
-    if (settings.passes.has(Pass::Color)) drawColor(X_WL, f, out.color);
-    if (settings.passes.anyBesidesColor()) {
-      passesPass(X_WL, f, camera);
-      readBackPasses(out);
-    }
+    const bool color = settings.passes.has(Pass::Color), others = settings.passes.anyBesidesColor();
+    // Everything is drawn before anything is read back: a read-back waits for the rasteriser, and
+    // llvmpipe rasterises the colour on its threads while this one sets up the other passes.
+    if (color) drawColorPasses(X_WL, f);
+    if (others) passesPass(X_WL, f, camera);
+    if (color) readBack(out.color);
+    if (others) readBackPasses(out);
     finishFrame();
   }
 };
