@@ -138,6 +138,11 @@ TEST(PassesEndToEnd, ExrDepthIsMetresReadBackWithOpenExrAndColourMayBeLeftOut) {
   file.readPixels(window.min.y, window.max.y);
   EXPECT_NEAR(depth[60 * 160 + 80], 2.9, 1e-5) << "the centre of the view is on the board";
   EXPECT_EQ(depth[0], 0.0f) << "nothing drawn in the corner";
+  std::string out;
+  ASSERT_EQ(test::runShell(test::articulaExe() + " visualize " + (dir / "f_0002.depth.exr").string(), &out), 0) << out;
+  const image::Image picture = io::readPng(dir / "f_0002.depth.vis.png");
+  EXPECT_EQ(picture.pixel(0, 0)[0], 0);
+  EXPECT_GE(picture.pixel(80, 60)[0], 40);
 }
 
 TEST(PassesEndToEnd, DepthBeyondTheScaleSaturatesWithOneWarningForTheRender) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,16 @@ TEST(OutputPatternTest, BesideReplacesTheFileNamesExtension) {
   EXPECT_EQ(OutputPattern("out/f.####.x.png").beside(".json").path(7), "out/f.0007.x.json");
   // A dot before the number is not the extension: the frame number stays.
   EXPECT_EQ(OutputPattern("out/f.%d").beside(".json").path(7), "out/f.7.json");
+}
+
+TEST(PassList, EveryPassHasItsOwnNameThatReadsBack) {
+  std::set<std::string_view> names;
+  for (const render::Pass pass : render::kAllPasses) {
+    EXPECT_EQ(render::passNamed(render::name(pass)), pass);
+    names.insert(render::name(pass));
+  }
+  EXPECT_EQ(names.size(), render::kAllPasses.size());
+  EXPECT_EQ(render::kAllPasses.size(), static_cast<std::size_t>(render::Pass::Normals) + 1) << "every member listed";
 }
 
 TEST(PassList, TakesNamesInAnyOrderOnceEach) {
