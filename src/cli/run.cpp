@@ -49,7 +49,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   renderCmd->add_flag("--sidecar", render.sidecar,
                       "write a JSON file beside each frame: camera K and pose, link poses, joint values");
   renderCmd->add_flag("--skip-existing", render.skipExisting, "keep frames that already exist (resume a run)");
-  renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors");
+  renderCmd->add_flag("-q,--quiet", render.quiet, "print nothing but errors and warnings");
   addSceneInputOptions(*renderCmd, render.input);
   auto* shardOpt = renderCmd->add_option("--shard", render.shard, "render only shard K of N (K/N, contiguous chunks)");
   renderCmd->add_flag("--shard-from-env", render.shardFromEnv,
