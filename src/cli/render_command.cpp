@@ -1,10 +1,13 @@
 // `articula render`: the main job. Frames are rendered on this thread (one GL context per
-// process) and encoded to PNG on worker threads, or handed in order to ffmpeg (a video) or to
-// stdout by one worker thread; every frame is a pure function of (scene, f).
+// process) and encoded on worker threads (colour PNGs, the other passes, sidecars), or handed in
+// order to ffmpeg (a video) or to stdout by one worker thread; every frame is a pure function of
+// (scene, f).
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <exception>
 #include <cstdlib>
@@ -24,8 +27,10 @@
 #include "io/png.hpp"
 #include "io/video_writer.hpp"
 #include "pipeline/encoder.hpp"
+#include "pipeline/frame_writer.hpp"
 #include "pipeline/frames.hpp"
 #include "pipeline/output.hpp"
+#include "pipeline/outputs.hpp"
 #include "pipeline/render_stamp.hpp"
 #include "pipeline/renderer_setup.hpp"
 #include "pipeline/sequence.hpp"
@@ -123,6 +128,54 @@ render::AntiAliasing parseAa(const std::string& name) {
   return render::AntiAliasing::Msaa;
 }
 
+// --pass, --depth-scale, --depth-format and --sidecar, checked together.
+pipeline::OutputSettings readOutputSettings(const RenderOptions& options) {
+  using render::Pass;
+  pipeline::OutputSettings settings;
+  settings.passes = pipeline::parsePassList(options.passes);
+  settings.depthFormat = options.depthFormat == "exr" ? pipeline::DepthFormat::Exr : pipeline::DepthFormat::Png16;
+  settings.sidecar = options.sidecar;
+  const bool depth = settings.passes.has(Pass::Depth);
+  if (settings.depthFormat == pipeline::DepthFormat::Exr && !depth)
+    throw InputError("--depth-format exr: the depth pass is not rendered (add it: --pass " + options.passes +
+                     ",depth)");
+  if (options.depthScale) {
+    const std::string& text = *options.depthScale;
+    double scale = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), scale);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(scale) || scale <= 0)
+      throw InputError("--depth-scale '" + text +
+                       "': not a positive number of metres per unit (e.g. 0.0001: a unit is 0.1 mm)");
+    if (!depth)
+      throw InputError("--depth-scale: the depth pass is not rendered (add it: --pass " + options.passes + ",depth)");
+    if (settings.depthFormat == pipeline::DepthFormat::Exr)
+      throw InputError("--depth-scale: EXR depth is in metres, without a scale (--depth-scale is for the 16-bit PNGs)");
+    settings.depthScale = scale;
+  }
+  return settings;
+}
+
+// "color, depth (16-bit PNG, 0.0001 m per unit) and ids, and a JSON sidecar", for the header.
+std::string describeOutputs(const pipeline::OutputSettings& settings) {
+  std::ostringstream text;
+  text.precision(15);
+  std::size_t n = 0, count = 0;
+  for (const render::Pass pass : render::kAllPasses) count += settings.passes.has(pass) ? 1u : 0u;
+  for (const render::Pass pass : render::kAllPasses) {
+    if (!settings.passes.has(pass)) continue;
+    ++n;
+    text << (n == 1 ? "" : n == count ? " and " : ", ") << render::name(pass);
+    if (pass == render::Pass::Depth) {
+      if (settings.depthFormat == pipeline::DepthFormat::Exr)
+        text << " (32-bit float EXR, metres)";
+      else
+        text << " (16-bit PNG, " << settings.depthScale << " m per unit)";
+    }
+  }
+  if (settings.sidecar) text << ", and a JSON sidecar";
+  return text.str();
+}
+
 // The links `--show-frames LINK,...` names, in the order given; none for a plain --show-frames
 // (every link). Throws InputError for a name that is no link (with a suggestion), a joint's name,
 // or an empty one.
@@ -157,8 +210,9 @@ void removeTemporaries(const std::filesystem::path& folder) {
     if (io::isOwnTemporary(entry.path())) std::filesystem::remove(entry.path(), ec);
 }
 
-// One video file or the stream on stdout, from a stream encoder: what -o names when it is not a
-// frame pattern. Returns the exit code.
+// One video file or the stream on stdout: what -o names when it is not a frame pattern. The
+// encoder's one worker thread hands the colour frames to the writer in order. Returns the exit
+// code.
 int renderClip(const RenderOptions& options, const pipeline::Output& output, std::unique_ptr<io::ClipWriter> writer,
                const scene::Scene& scene, render::Renderer& renderer, const geometry::Camera& camera,
                const std::vector<int>& frames, Progress& progress, std::ostream& err,
@@ -169,18 +223,21 @@ int renderClip(const RenderOptions& options, const pipeline::Output& output, std
   int stopped = 0;
   std::exception_ptr failure;
   {
-    pipeline::StreamEncoder encoder(std::move(writer), pipeline::kEncoderQueue,
-                                    [&](int f) { progress.written(f, target); });
+    pipeline::Encoder encoder(
+        1, pipeline::kEncoderQueue, [&](const pipeline::RenderedFrame& frame) { writer->write(frame.images.color); },
+        [&](int f) { progress.written(f, target); });
     try {
       stopped = pipeline::renderSequence(scene, renderer, camera, frames, encoder, [] { return StopSignals::received(); });
+      encoder.finish();
       // A signal after the last frame still counts: the video is then not finished. Once it is
       // (ffmpeg writing its last frames), the clip is whole and the run a success.
       if (!stopped) stopped = StopSignals::received();
-      if (!stopped) encoder.finish();
+      if (!stopped) writer->finish();
     } catch (...) {
       failure = std::current_exception();
     }
-  }  // without finish(), the encoder abandons the video: ffmpeg killed, its partial file removed
+  }
+  writer.reset();  // not finished: the video is abandoned (ffmpeg killed, its partial file removed)
   progress.finish();
   if (failure) {
     try {
@@ -206,14 +263,19 @@ int renderClip(const RenderOptions& options, const pipeline::Output& output, std
 
 // The options that go with a video or the stream on stdout and with nothing else, and those that
 // go with anything but them. Throws InputError naming the option and what to do instead.
-void checkOutputOptions(const RenderOptions& options, const pipeline::Output& output, bool onePng) {
+void checkOutputOptions(const RenderOptions& options, const pipeline::Output& output,
+                        const pipeline::OutputSettings& outputSettings) {
   using pipeline::OutputKind;
-  const bool video = output.kind == OutputKind::Video && !onePng;
+  const bool video = output.kind == OutputKind::Video;
   const bool stream = output.kind == OutputKind::Stream;
   const std::string name = video ? "'" + output.file.filename().string() + "'" : stream ? "-o -" : "PNG frames";
   if (video && (options.shard || options.shardFromEnv))
     throw InputError(std::string(options.shard ? "--shard" : "--shard-from-env") + ": a video is one file that one process writes (" +
                      name + "); render PNG frames per shard and encode them afterwards (docs/distributed.md, \"A video from shards\")");
+  if ((video || stream) && (outputSettings.passes != render::PassSet{render::Pass::Color} || outputSettings.sidecar))
+    throw InputError(std::string(outputSettings.sidecar ? "--sidecar" : "--pass " + options.passes) + ": " + name +
+                     " holds the colour frames only; the passes and sidecars are files beside each PNG frame "
+                     "(use e.g. -o out/frame_####.png)");
   if (options.skipExisting && (video || stream))
     throw InputError("--skip-existing resumes PNG frames; " + name + (video ? " is written whole or not at all" : " has nothing to resume"));
   const io::VideoFormatInfo& info = io::formatInfo(output.format);
@@ -234,19 +296,21 @@ void checkOutputOptions(const RenderOptions& options, const pipeline::Output& ou
 }  // namespace
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
-  (void)out;  // results go to files, or to stdout as raw frames written by FrameStream, never by this stream
+  (void)out;
+  const pipeline::OutputSettings outputSettings = readOutputSettings(options);
   const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
   const std::vector<int> shownFrames = options.showFrames ? frameLinks(scene.figure, *options.showFrames) : std::vector<int>{};
   const pipeline::Output output = pipeline::parseOutput(options.output.value_or("out/" + scene.name + "/frame_####.png"));
+  checkOutputOptions(options, output, outputSettings);
+  const bool clip = output.kind != pipeline::OutputKind::Frames;  // a video or the stream
+  std::optional<pipeline::FrameOutputs> frameFiles;  // PNG frames: every file of each frame
+  if (!clip) frameFiles.emplace(*output.pattern, outputSettings);
+  if (outputSettings.passes.has(render::Pass::Ids) && scene.figure.linkCount() > 65535)
+    throw InputError("--pass ids: the figure has " + std::to_string(scene.figure.linkCount()) +
+                     " links, more than the 65535 ids of a 16-bit image");
   const int frameCount = scene.frameCount();
   std::vector<int> frames =
       pipeline::parseFrameList(options.frames.value_or("0-" + std::to_string(frameCount - 1)), frameCount);
-  // One frame to a .png name is that frame's PNG file, as a sequence would write it.
-  const bool onePng = output.kind == pipeline::OutputKind::Video && output.pngName && frames.size() == 1 &&
-                      !options.shard && !options.shardFromEnv;
-  checkOutputOptions(options, output, onePng);
-  const bool clip = output.kind != pipeline::OutputKind::Frames && !onePng;  // a video or the stream
-  const auto pathOf = [&](int f) { return output.pattern ? output.pattern->path(f) : output.file.string(); };
   std::optional<pipeline::Shard> shard;
   if (options.shard) shard = pipeline::parseShard(*options.shard);
   if (options.shardFromEnv)
@@ -271,10 +335,11 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   settings.transparentBackground = options.background == "transparent";
   settings.showFrames = options.showFrames.has_value();
   settings.frameLinks = shownFrames;
+  settings.passes = outputSettings.passes;
   settings.gl = glRequest(options.gl, processEnvironment);
   // ffmpeg, and its encoder, before a GL context is made and a frame drawn.
   std::filesystem::path ffmpeg;
-  if (clip && output.kind == pipeline::OutputKind::Video) {
+  if (output.kind == pipeline::OutputKind::Video) {
     const char* path = std::getenv("PATH");
     ffmpeg = io::findVideoEncoder(output.format, path ? path : "", "'" + output.file.filename().string() + "'");
   }
@@ -284,10 +349,11 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   // The output folder is created only once everything that can fail on bad input (the scene,
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
   // run leaves no trace behind. The stream has none.
+  const std::filesystem::path first = clip ? output.file : std::filesystem::path(output.pattern->path(0));
   const std::filesystem::path folder =
-      output.kind == pipeline::OutputKind::Stream ? std::filesystem::path() : std::filesystem::absolute(pathOf(0)).parent_path();
+      output.kind == pipeline::OutputKind::Stream ? std::filesystem::path() : std::filesystem::absolute(first).parent_path();
   if (!folder.empty()) {
-    io::createFolderFor(pathOf(0));
+    io::createFolderFor(first);
     if (::access(folder.c_str(), W_OK) != 0)
       throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
   }
@@ -295,17 +361,21 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   io::PngOptions png;
   if (options.pngLevel >= 0) png.level = options.pngLevel;
   png.alpha = settings.transparentBackground;
-  const std::string stamp = pipeline::renderStamp(scene, stage, settings, png);
-  png.text = {{pipeline::kStampKeyword, stamp}};
+  const std::string stamp = pipeline::renderStamp(scene, stage, settings, png, outputSettings);
 
-  // --skip-existing keeps a frame only if it carries this run's stamp: a frame left by a render
-  // of another version of the scene, its meshes or other settings is rendered again.
+  // --skip-existing keeps a frame only if all its files are there and carry this run's stamp: a
+  // frame left by a render of another version of the scene, its meshes or other settings, or
+  // one cut short, is rendered again.
   std::vector<int> todo;
   std::size_t stale = 0;
   for (const int f : frames) {
-    if (options.skipExisting && std::filesystem::exists(pathOf(f))) {
-      if (pipeline::isCurrentFrame(pathOf(f), stamp)) continue;
-      ++stale;
+    if (options.skipExisting) {  // never with a clip (checkOutputOptions)
+      const pipeline::FrameOutputs& outputs = *frameFiles;
+      const std::vector<pipeline::FrameFile> files = outputs.files(f);
+      if (std::any_of(files.begin(), files.end(), [](const auto& file) { return std::filesystem::exists(file.path); })) {
+        if (pipeline::isCurrentFrame(outputs, f, stamp)) continue;
+        ++stale;
+      }
     }
     todo.push_back(f);
   }
@@ -328,11 +398,15 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
       video.ffmpeg = ffmpeg;
       writer = std::make_unique<io::VideoWriter>(output.file, video);
     } else {
+      png.text = {{pipeline::kStampKeyword, stamp}};
       writer = std::make_unique<io::FrameStream>(STDOUT_FILENO, "stdout",
                                                  *io::streamFormatNamed(options.streamFormat.value_or("rgba")), png);
     }
     return renderClip(options, output, std::move(writer), scene, renderer, camera, todo, progress, err, started);
   }
+  const pipeline::FrameOutputs& outputs = *frameFiles;
+  if (outputSettings != pipeline::OutputSettings{})
+    progress.line("articula: writing " + describeOutputs(outputSettings) + " of each frame");
   const auto count = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); };
   if (todo.size() < frames.size())
     progress.line("articula: skipping " + count(frames.size() - todo.size()) + " already rendered");
@@ -343,12 +417,15 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   StopSignals signals;
   int stopped = 0;
   std::exception_ptr failure;
+  pipeline::FrameWriter writer(scene, outputs, png, stamp, options.width, options.height);
   {
-    pipeline::Encoder encoder(pipeline::kEncoderThreads, pipeline::kEncoderQueue, png,
-                              [&](int f) { progress.written(f, pathOf(f)); });
+    pipeline::Encoder encoder(
+        pipeline::kEncoderThreads, pipeline::kEncoderQueue,
+        [&](const pipeline::RenderedFrame& frame) { writer.write(frame); },
+        [&](int f) { progress.written(f, outputs.last(f)); });
     try {
-      stopped = pipeline::renderSequence(
-          scene, renderer, camera, todo, pathOf, encoder, [] { return StopSignals::received(); });
+      stopped = pipeline::renderSequence(scene, renderer, camera, todo, encoder,
+                                         [] { return StopSignals::received(); });
       encoder.finish();
     } catch (...) {
       failure = std::current_exception();
@@ -356,6 +433,9 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     if (!failure && !stopped) stopped = StopSignals::received();
   }  // the encoder's workers have stopped: no temporary is being written any more
   progress.finish();
+  // One warning for the whole render (-q hides it, as every warning).
+  if (const pipeline::DepthSaturation saturation = writer.saturation(); !options.quiet && saturation.frames > 0)
+    err << "articula: warning: " << pipeline::depthSaturationWarning(saturation, outputSettings.depthScale) << '\n';
   if (failure) {
     removeTemporaries(folder);
     std::rethrow_exception(failure);

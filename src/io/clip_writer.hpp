@@ -1,7 +1,7 @@
 #pragma once
 // One output that takes a clip's frames in order: a video file (video_writer.hpp) or a stream of
-// raw frames or PNGs on stdout (frame_stream.hpp). pipeline::StreamEncoder feeds one from its
-// worker thread.
+// raw frames or PNGs on stdout (frame_stream.hpp). `articula render` feeds one from the
+// encoder's one worker thread (pipeline::Encoder with a single thread keeps the frames' order).
 #include <stdexcept>
 
 #include "image/image.hpp"

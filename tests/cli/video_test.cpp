@@ -1,6 +1,6 @@
 // `articula render` to video files and to stdout (issue 15), end to end: the real executable and
 // GL, the real ffmpeg, read back with the real ffprobe. Each video's frame count, rate, size and
-// duration; its first frame against the PNG render of that frame; odd sizes; one .png frame; the
+// duration; its first frame against the PNG render of that frame; odd sizes; one frame as .png; the
 // stream's bytes; a reader that goes away; an interrupted video; the shards-then-ffmpeg recipe of
 // docs/distributed.md. Renders are small (160x120, the reliability scene's 30 fps).
 #include <gtest/gtest.h>
@@ -98,11 +98,12 @@ TEST(Video, AnOddSizeWorks) {
   EXPECT_GE(image::compare(io::readPng(dir / "f_0000.png"), cropImage(decoded, 161, 121)).psnr, 35.0);
 }
 
-TEST(Video, OneFrameToAPngNameIsThatFramesPngFile) {
+TEST(Video, OneFrameToAPngNameIsAPngOfThatFrame) {
+  // An animated PNG of one frame: any PNG reader (libpng here) sees the frame.
   const fs::path dir = freshVideoDir("one_png");
-  ASSERT_EQ(runExecutable(renderArgs(dir / "still.png", "7"), "PATH=/nonexistent").exitCode, 0) << "needs no ffmpeg";
+  ASSERT_EQ(runExecutable(renderArgs(dir / "still.png", "7")).exitCode, 0);
   ASSERT_EQ(runExecutable(renderArgs(dir / "f_####.png", "7")).exitCode, 0);
-  EXPECT_EQ(readText(dir / "still.png"), readText(dir / "f_0007.png"));
+  EXPECT_EQ(io::readPng(dir / "still.png"), io::readPng(dir / "f_0007.png"));
 }
 
 TEST(Video, TheCrfOptionChangesTheQuality) {

@@ -1,7 +1,8 @@
-// The stream encoder behind video and stdout outputs: frames reach the writer in order from its
-// worker thread, the render thread does not wait on a stuck pipe while the queue has room, a
-// writer's error comes back on push(), and an abandoned video leaves no file.
-#include "pipeline/stream_encoder.hpp"
+// A video or the stream on stdout as `articula render` writes it: the encoder with one worker
+// thread hands each frame's colour image to an io::ClipWriter. Frames reach the writer in the order
+// pushed, the render thread does not wait on a stuck pipe while the queue has room, a writer's
+// error comes back on push(), and an abandoned video leaves no file.
+#include "pipeline/encoder.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -25,6 +26,19 @@ image::Image numbered(int width, int height, int f) {
   image::Image img(width, height);
   for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = static_cast<std::uint8_t>(static_cast<std::size_t>(f) + i % 3);
   return img;
+}
+
+RenderedFrame rendered(int width, int height, int f) {
+  RenderedFrame frame;
+  frame.frame = f;
+  frame.images.color = numbered(width, height, f);
+  return frame;
+}
+
+// What render_command.cpp's renderClip sets up: one worker, the colour image to the writer.
+Encoder clipEncoder(io::ClipWriter& writer, std::function<void(int)> onWritten = nullptr) {
+  return Encoder(1, kEncoderQueue, [&writer](const RenderedFrame& f) { writer.write(f.images.color); },
+                 std::move(onWritten));
 }
 
 // A pipe whose reading end is drained into `bytes` by a thread once start() is called.
@@ -62,18 +76,18 @@ class Drain {
   std::thread thread_;
 };
 
-TEST(StreamEncoder, FramesReachTheWriterInTheOrderPushed) {
+TEST(ClipEncoding, FramesReachTheWriterInTheOrderPushed) {
   Drain pipe;
   pipe.start();
   std::vector<int> written;
   std::vector<std::uint8_t> expected;
+  io::FrameStream stream(pipe.writeEnd(), "pipe", io::StreamFormat::Rgba);
   {
-    StreamEncoder encoder(std::make_unique<io::FrameStream>(pipe.writeEnd(), "pipe", io::StreamFormat::Rgba), 3,
-                          [&](int f) { written.push_back(f); });
+    Encoder encoder = clipEncoder(stream, [&](int f) { written.push_back(f); });
     for (int f = 0; f < 40; ++f) {
-      image::Image img = numbered(16, 8, f);
-      expected.insert(expected.end(), img.rgba.begin(), img.rgba.end());
-      encoder.push(f, std::move(img));
+      RenderedFrame frame = rendered(16, 8, f);
+      expected.insert(expected.end(), frame.images.color.rgba.begin(), frame.images.color.rgba.end());
+      encoder.push(std::move(frame));
     }
     encoder.finish();
   }
@@ -84,7 +98,7 @@ TEST(StreamEncoder, FramesReachTheWriterInTheOrderPushed) {
   EXPECT_EQ(written, all);
 }
 
-TEST(StreamEncoder, TheRenderThreadDoesNotWaitOnAStuckPipeWhileTheQueueHasRoom) {
+TEST(ClipEncoding, TheRenderThreadDoesNotWaitOnAStuckPipeWhileTheQueueHasRoom) {
   Drain pipe;  // nobody reads until the pushes are done (or 20 s have passed: then this fails)
   std::atomic<bool> pushed{false};
   std::atomic<bool> readerStartedFirst{false};
@@ -95,11 +109,11 @@ TEST(StreamEncoder, TheRenderThreadDoesNotWaitOnAStuckPipeWhileTheQueueHasRoom) 
     if (!cv.wait_for(lock, std::chrono::seconds(20), [&] { return pushed.load(); })) readerStartedFirst = true;
     pipe.start();
   });
+  io::FrameStream stream(pipe.writeEnd(), "pipe", io::StreamFormat::Rgba);
   {
     // 1 MB frames: the first fills the pipe and blocks the worker; three more wait in the queue.
-    StreamEncoder encoder(std::make_unique<io::FrameStream>(pipe.writeEnd(), "pipe", io::StreamFormat::Rgba), 3,
-                          nullptr);
-    for (int f = 0; f < 4; ++f) encoder.push(f, numbered(512, 512, f));
+    Encoder encoder = clipEncoder(stream);
+    for (int f = 0; f < 4; ++f) encoder.push(rendered(512, 512, f));
     {
       std::lock_guard lock(m);
       pushed = true;
@@ -113,14 +127,14 @@ TEST(StreamEncoder, TheRenderThreadDoesNotWaitOnAStuckPipeWhileTheQueueHasRoom) 
   EXPECT_EQ(pipe.bytes.size(), 4u * 512 * 512 * 4);
 }
 
-TEST(StreamEncoder, AWritersErrorComesBackOnPush) {
+TEST(ClipEncoding, AWritersErrorComesBackOnPush) {
   Drain pipe;
   pipe.closeReadEnd();  // the reader has gone: `articula render -o - | head -c 0`
-  StreamEncoder encoder(std::make_unique<io::FrameStream>(pipe.writeEnd(), "stdout", io::StreamFormat::Rgba), 3,
-                        nullptr);
+  io::FrameStream stream(pipe.writeEnd(), "stdout", io::StreamFormat::Rgba);
+  Encoder encoder = clipEncoder(stream);
   bool closed = false;
   try {
-    for (int f = 0; f < 100; ++f) encoder.push(f, numbered(16, 8, f));
+    for (int f = 0; f < 100; ++f) encoder.push(rendered(16, 8, f));
     encoder.finish();
   } catch (const io::OutputClosed&) {
     closed = true;
@@ -129,7 +143,7 @@ TEST(StreamEncoder, AWritersErrorComesBackOnPush) {
   pipe.finish();
 }
 
-class StreamEncoderVideo : public ::testing::Test {
+class ClipEncodingVideo : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(test::haveFfmpeg());
@@ -143,11 +157,15 @@ class StreamEncoderVideo : public ::testing::Test {
   io::VideoSettings settings_;
 };
 
-TEST_F(StreamEncoderVideo, AFinishedVideoHasEveryFrame) {
+TEST_F(ClipEncodingVideo, AFinishedVideoHasEveryFrame) {
   {
-    StreamEncoder encoder(std::make_unique<io::VideoWriter>(dir_ / "clip.mp4", settings_), 3, nullptr);
-    for (int f = 0; f < 24; ++f) encoder.push(f, numbered(64, 48, f * 8));
-    encoder.finish();
+    io::VideoWriter video(dir_ / "clip.mp4", settings_);
+    {
+      Encoder encoder = clipEncoder(video);
+      for (int f = 0; f < 24; ++f) encoder.push(rendered(64, 48, f * 8));
+      encoder.finish();
+    }
+    video.finish();
   }
   const test::VideoProbe p = test::probeVideo(dir_ / "clip.mp4");
   EXPECT_EQ(p.frames, 24) << p.text;
@@ -155,10 +173,11 @@ TEST_F(StreamEncoderVideo, AFinishedVideoHasEveryFrame) {
   EXPECT_EQ(test::listing(dir_), std::vector<std::string>{"clip.mp4"});
 }
 
-TEST_F(StreamEncoderVideo, AnAbandonedVideoLeavesNoFile) {
+TEST_F(ClipEncodingVideo, AnAbandonedVideoLeavesNoFile) {
   {
-    StreamEncoder encoder(std::make_unique<io::VideoWriter>(dir_ / "clip.mp4", settings_), 3, nullptr);
-    for (int f = 0; f < 10; ++f) encoder.push(f, numbered(64, 48, f * 8));
+    io::VideoWriter video(dir_ / "clip.mp4", settings_);
+    Encoder encoder = clipEncoder(video);
+    for (int f = 0; f < 10; ++f) encoder.push(rendered(64, 48, f * 8));
   }  // no finish(): a signal stopped the render
   EXPECT_EQ(test::listing(dir_), std::vector<std::string>{});
 }
