@@ -29,7 +29,6 @@
 #include "pipeline/encoder.hpp"
 #include "pipeline/frame_writer.hpp"
 #include "pipeline/frames.hpp"
-#include "pipeline/output.hpp"
 #include "pipeline/outputs.hpp"
 #include "pipeline/render_stamp.hpp"
 #include "pipeline/renderer_setup.hpp"

@@ -1,14 +1,18 @@
 #pragma once
-// Which files a rendered frame produces and what they are called: the one place that knows. The
+// What `render -o` names (PNG frames, one video file, or stdout) and which files a rendered frame
+// produces and what they are called: the one place that knows. The
 // colour frame is named by the output pattern; every other file of the frame sits beside it, its
 // kind before the extension (frame_0042.png, frame_0042.depth.png, frame_0042.ids.png,
 // frame_0042.normals.png, frame_0042.json). A new kind of output is a FileKind, a row in
 // FrameOutputs' constructor and a branch in FrameWriter::write.
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "io/video_writer.hpp"
 #include "pipeline/frames.hpp"
 #include "render/passes.hpp"
 
@@ -59,5 +63,24 @@ class FrameOutputs {
   OutputSettings settings_;
   std::vector<std::pair<FileKind, OutputPattern>> patterns_;  // in writing order
 };
+
+// What `render -o` names: a PNG frame sequence (a pattern with a frame-number field), one video
+// or animated-image file (by its extension), or the stream on stdout ("-").
+enum class OutputKind { Frames, Video, Stream };
+
+struct Output {
+  OutputKind kind = OutputKind::Frames;
+  std::optional<OutputPattern> pattern;  // Frames
+  std::filesystem::path file;            // Video
+  io::VideoFormat format = io::VideoFormat::Mp4;  // Video
+  // Video: the name ends in .png (an animated PNG; one frame of it is a plain PNG file).
+  bool pngName = false;
+};
+
+// "-": the stream. A name ending in .mp4, .webm, .gif or .apng (any case): that video, and so is a
+// .png name without '#' or '%' (an animated PNG). Anything else is an OutputPattern.
+// Throws InputError for a video name with '#' or '%' (a video is one file), for a name without a
+// frame-number field that is no video, and as OutputPattern does.
+Output parseOutput(const std::string& text);
 
 }  // namespace articula::pipeline
