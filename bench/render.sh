@@ -4,6 +4,7 @@
 #   bench/render.sh BUILD_DIR [REPEATS] [BACKEND]
 #   bench/render.sh BUILD_DIR --compare-backends [PAIRS]
 #   bench/render.sh BUILD_DIR --passes [PAIRS]
+#   bench/render.sh BUILD_DIR --video [PAIRS]
 #
 # BUILD_DIR must hold a Release build of `articula` and, for the stage figures, of
 # `bench/bench_render_stages` (configure with -DARTICULA_BUILD_BENCH=ON). Generates the reference
@@ -22,6 +23,12 @@
 # 1280x720, msaa, colour alone against --pass color,depth,ids, PAIRS alternated pairs (default 5)
 # of render only and end to end (bench_render_stages passes, 120 frames) and of the whole
 # `articula render` process, then the 16-bit PNG encode times of one frame's depth and ids.
+#
+# --video: only the cost of encoding a video behind the renderer (docs/PERFORMANCE.md, "Video
+# (issue 15)"): 1280x720, msaa, 120 frames, PAIRS alternated pairs (default 5) of render only and
+# to .mp4 (bench_render_stages video), the same for .webm and .apng (and .gif at 640x360: ffmpeg
+# holds a GIF's whole clip in memory), then the whole `articula render` process to PNG frames and
+# to clip.mp4, alternated.
 set -euo pipefail
 
 if [[ $# -lt 1 ]]; then
@@ -31,12 +38,17 @@ fi
 build=$(cd "$1" && pwd)
 compare=0
 passes=0
+video=0
 if [[ ${2:-} == --compare-backends ]]; then
   compare=1
   pairs=${3:-3}
   repeats=1
 elif [[ ${2:-} == --passes ]]; then
   passes=1
+  pairs=${3:-5}
+  repeats=1
+elif [[ ${2:-} == --video ]]; then
+  video=1
   pairs=${3:-5}
   repeats=1
 else
@@ -64,12 +76,13 @@ median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR + 1) / 2]; els
 field() { tr ' ' '\n' | sed -n "s/^$1=//p"; }  # a key=value from a bench_render_stages line
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 
-# Wall seconds of one `articula render` (the output folder removed before and after).
+# Wall seconds of one `articula render` (the output folder removed before and after), into PNG
+# frames or, with RENDER_TO=NAME, into "$out/NAME".
 render_seconds() {
   rm -rf "$out"
   local a b
   a=$(now)
-  "$articula" render "$@" --allow-path "$data" -o "$out/frame_####.png" -q
+  "$articula" render "$@" --allow-path "$data" -o "$out/${RENDER_TO:-frame_####.png}" -q
   b=$(now)
   rm -rf "$out"
   echo "$a $b" | awk '{printf "%.4f\n", $2 - $1}'
@@ -88,8 +101,9 @@ echo
 echo "- CPU: $(lscpu | sed -n 's/^Model name:[[:space:]]*//p'), nproc $(nproc)"
 if ((compare)); then
   for backend in egl-surfaceless osmesa; do echo "- $backend: \`$(header_line --gl "$backend")\`"; done
-elif ((passes)); then
+elif ((video)); then
   echo "- GL back end (${ARTICULA_GL:-auto}), articula's first line: \`$(header_line)\`"
+  echo "- ffmpeg: $(ffmpeg -hide_banner -version 2>/dev/null | head -n 1 || echo missing)"
 else
   echo "- GL back end (${ARTICULA_GL:-auto}), articula's first line: \`$(header_line)\`"
 fi
@@ -155,6 +169,45 @@ if ((passes)); then
   echo "| image | size | zlib level | filter | encode (ms) | size (KiB) |"
   echo "|---|---|---|---|---|---|"
   "$stages" png "$scene" "$size" "$data" passes | grep -E '^\| (colour|depth|ids) \| [^|]* \| 1 \| None'
+  echo
+  echo "Load average at the end: $(load)"
+  exit 0
+fi
+
+if ((video)); then
+  ((have_stages)) || { echo "render.sh: --video needs $stages" >&2; exit 2; }
+  echo "## Video: render only vs to a video file, $frames frames, msaa, $pairs alternated pairs"
+  echo
+  echo "| output | size | render only (frames/s) | to the file (frames/s) | to the file / render only (range over the pairs) | file (KiB) |"
+  echo "|---|---|---|---|---|---|"
+  for format in mp4 webm apng gif; do
+    format_size=$size
+    [[ $format == gif ]] && format_size=640x360
+    line=$("$stages" video "$scene" "$format_size" msaa "$frames" "$pairs" "$data" "$format")
+    f() { echo "$line" | field "$1"; }
+    ratio=$(awk -v r="$(f ratio)" -v a="$(f ratio_min)" -v b="$(f ratio_max)" 'BEGIN {printf "%.0f%% (%.0f-%.0f%%)", 100 * r, 100 * a, 100 * b}')
+    echo "| .$format | $format_size | $(f render_fps) | $(f video_fps) | $ratio | $(f video_kib) |"
+    echo "$format done, load $(load)" >&2
+  done
+  echo
+  whole_seconds() { render_seconds "$scene" --frames "0-$((frames - 1))" --size "$size" --aa msaa; }
+  frames_runs="" video_runs="" pair_ratios=""
+  for pair in $(seq "$pairs"); do
+    if ((pair % 2)); then
+      a=$(whole_seconds); b=$(RENDER_TO=clip.mp4 whole_seconds)
+    else
+      b=$(RENDER_TO=clip.mp4 whole_seconds); a=$(whole_seconds)
+    fi
+    frames_runs+="$a " video_runs+="$b " pair_ratios+="$(awk -v a="$a" -v b="$b" 'BEGIN {printf "%.4f", a / b}') "
+    echo "whole-process pair $pair done, load $(load)" >&2
+  done
+  spread() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {m = NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2; printf "%.0f%% (%.0f-%.0f%%)", 100 * m, 100 * a[1], 100 * a[NR]}'; }
+  fps_of() { tr ' ' '\n' | grep . | median | awk -v n="$frames" '{printf "%.2f", n / $1}'; }
+  echo "Whole \`articula render\` process, $size, msaa, $frames frames (median of $pairs; start-up included):"
+  echo
+  echo "| PNG frames (frames/s) | clip.mp4 (frames/s) | clip.mp4 / PNG frames (range over the pairs) |"
+  echo "|---|---|---|"
+  echo "| $(fps_of <<<"$frames_runs") | $(fps_of <<<"$video_runs") | $(spread <<<"$pair_ratios") |"
   echo
   echo "Load average at the end: $(load)"
   exit 0

@@ -22,6 +22,13 @@
 //     order alternated from round to round. Prints one line "key=value ...": medians of the
 //     frames/s and of the per-round cost (time with passes / time of colour alone - 1), with
 //     its min and max.
+//   bench_render_stages video SCENE WxH AA FRAMES REPEATS [ALLOW_DIR] [FORMAT]
+//     the cost of encoding a video behind the renderer (docs/PERFORMANCE.md, "Video (issue 15)"):
+//     after one untimed first frame, REPEATS alternated pairs of render only (as in `stages`) and
+//     to video: the CLI's loop into the encoder's one worker thread, which pipes the frames to
+//     ffmpeg writing ALLOW_DIR/bench-video/clip.FORMAT (mp4 by default, at its default quality),
+//     timed until ffmpeg has finished and the file is in place. Prints one line "key=value ...":
+//     medians, the ratio to video / render only of each pair (median, min, max), the file's size.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -34,6 +41,7 @@
 
 #include "image/passes.hpp"
 #include "io/png.hpp"
+#include "io/video_writer.hpp"
 #include "pipeline/encoder.hpp"
 #include "pipeline/frame_writer.hpp"
 #include "pipeline/frames.hpp"
@@ -260,6 +268,68 @@ int passes(int argc, char** argv) {
   return 0;
 }
 
+int video(int argc, char** argv) {
+  RunArgs args;
+  if (!parseRunArgs(argc, argv, args)) return 2;
+  io::VideoSettings settings;
+  settings.format = io::videoFormatForExtension(std::string(".") + (argc > 8 ? argv[8] : "mp4")).value_or(io::VideoFormat::Mp4);
+  const char* path = std::getenv("PATH");
+  settings.ffmpeg = io::findVideoEncoder(settings.format, path ? path : "");
+  Setup s = makeSetup(argv[2], args.w, args.h, parseAa(argv[4]), args.allow);
+  settings.width = args.w;
+  settings.height = args.h;
+  settings.fps = s.scene.timing.fps;
+  const int clip = s.scene.frameCount();
+  std::vector<int> sequence;
+  for (int i = 0; i < args.frames; ++i) sequence.push_back(i % clip);
+  pipeline::RenderedFrame frame;
+  pipeline::poseAt(s.scene, s.scene.frameTime(0), frame.q, frame.X_WL);  // the first frame: shader compilation
+  s.renderer.draw(frame.X_WL, s.camera, frame.images);
+  const std::filesystem::path folder =
+      (args.allow.empty() ? std::filesystem::path(argv[2]).parent_path() : std::filesystem::path(args.allow)) / "bench-video";
+  const std::filesystem::path file = folder / ("clip." + std::string(io::formatInfo(settings.format).name));
+  std::uintmax_t bytes = 0;
+  // To video: what `articula render -o clip.mp4` does after its start-up (render_command.cpp's renderClip).
+  const auto toVideo = [&] {
+    std::filesystem::remove_all(folder);
+    std::filesystem::create_directories(folder);
+    const auto a = Clock::now();
+    {
+      io::VideoWriter writer(file, settings);
+      {
+        pipeline::Encoder encoder(1, pipeline::kEncoderQueue,
+                                  [&](const pipeline::RenderedFrame& f) { writer.write(f.images.color); }, nullptr);
+        pipeline::renderSequence(s.scene, s.renderer, s.camera, sequence, encoder, [] { return 0; });
+        encoder.finish();
+      }
+      writer.finish();
+    }
+    const double t = seconds(a, Clock::now());
+    bytes = std::filesystem::file_size(file);
+    std::filesystem::remove_all(folder);
+    return t;
+  };
+  const auto nothing = [](const pipeline::RenderedFrame&, int) {};
+  std::vector<double> renderFps, videoFps, ratios;
+  for (int r = 0; r < args.repeats; ++r) {
+    double render = 0, encoded = 0;
+    if (r % 2 == 0) {
+      render = renderOnly(s, sequence, frame, nothing);
+      encoded = toVideo();
+    } else {
+      encoded = toVideo();
+      render = renderOnly(s, sequence, frame, nothing);
+    }
+    renderFps.push_back(args.frames / render);
+    videoFps.push_back(args.frames / encoded);
+    ratios.push_back(render / encoded);
+  }
+  std::printf("render_fps=%.2f video_fps=%.2f ratio=%.3f ratio_min=%.3f ratio_max=%.3f video_kib=%.0f\n",
+              median(renderFps), median(videoFps), median(ratios), *std::min_element(ratios.begin(), ratios.end()),
+              *std::max_element(ratios.begin(), ratios.end()), static_cast<double>(bytes) / 1024.0);
+  return 0;
+}
+
 int pngTable(int argc, char** argv) {
   int w = 0, h = 0;
   if (argc < 4 || !parseSize(argv[3], w, h)) return 2;
@@ -314,9 +384,11 @@ int main(int argc, char** argv) {
   if (mode == "stages") rc = stages(argc, argv);
   if (mode == "png") rc = pngTable(argc, argv);
   if (mode == "passes") rc = passes(argc, argv);
+  if (mode == "video") rc = video(argc, argv);
   if (rc == 2)
     std::fprintf(stderr, "usage: bench_render_stages stages SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [PNG_LEVEL]\n"
                          "       bench_render_stages png SCENE WxH [ALLOW_DIR] [passes]\n"
-                         "       bench_render_stages passes SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [PASSES]\n");
+                         "       bench_render_stages passes SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [PASSES]\n"
+                         "       bench_render_stages video SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [mp4|webm|gif|apng]\n");
   return rc;
 }

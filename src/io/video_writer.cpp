@@ -122,7 +122,7 @@ std::vector<std::string> ffmpegArguments(const VideoSettings& settings, const st
   };
   switch (settings.format) {
     case VideoFormat::Mp4:
-      add({"-c:v", "libx264", "-preset", "medium", "-crf", crf, "-pix_fmt", "yuv420p"});
+      add({"-c:v", "libx264", "-preset", "veryfast", "-crf", crf, "-pix_fmt", "yuv420p"});
       bt709();
       add({"-movflags", "+faststart"});
       break;
