@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/mman.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -109,7 +108,7 @@ std::string tail(int fd, std::size_t limit) {
 }  // namespace
 
 ChildProcess::ChildProcess(const std::filesystem::path& program, const std::vector<std::string>& args,
-                           std::string_view subsystem, bool lowerPriority)
+                           std::string_view subsystem)
     : subsystem_(subsystem), program_(program.string()) {
   // Everything the child needs is made before the fork: after it, only async-signal-safe calls.
   std::vector<char*> argv;
@@ -140,12 +139,6 @@ ChildProcess::ChildProcess(const std::filesystem::path& program, const std::vect
   // A bigger pipe: a frame goes across in fewer round trips between the two processes.
   (void)::fcntl(input[1], F_SETPIPE_SZ, 1 << 20);
 #endif
-  int nice = 0;
-  if (lowerPriority) {
-    errno = 0;
-    nice = ::getpriority(PRIO_PROCESS, 0);
-    nice = errno == 0 ? std::min(nice + 10, 19) : 0;
-  }
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -168,7 +161,6 @@ ChildProcess::ChildProcess(const std::filesystem::path& program, const std::vect
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    if (lowerPriority) (void)::setpriority(PRIO_PROCESS, 0, nice);
     if (::dup2(input[0], 0) >= 0 && ::dup2(stdout_, 1) >= 0 && ::dup2(stderr_, 2) >= 0)
       ::execv(program_.c_str(), argv.data());
     const int error = errno;

@@ -34,12 +34,10 @@ int writeAll(int fd, const std::uint8_t* data, std::size_t size);
 class ChildProcess {
  public:
   // Starts `program` (a path, found by findProgram) with `args` (args[0] is the name it sees).
-  // lowerPriority: the child runs at nice +10, as background work that fills the moments the
-  // renderer leaves a core idle (pipeline/encoder.cpp says why).
   // Throws EnvironmentError("<subsystem>: cannot start '<program>': <reason>") when the pipe or
   // the fork fails or the program cannot be executed.
   ChildProcess(const std::filesystem::path& program, const std::vector<std::string>& args,
-               std::string_view subsystem, bool lowerPriority = false);
+               std::string_view subsystem);
   ~ChildProcess();  // a child still running is killed (SIGKILL) and reaped
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

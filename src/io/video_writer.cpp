@@ -122,14 +122,19 @@ std::vector<std::string> ffmpegArguments(const VideoSettings& settings, const st
   };
   switch (settings.format) {
     case VideoFormat::Mp4:
+      // veryfast rather than x264's medium: on rendered frames (flat shading, few details) it
+      // takes a third less CPU (10 vs 15 ms a frame at 1280x720), its file is smaller and its
+      // PSNR 0.2 dB lower (docs/PERFORMANCE.md, "Video (issue 15)").
       add({"-c:v", "libx264", "-preset", "veryfast", "-crf", crf, "-pix_fmt", "yuv420p"});
       bt709();
       add({"-movflags", "+faststart"});
       break;
     case VideoFormat::Webm:
-      // -b:v 0 makes -crf the quality target (constant quality) rather than a cap; cpu-used 4
-      // with row threads is libvpx's usual speed for files (0, its default, is many times slower).
-      add({"-c:v", "libvpx-vp9", "-crf", crf, "-b:v", "0", "-deadline", "good", "-cpu-used", "4",
+      // -b:v 0 makes -crf the quality target (constant quality) rather than a cap. The realtime
+      // deadline: libvpx's "good" one (cpu-used 4-8) took as much CPU a frame as llvmpipe's render
+      // of it (48 ms at 1280x720) and halved the render's rate; realtime at cpu-used 8 takes 12 ms
+      // for a file a third larger at the same PSNR (docs/PERFORMANCE.md, "Video (issue 15)").
+      add({"-c:v", "libvpx-vp9", "-crf", crf, "-b:v", "0", "-deadline", "realtime", "-cpu-used", "8",
            "-row-mt", "1", "-pix_fmt", settings.alpha ? "yuva420p" : "yuv420p"});
       bt709();
       break;
@@ -160,7 +165,11 @@ VideoWriter::VideoWriter(std::filesystem::path path, VideoSettings settings)
   temporary_ = path_.parent_path() / ("." + path_.filename().string() + ".partial-" + std::to_string(::getpid()));
   std::vector<std::string> args = ffmpegArguments(settings_, temporary_);
   args.insert(args.begin(), "ffmpeg");
-  ffmpeg_ = std::make_unique<ChildProcess>(settings_.ffmpeg, args, "video", true);
+  // At the render's own priority, not below it as the PNG encoder's threads: an encode is a larger
+  // share of a frame here (x264 about 10 ms of CPU at 1280x720), and under other processes' load a
+  // niced ffmpeg starved and held the render back (with two busy loops beside it: 58% of render
+  // only niced, 97% not; docs/PERFORMANCE.md, "Video (issue 15)").
+  ffmpeg_ = std::make_unique<ChildProcess>(settings_.ffmpeg, args, "video");
 }
 
 VideoWriter::~VideoWriter() {
