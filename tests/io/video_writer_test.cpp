@@ -16,6 +16,8 @@
 
 #include "common/error.hpp"
 #include "image/compare.hpp"
+#include "io/frame_stream.hpp"
+#include "support/bad_corpus.hpp"
 #include "support/video.hpp"
 
 namespace articula::io {
@@ -213,6 +215,17 @@ TEST(VideoFormats, ExtensionsNameTheFormatsInAnyCase) {
   EXPECT_EQ(videoFormatForExtension("mp4"), std::nullopt);
   EXPECT_EQ(videoFormatForExtension(""), std::nullopt);
   for (const VideoFormatInfo& info : kVideoFormats) EXPECT_EQ(&formatInfo(info.format), &info);
+}
+
+TEST(VideoFormats, TheCliDocsNameEveryFormatItsEncoderAndEveryStreamFormat) {
+  const std::string text = test::readText(test::sourcePath("docs/cli.md"));
+  ASSERT_FALSE(text.empty()) << "cannot read docs/cli.md";
+  for (const VideoFormatInfo& info : kVideoFormats) {
+    EXPECT_NE(text.find("| `clip." + std::string(info.name) + "`"), std::string::npos) << info.name;
+    EXPECT_NE(text.find("`" + std::string(info.encoder) + "`"), std::string::npos) << info.encoder;
+  }
+  for (const StreamFormatInfo& info : kStreamFormats)
+    EXPECT_NE(text.find("| `" + std::string(info.name) + "`"), std::string::npos) << "--stream-format " << info.name;
 }
 
 TEST(FindVideoEncoder, ThisMachinesFfmpegHasEveryFormatsEncoder) {
