@@ -301,6 +301,9 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   const std::vector<int> shownFrames = options.showFrames ? frameLinks(scene.figure, *options.showFrames) : std::vector<int>{};
   const pipeline::Output output = pipeline::parseOutput(options.output.value_or("out/" + scene.name + "/frame_####.png"));
   checkOutputOptions(options, output, outputSettings);
+  if (output.kind == pipeline::OutputKind::Stream && ::isatty(STDOUT_FILENO) == 1)
+    throw InputError("-o -: stdout is a terminal; pipe the frames into a program (| ffplay ..., | python3 ...) or "
+                     "redirect them to a file");
   const bool clip = output.kind != pipeline::OutputKind::Frames;  // a video or the stream
   std::optional<pipeline::FrameOutputs> frameFiles;  // PNG frames: every file of each frame
   if (!clip) frameFiles.emplace(*output.pattern, outputSettings);
