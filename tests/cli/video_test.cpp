@@ -116,8 +116,9 @@ TEST(Video, TheCrfOptionChangesTheQuality) {
 // ---- Streaming to stdout
 
 // The bytes `articula render ... -o -` writes on stdout, and its stderr in `err`.
-std::string streamed(const std::string& frames, const std::string& extra, std::string* err) {
-  const fs::path errFile = binaryPath("video_test") / "stream_stderr.txt";
+// (Each test's own folder `dir`: ctest runs the tests of this file in parallel.)
+std::string streamed(const fs::path& dir, const std::string& frames, const std::string& extra, std::string* err) {
+  const fs::path errFile = dir / "stderr.txt";
   const ShellResult r = capture(articulaExe() + " render " + arm().string() + " --size 160x120 --frames " + frames +
                                 " -o - " + extra + " 2>" + errFile.string());
   EXPECT_EQ(r.exitCode, 0);
@@ -128,7 +129,7 @@ std::string streamed(const std::string& frames, const std::string& extra, std::s
 TEST(Stream, RgbaIsWidthTimesHeightTimesFourBytesAFrameAndTheFirstIsThePngsPixels) {
   const fs::path dir = freshVideoDir("stream_rgba");
   std::string err;
-  const std::string bytes = streamed("0-9", "", &err);
+  const std::string bytes = streamed(dir, "0-9", "", &err);
   ASSERT_EQ(bytes.size(), 10u * 160 * 120 * 4);
   const image::Image png = pngFrame(dir, 0);
   EXPECT_EQ(bytes.substr(0, png.rgba.size()), std::string(png.rgba.begin(), png.rgba.end()));
@@ -138,8 +139,9 @@ TEST(Stream, RgbaIsWidthTimesHeightTimesFourBytesAFrameAndTheFirstIsThePngsPixel
 }
 
 TEST(Stream, RgbHasThreeBytesAPixel) {
+  const fs::path dir = freshVideoDir("stream_rgb");
   std::string err;
-  const std::string bytes = streamed("0-4", "-q --stream-format rgb", &err);
+  const std::string bytes = streamed(dir, "0-4", "-q --stream-format rgb", &err);
   EXPECT_EQ(bytes.size(), 5u * 160 * 120 * 3);
   EXPECT_EQ(err, "");
 }
@@ -147,13 +149,13 @@ TEST(Stream, RgbHasThreeBytesAPixel) {
 TEST(Stream, PngIsThePngFilesOneAfterAnother) {
   const fs::path dir = freshVideoDir("stream_png");
   std::string err;
-  const std::string bytes = streamed("3-5", "-q --stream-format png", &err);
+  const std::string bytes = streamed(dir, "3-5", "-q --stream-format png", &err);
   ASSERT_EQ(runExecutable(renderArgs(dir / "f_####.png", "3-5")).exitCode, 0);
   EXPECT_EQ(bytes, readText(dir / "f_0003.png") + readText(dir / "f_0004.png") + readText(dir / "f_0005.png"));
 }
 
 TEST(Stream, AReaderThatStopsEndsTheRenderQuietlyWith141) {
-  const fs::path errFile = binaryPath("video_test") / "epipe_stderr.txt";
+  const fs::path errFile = freshVideoDir("stream_epipe") / "stderr.txt";
   const ShellResult r = capture("bash -c 'set -o pipefail; " + articulaExe() + " render " + arm().string() +
                                 " --size 160x120 --frames 0-60 -o - 2>" + errFile.string() +
                                 " | head -c 100 | wc -c; echo \"exit ${PIPESTATUS[0]}\"'");
