@@ -1,6 +1,7 @@
 // `articula render`: the main job. Frames are rendered on this thread (one GL context per
-// process) and encoded on worker threads (colour PNGs, the other passes, sidecars); every frame
-// is a pure function of (scene, f).
+// process) and encoded on worker threads (colour PNGs, the other passes, sidecars), or handed in
+// order to ffmpeg (a video) or to stdout by one worker thread; every frame is a pure function of
+// (scene, f).
 #include <unistd.h>
 
 #include <atomic>
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
+#include <memory>
 #include <mutex>
 #include <ostream>
 #include <sstream>
@@ -20,8 +22,10 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "common/error.hpp"
+#include "io/frame_stream.hpp"
 #include "io/output_file.hpp"
 #include "io/png.hpp"
+#include "io/video_writer.hpp"
 #include "pipeline/encoder.hpp"
 #include "pipeline/frame_writer.hpp"
 #include "pipeline/frames.hpp"
@@ -205,6 +209,89 @@ void removeTemporaries(const std::filesystem::path& folder) {
     if (io::isOwnTemporary(entry.path())) std::filesystem::remove(entry.path(), ec);
 }
 
+// One video file or the stream on stdout: what -o names when it is not a frame pattern. The
+// encoder's one worker thread hands the colour frames to the writer in order. Returns the exit
+// code.
+int renderClip(const RenderOptions& options, const pipeline::Output& output, std::unique_ptr<io::ClipWriter> writer,
+               const scene::Scene& scene, render::Renderer& renderer, const geometry::Camera& camera,
+               const std::vector<int>& frames, Progress& progress, std::ostream& err,
+               std::chrono::steady_clock::time_point started) {
+  const bool video = output.kind == pipeline::OutputKind::Video;
+  const std::string target = video ? std::filesystem::absolute(output.file).string() : "stdout";
+  StopSignals signals;
+  int stopped = 0;
+  std::exception_ptr failure;
+  {
+    pipeline::Encoder encoder(
+        1, pipeline::kEncoderQueue, [&](const pipeline::RenderedFrame& frame) { writer->write(frame.images.color); },
+        [&](int f) { progress.written(f, target); });
+    try {
+      stopped = pipeline::renderSequence(scene, renderer, camera, frames, encoder, [] { return StopSignals::received(); });
+      encoder.finish();
+      // A signal after the last frame still counts: the video is then not finished. Once it is
+      // (ffmpeg writing its last frames), the clip is whole and the run a success.
+      if (!stopped) stopped = StopSignals::received();
+      if (!stopped) writer->finish();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }
+  writer.reset();  // not finished: the video is abandoned (ffmpeg killed, its partial file removed)
+  progress.finish();
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const io::OutputClosed&) {
+      return kInterrupted + SIGPIPE;  // the reader has gone: nothing to report, nobody to tell
+    }
+  }
+  if (stopped) {
+    err << "articula: stopped by signal " << stopped
+        << (video ? "; no video was written (its partial file is removed)\n" : "; the stream on stdout is cut short\n");
+    return kInterrupted + stopped;
+  }
+  if (!options.quiet) {
+    std::ostringstream summary;
+    summary << "articula: " << (frames.empty() ? "no frames" : "frames " + std::to_string(frames.front()) + "-" + std::to_string(frames.back()))
+            << ": " << frames.size() << " written in " << std::fixed << std::setprecision(1)
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s -> " << target;
+    progress.line(summary.str());
+  }
+  return kOk;
+}
+
+// The options that go with a video or the stream on stdout and with nothing else, and those that
+// go with anything but them. Throws InputError naming the option and what to do instead.
+void checkOutputOptions(const RenderOptions& options, const pipeline::Output& output,
+                        const pipeline::OutputSettings& outputSettings) {
+  using pipeline::OutputKind;
+  const bool video = output.kind == OutputKind::Video;
+  const bool stream = output.kind == OutputKind::Stream;
+  const std::string name = video ? "'" + output.file.filename().string() + "'" : stream ? "-o -" : "PNG frames";
+  if (video && (options.shard || options.shardFromEnv))
+    throw InputError(std::string(options.shard ? "--shard" : "--shard-from-env") + ": a video is one file that one process writes (" +
+                     name + "); render PNG frames per shard and encode them afterwards (docs/distributed.md, \"A video from shards\")");
+  if ((video || stream) && (outputSettings.passes != render::PassSet{render::Pass::Color} || outputSettings.sidecar))
+    throw InputError(std::string(outputSettings.sidecar ? "--sidecar" : "--pass " + options.passes) + ": " + name +
+                     " holds the colour frames only; the passes and sidecars are files beside each PNG frame "
+                     "(use e.g. -o out/frame_####.png)");
+  if (options.skipExisting && (video || stream))
+    throw InputError("--skip-existing resumes PNG frames; " + name + (video ? " is written whole or not at all" : " has nothing to resume"));
+  const io::VideoFormatInfo& info = io::formatInfo(output.format);
+  if (options.crf && (!video || info.maxCrf == 0))
+    throw InputError("--crf applies to .mp4 and .webm outputs, not " + name);
+  if (options.crf && (*options.crf < 0 || *options.crf > info.maxCrf))
+    throw InputError("--crf " + std::to_string(*options.crf) + ": ." + std::string(info.name) + " takes 0-" +
+                     std::to_string(info.maxCrf) + " (lower is better and larger; the default is " +
+                     std::to_string(info.defaultCrf) + ")");
+  if (options.streamFormat && !stream) throw InputError("--stream-format applies to -o - (stdout) only");
+  if (video && options.pngLevel >= 0)
+    throw InputError("--png-level applies to PNG frames and --stream-format png; ffmpeg compresses " + name);
+  if (video && options.background == "transparent" && !info.alpha)
+    throw InputError("--background transparent: ." + std::string(info.name) + " (" + std::string(info.what) +
+                     ") has no alpha channel; use .webm, .gif, .apng, .png or PNG frames");
+}
+
 }  // namespace
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
@@ -212,8 +299,14 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   const pipeline::OutputSettings outputSettings = readOutputSettings(options);
   const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
   const std::vector<int> shownFrames = options.showFrames ? frameLinks(scene.figure, *options.showFrames) : std::vector<int>{};
-  const pipeline::OutputPattern pattern(options.output.value_or("out/" + scene.name + "/frame_####.png"));
-  const pipeline::FrameOutputs outputs(pattern, outputSettings);
+  const pipeline::Output output = pipeline::parseOutput(options.output.value_or("out/" + scene.name + "/frame_####.png"));
+  checkOutputOptions(options, output, outputSettings);
+  if (output.kind == pipeline::OutputKind::Stream && ::isatty(STDOUT_FILENO) == 1)
+    throw InputError("-o -: stdout is a terminal; pipe the frames into a program (| ffplay ..., | python3 ...) or "
+                     "redirect them to a file");
+  const bool clip = output.kind != pipeline::OutputKind::Frames;  // a video or the stream
+  std::optional<pipeline::FrameOutputs> frameFiles;  // PNG frames: every file of each frame
+  if (!clip) frameFiles.emplace(*output.pattern, outputSettings);
   if (outputSettings.passes.has(render::Pass::Ids) && scene.figure.linkCount() > 65535)
     throw InputError("--pass ids: the figure has " + std::to_string(scene.figure.linkCount()) +
                      " links, more than the 65535 ids of a 16-bit image");
@@ -246,16 +339,26 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   settings.frameLinks = shownFrames;
   settings.passes = outputSettings.passes;
   settings.gl = glRequest(options.gl, processEnvironment);
+  // ffmpeg, and its encoder, before a GL context is made and a frame drawn.
+  std::filesystem::path ffmpeg;
+  if (output.kind == pipeline::OutputKind::Video) {
+    const char* path = std::getenv("PATH");
+    ffmpeg = io::findVideoEncoder(output.format, path ? path : "", "'" + output.file.filename().string() + "'");
+  }
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
   const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);
 
   // The output folder is created only once everything that can fail on bad input (the scene,
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
-  // run leaves no trace behind.
-  const std::filesystem::path folder = std::filesystem::absolute(pattern.path(0)).parent_path();
-  io::createFolderFor(pattern.path(0));
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
+  // run leaves no trace behind. The stream has none.
+  const std::filesystem::path first = clip ? output.file : std::filesystem::path(output.pattern->path(0));
+  const std::filesystem::path folder =
+      output.kind == pipeline::OutputKind::Stream ? std::filesystem::path() : std::filesystem::absolute(first).parent_path();
+  if (!folder.empty()) {
+    io::createFolderFor(first);
+    if (::access(folder.c_str(), W_OK) != 0)
+      throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
+  }
 
   io::PngOptions png;
   if (options.pngLevel >= 0) png.level = options.pngLevel;
@@ -268,7 +371,8 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   std::vector<int> todo;
   std::size_t stale = 0;
   for (const int f : frames) {
-    if (options.skipExisting) {
+    if (options.skipExisting) {  // never with a clip (checkOutputOptions)
+      const pipeline::FrameOutputs& outputs = *frameFiles;
       const std::vector<pipeline::FrameFile> files = outputs.files(f);
       if (std::any_of(files.begin(), files.end(), [](const auto& file) { return std::filesystem::exists(file.path); })) {
         if (pipeline::isCurrentFrame(outputs, f, stamp)) continue;
@@ -283,6 +387,26 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   progress.line("articula: " + scene.file.string() + ": " + std::to_string(todo.size()) + " of " +
                 std::to_string(frameCount) + " frames at " + std::to_string(options.width) + "x" +
                 std::to_string(options.height) + " on " + describe(renderer.context()));
+  if (clip) {
+    std::unique_ptr<io::ClipWriter> writer;
+    if (output.kind == pipeline::OutputKind::Video) {
+      io::VideoSettings video;
+      video.format = output.format;
+      video.width = options.width;
+      video.height = options.height;
+      video.fps = scene.timing.fps;
+      video.crf = options.crf;
+      video.alpha = settings.transparentBackground;
+      video.ffmpeg = ffmpeg;
+      writer = std::make_unique<io::VideoWriter>(output.file, video);
+    } else {
+      png.text = {{pipeline::kStampKeyword, stamp}};
+      writer = std::make_unique<io::FrameStream>(STDOUT_FILENO, "stdout",
+                                                 *io::streamFormatNamed(options.streamFormat.value_or("rgba")), png);
+    }
+    return renderClip(options, output, std::move(writer), scene, renderer, camera, todo, progress, err, started);
+  }
+  const pipeline::FrameOutputs& outputs = *frameFiles;
   if (outputSettings != pipeline::OutputSettings{})
     progress.line("articula: writing " + describeOutputs(outputSettings) + " of each frame");
   const auto count = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); };
