@@ -59,6 +59,7 @@ struct RenderOptions {
   std::optional<std::string> depthScale;  // --depth-scale: metres per unit of 16-bit depth
   std::string depthFormat = "png";    // png | exr
   bool sidecar = false;
+  std::vector<std::string> passOutputs;  // --pass-output KIND=PATTERN, each
   std::optional<int> crf;                   // .mp4 and .webm
   std::optional<std::string> streamFormat;  // with -o -: rgba | rgb | png
   bool skipExisting = false;

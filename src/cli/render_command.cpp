@@ -134,6 +134,15 @@ pipeline::OutputSettings readOutputSettings(const RenderOptions& options) {
   settings.passes = pipeline::parsePassList(options.passes);
   settings.depthFormat = options.depthFormat == "exr" ? pipeline::DepthFormat::Exr : pipeline::DepthFormat::Png16;
   settings.sidecar = options.sidecar;
+  for (const std::string& spec : options.passOutputs) pipeline::addPassOutput(spec, settings.patterns);
+  for (const auto& [kind, pattern] : settings.patterns) {
+    const std::string what = "--pass-output " + std::string(pipeline::name(kind)) + "=" + pattern + ": ";
+    if (kind == pipeline::FileKind::Sidecar && !settings.sidecar)
+      throw InputError(what + "the sidecars are not written (add --sidecar)");
+    if (kind != pipeline::FileKind::Sidecar && !settings.passes.has(pipeline::passOf(kind)))
+      throw InputError(what + "the " + std::string(pipeline::name(kind)) + " pass is not rendered (add it: --pass " +
+                       options.passes + "," + std::string(pipeline::name(kind)) + ")");
+  }
   const bool depth = settings.passes.has(Pass::Depth);
   if (settings.depthFormat == pipeline::DepthFormat::Exr && !depth)
     throw InputError("--depth-format exr: the depth pass is not rendered (add it: --pass " + options.passes +

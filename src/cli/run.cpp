@@ -53,6 +53,10 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       ->check(CLI::IsMember({"png", "exr"}));
   renderCmd->add_flag("--sidecar", render.sidecar,
                       "write a JSON file beside each frame: camera K and pose, link poses, joint values");
+  renderCmd->add_option("--pass-output", render.passOutputs,
+                        "KIND=PATTERN: name a pass's or the sidecars' files (depth, ids, normals, sidecar) "
+                        "[beside each frame]")
+      ->allow_extra_args(false);
   renderCmd->add_option("--crf", render.crf, "quality of an .mp4 (0-51) or .webm (0-63), lower is better [18, 31]");
   renderCmd->add_option("--stream-format", render.streamFormat, "what -o - writes: raw rgba, raw rgb or png files [rgba]")
       ->check(CLI::IsMember({"rgba", "rgb", "png"}));

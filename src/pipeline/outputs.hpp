@@ -6,6 +6,7 @@
 // frame_0042.normals.png, frame_0042.json). A new kind of output is a FileKind, a row in
 // FrameOutputs' constructor and a branch in FrameWriter::write.
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,18 +26,21 @@ enum class DepthFormat {
 };
 std::string_view name(DepthFormat format);  // "png", "exr", as --depth-format spells them
 
+// The kinds of file a frame can produce, in the order a frame's files are written.
+enum class FileKind { Sidecar, Depth, Ids, Normals, Color };
+std::string_view name(FileKind kind);  // "sidecar", "depth", "ids", "normals", "color"
+render::Pass passOf(FileKind kind);      // the pass a kind of image comes from (Color for the sidecar)
+
 // What `articula render` writes besides the frame numbers and the pattern.
 struct OutputSettings {
   render::PassSet passes{render::Pass::Color};
   DepthFormat depthFormat = DepthFormat::Png16;
   double depthScale = 1e-4;  // metres per unit of a 16-bit depth PNG (0.1 mm, as the BOP benchmark)
   bool sidecar = false;      // a JSON file of the frame's camera, poses and joint values
+  // --pass-output: a pattern of its own for a kind other than colour (else beside the colour frame).
+  std::map<FileKind, std::string> patterns;
   bool operator==(const OutputSettings&) const = default;
 };
-
-// The kinds of file a frame can produce, in the order a frame's files are written.
-enum class FileKind { Sidecar, Depth, Ids, Normals, Color };
-std::string_view name(FileKind kind);  // "sidecar", "depth", "ids", "normals", "color"
 
 struct FrameFile {
   FileKind kind;
@@ -45,8 +49,10 @@ struct FrameFile {
 
 class FrameOutputs {
  public:
-  // The files of `settings` named from `pattern` (the colour frames'). Throws InputError when two
-  // kinds would get the same name (e.g. a pattern ending in .json with the sidecar on).
+  // The files of `settings` named from `pattern` (the colour frames') or from the kind's own
+  // pattern in settings.patterns (each of a kind that is written). Throws InputError when two
+  // kinds would get the same name (e.g. a pattern ending in .json with the sidecar on) and for a
+  // pattern whose extension is not its format's.
   FrameOutputs(const OutputPattern& pattern, const OutputSettings& settings);
 
   const OutputSettings& settings() const { return settings_; }
@@ -82,5 +88,9 @@ struct Output {
 // Throws InputError for a video name with '#' or '%' (a video is one file), for a name without a
 // frame-number field that is no video, and as OutputPattern does.
 Output parseOutput(const std::string& text);
+
+// One --pass-output value, "KIND=PATTERN" (KIND: depth, ids, normals or sidecar), into `patterns`.
+// Throws InputError for another kind, a kind given twice, or a pattern without a frame-number field.
+void addPassOutput(std::string_view spec, std::map<FileKind, std::string>& patterns);
 
 }  // namespace articula::pipeline

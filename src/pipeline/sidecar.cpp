@@ -56,13 +56,15 @@ std::string Sidecar::json(const RenderedFrame& frame) const {
   number(out, frame.time);
   out << ", \"image\": {\"width\": " << width_ << ", \"height\": " << height_ << "},\n \"files\": {";
   bool first = true;
+  // Relative to the sidecar's folder, so a copied folder of frames still finds its files.
+  const std::filesystem::path folder = outputs_.path(frame.frame, FileKind::Sidecar).parent_path();
   for (const FrameFile& file : outputs_.files(frame.frame)) {
     if (file.kind == FileKind::Sidecar) continue;
     out << (first ? "" : ", ");
     first = false;
     string(out, name(file.kind));
     out << ": ";
-    string(out, file.path.filename().string());
+    string(out, file.path.lexically_relative(folder.empty() ? "." : folder).generic_string());
   }
   out << "},\n \"conventions\": {\"units\": \"metres, radians, seconds\", "
          "\"camera_frame\": \"OpenCV: x right, y down, z forward along the view\", "

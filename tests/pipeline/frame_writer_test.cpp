@@ -134,6 +134,23 @@ TEST_F(FrameWriterTest, WritesEveryFileOfTheFrameWithWhatItHoldsInItsText) {
   EXPECT_GE(1.3e-4 * 65535, 8.25);
 }
 
+// Files named by --pass-output are given relative to the sidecar's own folder.
+TEST_F(FrameWriterTest, TheSidecarNamesFilesInOtherFoldersRelativeToItsOwn) {
+  OutputSettings settings;
+  settings.passes = {Pass::Color, Pass::Ids};
+  settings.sidecar = true;
+  settings.patterns[FileKind::Ids] = (dir_ / "ids" / "f_####.png").string();
+  settings.patterns[FileKind::Sidecar] = (dir_ / "meta" / "f_####.json").string();
+  FrameWriter(scene_, FrameOutputs(OutputPattern((dir_ / "rgb" / "frame_####.png").string()), settings), {},
+              "articula test render 0123", 8, 6)
+      .write(frame());
+  std::ifstream in(dir_ / "meta" / "f_0004.json");
+  ASSERT_TRUE(in);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["files"], (nlohmann::json{{"ids", "../ids/f_0004.png"}, {"color", "../rgb/frame_0004.png"}}));
+  EXPECT_EQ(io::readPng16(dir_ / "ids" / "f_0004.png"), frame().images.ids);
+}
+
 TEST_F(FrameWriterTest, TheSidecarGivesTheCameraPosesPixelsBoxesAndJoints) {
   OutputSettings settings;
   settings.passes = {Pass::Color, Pass::Ids};

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -71,6 +72,51 @@ TEST(FrameOutputs, NamesThatWouldClashAreAnInputError) {
   settings.passes = {Pass::Color, Pass::Depth};
   EXPECT_EQ(FrameOutputs(OutputPattern("out/f_####.depth.png"), settings).path(0, FileKind::Depth),
             "out/f_0000.depth.depth.png");
+}
+
+TEST(FrameOutputs, APassOutputPatternNamesThatKindsFilesAnywhere) {
+  OutputSettings settings;
+  settings.passes = {Pass::Color, Pass::Depth, Pass::Ids};
+  settings.sidecar = true;
+  addPassOutput("depth=data/depth/%06d.png", settings.patterns);
+  addPassOutput("sidecar=data/meta/f_####.json", settings.patterns);
+  const FrameOutputs outputs(OutputPattern("data/rgb/f_####.png"), settings);
+  EXPECT_EQ(names(outputs, 42), (std::vector<std::string>{"sidecar data/meta/f_0042.json", "depth data/depth/000042.png",
+                                                          "ids data/rgb/f_0042.ids.png", "color data/rgb/f_0042.png"}));
+  // The extension says the format: a depth pattern must end in .exr when the depth is EXR.
+  settings.depthFormat = DepthFormat::Exr;
+  try {
+    FrameOutputs(OutputPattern("data/rgb/f_####.png"), settings);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "--pass-output depth=data/depth/%06d.png: the depth pass is written as .exr files, "
+                                     "so the pattern ends in .exr");
+  }
+  // Two kinds given the same pattern clash as any two names do.
+  settings.depthFormat = DepthFormat::Png16;
+  addPassOutput("ids=data/depth/%06d.png", settings.patterns);
+  EXPECT_THROW(FrameOutputs(OutputPattern("data/rgb/f_####.png"), settings), InputError);
+}
+
+TEST(AddPassOutput, Errors) {
+  auto error = [](const std::string& spec) {
+    std::map<FileKind, std::string> patterns{{FileKind::Ids, "a/####.png"}};
+    try {
+      addPassOutput(spec, patterns);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string usage =
+      " (KIND=PATTERN, KIND one of depth, ids, normals, sidecar; e.g. depth=out/depth/frame_####.png)";
+  EXPECT_EQ(error("depth"), "--pass-output 'depth': no '='" + usage);
+  EXPECT_EQ(error("color=a/####.png"), "--pass-output 'color=a/####.png': the colour frames are named by -o" + usage);
+  EXPECT_EQ(error("dept=a/####.png"), "--pass-output 'dept=a/####.png': 'dept' is no kind of file" + usage);
+  EXPECT_EQ(error("ids=b/####.png"), "--pass-output 'ids=b/####.png': 'ids' is named twice" + usage);
+  EXPECT_EQ(error("depth=a/d.png"), "--pass-output depth=a/d.png: output pattern 'a/d.png' has no frame-number field "
+                                    "(use a run of '#' or %04d for the frame number, e.g. out/frame_####.png)");
+  EXPECT_EQ(error("normals=a/n_####.png"), "no error");
 }
 
 // Each pass is one table (render::kAllPasses): the CLI's documentation must name every pass and
