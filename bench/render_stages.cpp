@@ -42,6 +42,7 @@
 #include "image/passes.hpp"
 #include "io/png.hpp"
 #include "io/video_writer.hpp"
+#include "pipeline/cameras.hpp"
 #include "pipeline/encoder.hpp"
 #include "pipeline/frame_writer.hpp"
 #include "pipeline/frames.hpp"
@@ -63,7 +64,8 @@ struct Setup {
   scene::Scene scene;
   pipeline::Stage stage;
   render::Renderer renderer;
-  geometry::Camera camera;
+  pipeline::CameraRig rig;
+  geometry::Camera camera;  // the rig's first camera at t = 0, for the stages that draw one view
 };
 
 Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, const std::string& allow,
@@ -78,8 +80,9 @@ Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, 
   settings.aa = aa;
   settings.passes = passes;
   render::Renderer renderer = pipeline::makeRenderer(sc, stage, settings);
-  geometry::Camera camera = pipeline::cameraFor(sc, stage, w, h);
-  return Setup{std::move(sc), std::move(stage), std::move(renderer), camera};
+  pipeline::CameraRig rig(sc, stage, w, h);
+  const geometry::Camera camera = rig.at(0, 0.0, {});
+  return Setup{std::move(sc), std::move(stage), std::move(renderer), std::move(rig), camera};
 }
 
 render::AntiAliasing parseAa(const std::string& s) {
@@ -121,7 +124,7 @@ double endToEnd(Setup& s, const std::vector<int>& sequence, const io::PngOptions
                                  png, "bench", s.renderer.settings().width, s.renderer.settings().height);
     pipeline::Encoder encoder(pipeline::kEncoderThreads, pipeline::kEncoderQueue,
                               [&](const pipeline::RenderedFrame& frame) { writer.write(frame); }, nullptr);
-    pipeline::renderSequence(s.scene, s.renderer, s.camera, sequence, encoder, [] { return 0; });
+    pipeline::renderSequence(s.scene, s.renderer, s.rig, {0}, sequence, encoder, [] { return 0; });
     encoder.finish();
   }
   const double t = seconds(a, Clock::now());
@@ -299,7 +302,7 @@ int video(int argc, char** argv) {
       {
         pipeline::Encoder encoder(1, pipeline::kEncoderQueue,
                                   [&](const pipeline::RenderedFrame& f) { writer.write(f.images.color); }, nullptr);
-        pipeline::renderSequence(s.scene, s.renderer, s.camera, sequence, encoder, [] { return 0; });
+        pipeline::renderSequence(s.scene, s.renderer, s.rig, {0}, sequence, encoder, [] { return 0; });
         encoder.finish();
       }
       writer.finish();

@@ -60,6 +60,13 @@ struct RenderOptions {
   std::string depthFormat = "png";    // png | exr
   bool sidecar = false;
   std::vector<std::string> passOutputs;  // --pass-output KIND=PATTERN, each
+  std::optional<std::string> camera;          // --camera NAME | all; default the scene's first
+  std::optional<std::string> cameraPosition;  // "x,y,z", metres
+  std::optional<std::string> cameraTarget;    // "x,y,z", metres
+  std::optional<double> fov;                  // degrees
+  bool orbit = false;                         // the camera circles the figure once over the clip
+  std::optional<double> time;                 // a still at this time (s)
+  std::optional<std::string> joints;          // a still with these joint values (as pose --joints)
   std::optional<int> crf;                   // .mp4 and .webm
   std::optional<std::string> streamFormat;  // with -o -: rgba | rgb | png
   bool skipExisting = false;

@@ -11,21 +11,25 @@
 #include <csignal>
 #include <exception>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <iomanip>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <ostream>
 #include <sstream>
 #include <string_view>
 
 #include "cli/commands.hpp"
+#include "cli/joint_values.hpp"
 #include "cli/run.hpp"
 #include "common/error.hpp"
 #include "io/frame_stream.hpp"
 #include "io/output_file.hpp"
 #include "io/png.hpp"
 #include "io/video_writer.hpp"
+#include "pipeline/cameras.hpp"
 #include "pipeline/encoder.hpp"
 #include "pipeline/frame_writer.hpp"
 #include "pipeline/frames.hpp"
@@ -222,7 +226,8 @@ void removeTemporaries(const std::filesystem::path& folder) {
 // encoder's one worker thread hands the colour frames to the writer in order. Returns the exit
 // code.
 int renderClip(const RenderOptions& options, const pipeline::Output& output, std::unique_ptr<io::ClipWriter> writer,
-               const scene::Scene& scene, render::Renderer& renderer, const geometry::Camera& camera,
+               const scene::Scene& scene, render::Renderer& renderer, const pipeline::CameraRig& rig,
+               const std::vector<std::size_t>& views, const std::optional<pipeline::Still>& still,
                const std::vector<int>& frames, Progress& progress, std::ostream& err,
                std::chrono::steady_clock::time_point started) {
   const bool video = output.kind == pipeline::OutputKind::Video;
@@ -235,7 +240,8 @@ int renderClip(const RenderOptions& options, const pipeline::Output& output, std
         1, pipeline::kEncoderQueue, [&](const pipeline::RenderedFrame& frame) { writer->write(frame.images.color); },
         [&](int f) { progress.written(f, target); });
     try {
-      stopped = pipeline::renderSequence(scene, renderer, camera, frames, encoder, [] { return StopSignals::received(); });
+      stopped = pipeline::renderSequence(scene, renderer, rig, views, frames, encoder,
+                                         [] { return StopSignals::received(); }, still);
       encoder.finish();
       // A signal after the last frame still counts: the video is then not finished. Once it is
       // (ffmpeg writing its last frames), the clip is whole and the run a success.
@@ -301,27 +307,132 @@ void checkOutputOptions(const RenderOptions& options, const pipeline::Output& ou
                      ") has no alpha channel; use .webm, .gif, .apng, .png or PNG frames");
 }
 
+
+// "x,y,z" in metres, for --camera-position and --camera-target.
+Eigen::Vector3d parsePoint(const std::string& text, const std::string& option) {
+  Eigen::Vector3d p;
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t end = i < 2 ? text.find(',', start) : text.size();
+    const char* first = text.data() + start;
+    const char* last = text.data() + (end == std::string::npos ? text.size() : end);
+    double v = 0;
+    const auto [stop, ec] = std::from_chars(first, last, v);
+    if (end == std::string::npos || ec != std::errc() || stop != last || !std::isfinite(v))
+      throw InputError(option + " '" + text + "': not three numbers x,y,z (metres, world frame, z up)");
+    p[i] = v;
+    start = end + 1;
+  }
+  if (text.find(',', start) != std::string::npos)
+    throw InputError(option + " '" + text + "': not three numbers x,y,z (metres, world frame, z up)");
+  return p;
+}
+
+// The cameras --camera picks: NAME, all (each in turn), or the scene's first.
+std::vector<std::size_t> chooseCameras(const scene::Scene& scene, const std::optional<std::string>& choice) {
+  std::vector<std::size_t> views;
+  if (!choice) return {0};
+  if (*choice == "all") {
+    for (std::size_t c = 0; c < scene.cameras.size(); ++c) views.push_back(c);
+    return views;
+  }
+  const int found = scene.findCamera(*choice);
+  if (found < 0) {
+    std::vector<std::string> names;
+    for (const scene::CameraSpec& c : scene.cameras) names.push_back(c.name);
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) list += (i == 0 ? "" : ", ") + names[i];
+    throw InputError("--camera: the scene has no camera " + scene::quote(*choice) + scene::didYouMean(*choice, names) +
+                     " (its cameras: " + list + "; or all)");
+  }
+  return {static_cast<std::size_t>(found)};
+}
+
+// --orbit: the chosen camera circles the figure once over the clip (a still scene becomes a 4 s
+// turn), from the automatic camera's azimuth and elevation, around its target, at the distance at
+// which the clip fits at every azimuth. The camera's lens is kept.
+void makeOrbit(scene::Scene& scene, std::size_t camera) {
+  if (scene.frameCount() == 1) {
+    scene.timing.duration = 4.0;
+    scene.timing.loop = true;
+  }
+  scene::CameraSpec& spec = scene.cameras[camera];
+  scene::CameraSpec orbit;
+  orbit.name = spec.name;
+  orbit.kind = scene::CameraSpec::Kind::Orbit;
+  orbit.view = spec.view;
+  animation::ChannelSpec turn;
+  turn.interpolation = animation::Interpolation::Linear;
+  turn.extrapolation = animation::Extrapolation::Hold;
+  turn.keys = {{.t = 0.0, .v = orbit.azimuth}, {.t = scene.timing.duration, .v = orbit.azimuth + 2 * std::numbers::pi}};
+  orbit.keys = animation::Clip({{static_cast<int>(scene::CameraValue::Azimuth), animation::Channel(std::move(turn))}});
+  spec = std::move(orbit);
+}
+
+// The text of -o (or a --pass-output pattern) for one camera: "{camera}" is its name.
+std::string forCamera(std::string text, const std::string& camera) {
+  for (std::size_t at = text.find("{camera}"); at != std::string::npos; at = text.find("{camera}", at + camera.size()))
+    text.replace(at, 8, camera);
+  return text;
+}
+
 }  // namespace
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
   (void)out;
   const pipeline::OutputSettings outputSettings = readOutputSettings(options);
-  const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
+  scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
   const std::vector<int> shownFrames = options.showFrames ? frameLinks(scene.figure, *options.showFrames) : std::vector<int>{};
-  const pipeline::Output output = pipeline::parseOutput(options.output.value_or("out/" + scene.name + "/frame_####.png"));
+  const std::vector<std::size_t> views = chooseCameras(scene, options.camera);
+  const bool several = views.size() > 1;
+  if (options.orbit) {
+    if (several) throw InputError("--orbit turns one camera: pick it with --camera NAME, not all");
+    if (options.time || options.joints) throw InputError("--orbit turns the camera over the clip; --time and --joints make a still");
+    makeOrbit(scene, views.front());
+  }
+  // A still: one frame at --time, the animation's joints or --joints' (their time too, for the root).
+  std::optional<pipeline::Still> still;
+  if (options.time || options.joints) {
+    if (options.frames) throw InputError(std::string(options.time ? "--time" : "--joints") + " renders one still; --frames picks frames of the clip");
+    still.emplace();
+    still->time = options.time.value_or(0.0);
+    if (!std::isfinite(still->time)) throw InputError("--time must be a finite number of seconds");
+    if (options.joints) {
+      std::vector<double> q;
+      std::vector<Eigen::Isometry3d> X_WL;
+      pipeline::poseAt(scene, still->time, q, X_WL);
+      applyJointValues(*options.joints, scene, q);
+      still->q = q;
+    }
+  }
+  const std::string outputText = options.output.value_or("out/" + scene.name + (several ? "/{camera}" : "") + "/frame_####.png");
+  if (several && outputText.find("{camera}") == std::string::npos)
+    throw InputError("--camera all: -o '" + outputText + "' would give every camera the same files; put {camera} in it, "
+                     "e.g. out/" + scene.name + "/{camera}/frame_####.png");
+  const pipeline::Output output = pipeline::parseOutput(forCamera(outputText, scene.cameras[views.front()].name));
   checkOutputOptions(options, output, outputSettings);
+  if (several && output.kind != pipeline::OutputKind::Frames)
+    throw InputError("--camera all writes one PNG sequence per camera; a video or the stream holds one camera's frames "
+                     "(pick one with --camera NAME)");
   if (output.kind == pipeline::OutputKind::Stream && ::isatty(STDOUT_FILENO) == 1)
     throw InputError("-o -: stdout is a terminal; pipe the frames into a program (| ffplay ..., | python3 ...) or "
                      "redirect them to a file");
   const bool clip = output.kind != pipeline::OutputKind::Frames;  // a video or the stream
-  std::optional<pipeline::FrameOutputs> frameFiles;  // PNG frames: every file of each frame
-  if (!clip) frameFiles.emplace(*output.pattern, outputSettings);
+  // PNG frames: every file of each frame, per camera.
+  std::vector<pipeline::FrameOutputs> frameFiles;
+  if (!clip)
+    for (const std::size_t view : views) {
+      const std::string& name = scene.cameras[view].name;
+      pipeline::OutputSettings settings = outputSettings;
+      for (auto& [kind, pattern] : settings.patterns) pattern = forCamera(pattern, name);
+      frameFiles.emplace_back(*pipeline::parseOutput(forCamera(outputText, name)).pattern, settings);
+    }
   if (outputSettings.passes.has(render::Pass::Ids) && scene.figure.linkCount() > 65535)
     throw InputError("--pass ids: the figure has " + std::to_string(scene.figure.linkCount()) +
                      " links, more than the 65535 ids of a 16-bit image");
   const int frameCount = scene.frameCount();
   std::vector<int> frames =
-      pipeline::parseFrameList(options.frames.value_or("0-" + std::to_string(frameCount - 1)), frameCount);
+      still ? std::vector<int>{0} : pipeline::parseFrameList(options.frames.value_or("0-" + std::to_string(frameCount - 1)), frameCount);
   std::optional<pipeline::Shard> shard;
   if (options.shard) shard = pipeline::parseShard(*options.shard);
   if (options.shardFromEnv)
@@ -355,12 +466,16 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     ffmpeg = io::findVideoEncoder(output.format, path ? path : "", "'" + output.file.filename().string() + "'");
   }
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
-  const geometry::Camera camera = pipeline::cameraFor(scene, stage, options.width, options.height);
+  pipeline::CameraOverrides overrides;
+  if (options.cameraPosition) overrides.position = parsePoint(*options.cameraPosition, "--camera-position");
+  if (options.cameraTarget) overrides.target = parsePoint(*options.cameraTarget, "--camera-target");
+  overrides.fovDegrees = options.fov;
+  const pipeline::CameraRig rig(scene, stage, options.width, options.height, overrides);
 
   // The output folder is created only once everything that can fail on bad input (the scene,
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
   // run leaves no trace behind. The stream has none.
-  const std::filesystem::path first = clip ? output.file : std::filesystem::path(output.pattern->path(0));
+  const std::filesystem::path first = clip ? output.file : std::filesystem::path(frameFiles.front().last(0));
   const std::filesystem::path folder =
       output.kind == pipeline::OutputKind::Stream ? std::filesystem::path() : std::filesystem::absolute(first).parent_path();
   if (!folder.empty()) {
@@ -372,7 +487,27 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   io::PngOptions png;
   if (options.pngLevel >= 0) png.level = options.pngLevel;
   png.alpha = settings.transparentBackground;
-  const std::string stamp = pipeline::renderStamp(scene, stage, settings, png, outputSettings);
+  // Each camera's frames carry a stamp of their own (renderStamp's `view`).
+  std::string choice;
+  if (options.cameraPosition) choice += " position " + *options.cameraPosition;
+  if (options.cameraTarget) choice += " target " + *options.cameraTarget;
+  if (options.fov) choice += " fov " + std::to_string(*options.fov);
+  if (options.orbit) choice += " orbit";
+  if (still) {
+    std::ostringstream text;
+    text.precision(17);
+    text << " still " << still->time;
+    if (still->q)
+      for (const double v : *still->q) text << ' ' << v;
+    choice += text.str();
+  }
+  std::vector<std::string> stamps;
+  for (const std::size_t view : views) {
+    const std::string& name = scene.cameras[view].name;
+    const bool named = scene.cameras.size() > 1 || name != "default";
+    stamps.push_back(pipeline::renderStamp(scene, stage, settings, png, outputSettings,
+                                           (named ? "camera " + name : std::string()) + choice));
+  }
 
   // --skip-existing keeps a frame only if all its files are there and carry this run's stamp: a
   // frame left by a render of another version of the scene, its meshes or other settings, or
@@ -381,10 +516,14 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   std::size_t stale = 0;
   for (const int f : frames) {
     if (options.skipExisting) {  // never with a clip (checkOutputOptions)
-      const pipeline::FrameOutputs& outputs = *frameFiles;
-      const std::vector<pipeline::FrameFile> files = outputs.files(f);
-      if (std::any_of(files.begin(), files.end(), [](const auto& file) { return std::filesystem::exists(file.path); })) {
-        if (pipeline::isCurrentFrame(outputs, f, stamp)) continue;
+      bool any = false, current = true;
+      for (std::size_t v = 0; v < frameFiles.size(); ++v) {
+        const std::vector<pipeline::FrameFile> files = frameFiles[v].files(f);
+        any = any || std::any_of(files.begin(), files.end(), [](const auto& file) { return std::filesystem::exists(file.path); });
+        current = current && pipeline::isCurrentFrame(frameFiles[v], f, stamps[v]);
+      }
+      if (any) {
+        if (current) continue;
         ++stale;
       }
     }
@@ -392,10 +531,11 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   }
 
   if (!options.quiet) noteSkippedGlBackends(renderer.skippedGlBackends(), err);
-  Progress progress(err, options.quiet, ::isatty(STDERR_FILENO) != 0, todo.size());
+  Progress progress(err, options.quiet, ::isatty(STDERR_FILENO) != 0, todo.size() * views.size());
   progress.line("articula: " + scene.file.string() + ": " + std::to_string(todo.size()) + " of " +
                 std::to_string(frameCount) + " frames at " + std::to_string(options.width) + "x" +
-                std::to_string(options.height) + " on " + describe(renderer.context()));
+                std::to_string(options.height) + (several ? " from " + std::to_string(views.size()) + " cameras" : "") + " on " +
+                describe(renderer.context()));
   if (clip) {
     std::unique_ptr<io::ClipWriter> writer;
     if (output.kind == pipeline::OutputKind::Video) {
@@ -409,13 +549,12 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
       video.ffmpeg = ffmpeg;
       writer = std::make_unique<io::VideoWriter>(output.file, video);
     } else {
-      png.text = {{pipeline::kStampKeyword, stamp}};
+      png.text = {{pipeline::kStampKeyword, stamps.front()}};
       writer = std::make_unique<io::FrameStream>(STDOUT_FILENO, "stdout",
                                                  *io::streamFormatNamed(options.streamFormat.value_or("rgba")), png);
     }
-    return renderClip(options, output, std::move(writer), scene, renderer, camera, todo, progress, err, started);
+    return renderClip(options, output, std::move(writer), scene, renderer, rig, views, still, todo, progress, err, started);
   }
-  const pipeline::FrameOutputs& outputs = *frameFiles;
   if (outputSettings != pipeline::OutputSettings{})
     progress.line("articula: writing " + describeOutputs(outputSettings) + " of each frame");
   const auto count = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " frame" : " frames"); };
@@ -428,15 +567,20 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   StopSignals signals;
   int stopped = 0;
   std::exception_ptr failure;
-  pipeline::FrameWriter writer(scene, outputs, png, stamp, options.width, options.height);
+  std::deque<pipeline::FrameWriter> writers;  // a deque: a FrameWriter does not move
+  for (std::size_t v = 0; v < frameFiles.size(); ++v)
+    writers.emplace_back(scene, frameFiles[v], png, stamps[v], options.width, options.height);
   {
     pipeline::Encoder encoder(
         pipeline::kEncoderThreads, pipeline::kEncoderQueue,
-        [&](const pipeline::RenderedFrame& frame) { writer.write(frame); },
-        [&](int f) { progress.written(f, outputs.last(f)); });
+        [&](const pipeline::RenderedFrame& frame) {
+          writers[frame.view].write(frame);
+          progress.written(frame.frame, frameFiles[frame.view].last(frame.frame));
+        },
+        nullptr);
     try {
-      stopped = pipeline::renderSequence(scene, renderer, camera, todo, encoder,
-                                         [] { return StopSignals::received(); });
+      stopped = pipeline::renderSequence(scene, renderer, rig, views, todo, encoder,
+                                         [] { return StopSignals::received(); }, still);
       encoder.finish();
     } catch (...) {
       failure = std::current_exception();
@@ -445,7 +589,13 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   }  // the encoder's workers have stopped: no temporary is being written any more
   progress.finish();
   // One warning for the whole render (-q hides it, as every warning).
-  if (const pipeline::DepthSaturation saturation = writer.saturation(); !options.quiet && saturation.frames > 0)
+  pipeline::DepthSaturation saturation;
+  for (const pipeline::FrameWriter& writer : writers) {
+    const pipeline::DepthSaturation s = writer.saturation();
+    saturation.frames += s.frames;
+    saturation.maxDepth = std::max(saturation.maxDepth, s.maxDepth);
+  }
+  if (!options.quiet && saturation.frames > 0)
     err << "articula: warning: " << pipeline::depthSaturationWarning(saturation, outputSettings.depthScale) << '\n';
   if (failure) {
     removeTemporaries(folder);

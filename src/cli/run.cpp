@@ -57,6 +57,13 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
                         "KIND=PATTERN: name a pass's or the sidecars' files (depth, ids, normals, sidecar) "
                         "[beside each frame]")
       ->allow_extra_args(false);
+  renderCmd->add_option("--camera", render.camera, "which of the scene's cameras, or all (each its own sequence: {camera} in -o) [the first]");
+  renderCmd->add_option("--camera-position", render.cameraPosition, "put the camera at X,Y,Z (metres, world, z up)");
+  renderCmd->add_option("--camera-target", render.cameraTarget, "point the camera at X,Y,Z (metres)");
+  renderCmd->add_option("--fov", render.fov, "vertical field of view, degrees")->check(CLI::Range(1.0, 170.0));
+  renderCmd->add_flag("--orbit", render.orbit, "circle the figure once over the clip (a still scene: a 4 s turn)");
+  renderCmd->add_option("--time", render.time, "render one still at this time, seconds");
+  renderCmd->add_option("--joints", render.joints, "render one still with these joint values: NAME=V,... or one per joint, scene units");
   renderCmd->add_option("--crf", render.crf, "quality of an .mp4 (0-51) or .webm (0-63), lower is better [18, 31]");
   renderCmd->add_option("--stream-format", render.streamFormat, "what -o - writes: raw rgba, raw rgb or png files [rgba]")
       ->check(CLI::IsMember({"rgba", "rgb", "png"}));

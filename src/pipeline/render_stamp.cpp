@@ -8,7 +8,7 @@
 
 namespace articula::pipeline {
 std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
-                        const io::PngOptions& png, const OutputSettings& outputs) {
+                        const io::PngOptions& png, const OutputSettings& outputs, const std::string& view) {
   // Continued from the scene text's fingerprint: the same value as hashing the text itself here.
   Fingerprint f(scene.textFingerprint);
   for (const geometry::Mesh& mesh : stage.meshes)
@@ -38,6 +38,7 @@ std::string renderStamp(const scene::Scene& scene, const Stage& stage, const ren
                                  std::int64_t{outputs.sidecar}})
       f.add(v);
   }
+  if (!view.empty()) f.add(view);
   return "articula " ARTICULA_VERSION " render " + f.hex();
 }
 

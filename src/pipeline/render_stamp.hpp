@@ -19,9 +19,13 @@ inline constexpr const char* kStampKeyword = "articula";
 // articula's version, the scene file's text (its fingerprint), the meshes as loaded, the render
 // and PNG settings (with showFrames, the links whose frames are shown too), and what else a frame
 // writes (its passes, their formats, the sidecar; a render of colour alone has the stamp it had
-// before passes existed). Equal inputs give equal stamps.
+// before passes existed), and `view`: what picks the frame's camera and pose beyond the scene
+// (the camera's name, command-line overrides, a still's time and joints; empty for the default
+// camera of a one-camera scene, whose renders keep the stamps they had). Equal inputs give equal
+// stamps.
 std::string renderStamp(const scene::Scene& scene, const Stage& stage, const render::Settings& settings,
-                        const io::PngOptions& png, const OutputSettings& outputs = {});
+                        const io::PngOptions& png, const OutputSettings& outputs = {},
+                        const std::string& view = {});
 
 // Whether the PNG at path carries this stamp, i.e. is a frame this run would write as it is.
 // False for a missing, unreadable or unstamped file.

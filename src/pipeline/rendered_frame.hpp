@@ -16,6 +16,7 @@ struct RenderedFrame {
   std::vector<double> q;        // joint variables, radians and metres (Figure's joint order)
   std::vector<Eigen::Isometry3d> X_WL;  // each link's pose in the world
   geometry::Camera camera;
+  std::size_t view = 0;  // which of the render's cameras drew it (an index of its camera list)
 };
 
 }  // namespace articula::pipeline

@@ -85,19 +85,5 @@ Stage buildStage(const scene::Scene& scene) {
   return stage;
 }
 
-geometry::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height) {
-  const double aspect = static_cast<double>(width) / static_cast<double>(height);
-  const geometry::Camera& c = scene.camera;
-  geometry::Camera camera = c;
-  if (scene.automaticCamera) {
-    camera = geometry::frameBounds(stage.bounds, aspect, c.fovYDegrees);
-    camera.projection = c.projection;
-  }
-  if (c.projection == geometry::Camera::Projection::Orthographic && scene.automaticCamera) {
-    const Eigen::Vector3d size = stage.bounds.size();
-    camera.orthoHeight = 1.15 * std::max(size.norm(), 1e-3);
-  }
-  return camera;
-}
 
 }  // namespace articula::pipeline

@@ -43,10 +43,5 @@ void poseAt(const scene::Scene& scene, double t, std::vector<double>& q, std::ve
 void poseWithJoints(const scene::Scene& scene, double t, std::span<const double> q,
                     std::vector<Eigen::Isometry3d>& X_WL);
 
-// The camera a render of width x height pixels uses: the scene's own, or with
-// scene.automaticCamera one that frames stage.bounds (the figure over the whole clip) from a
-// three-quarter view (geometry::frameBounds) with the scene's lens and projection; an automatic
-// orthographic view is 1.15 times the bounds' diagonal high. World frame, metres.
-geometry::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height);
 
 }  // namespace articula::pipeline

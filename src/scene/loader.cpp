@@ -39,7 +39,7 @@ void readSections(ReaderContext& context, std::string_view text) {
     yaml.error(yaml.wholeFile(), "the file is empty: a scene needs at least 'articula: 1' and a 'figure'");
     fail(context, text);
   }
-  if (!yaml.expectMap(root, "the scene", {"articula", "units", "figure", "animation", "camera"}))
+  if (!yaml.expectMap(root, "the scene", {"articula", "units", "figure", "animation", "camera", "cameras"}))
     fail(context, text);
 
   if (const auto version = yaml.required(root, "articula", "the scene")) {
@@ -67,7 +67,7 @@ void readSections(ReaderContext& context, std::string_view text) {
   stopIfFailed(context, text);
 
   detail::readMeshes(context);
-  if (const auto camera = YamlReader::child(root, "camera")) detail::readCamera(context, *camera);
+  detail::readCameras(context, root);
   stopIfFailed(context, text);
 }
 

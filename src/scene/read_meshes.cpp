@@ -1,5 +1,5 @@
-// The meshes and camera section: colours, mesh files confined to the allowed folders, built-in
-// shapes and their placement on links, and the camera.
+// The meshes section: colours, mesh files confined to the allowed folders, built-in shapes and
+// their placement on links.
 #include <cmath>
 #include <numbers>
 
@@ -29,7 +29,6 @@ class MeshReader : SectionReader {
   explicit MeshReader(ReaderContext& context) : SectionReader(context) {}
 
   void readMeshes();
-  void readCamera(const YAML::Node& node);
   std::optional<Eigen::Vector3f> readColor(const YAML::Node& node, const std::string& what);
 
  private:
@@ -194,48 +193,6 @@ void MeshReader::readMeshes() {
   }
 }
 
-void MeshReader::readCamera(const YAML::Node& node) {
-  if (node.IsScalar() && node.Scalar() == "auto") return;
-  if (!yaml_.expectMap(node, "'camera'", {"position", "target", "up", "fov", "projection", "height"})) return;
-  geometry::Camera& c = scene_.camera;
-  bool& automatic = scene_.automaticCamera;
-  if (const auto p = YamlReader::child(node, "projection")) {
-    constexpr auto kNames = namesOf(kProjections);
-    if (const auto index = yaml_.oneOf(*p, {.what = "projection", .label = "'camera.projection'"}, kNames))
-      c.projection = kProjections[*index].projection;
-  }
-  const auto position = YamlReader::child(node, "position");
-  if (position) {
-    automatic = false;
-    if (const auto v = yaml_.vector3(*position, "'camera.position'")) c.position = *v * units_.length;
-  }
-  if (const auto t = YamlReader::child(node, "target")) {
-    if (const auto v = yaml_.vector3(*t, "'camera.target'")) c.target = *v * units_.length;
-    if (!position) yaml_.error(*t, "'camera.target' needs a 'camera.position' too (or leave both out for the automatic camera)");
-  }
-  if (const auto u = YamlReader::child(node, "up")) {
-    if (const auto v = yaml_.vector3(*u, "'camera.up'")) {
-      if (v->norm() == 0) yaml_.error(*u, "'camera.up' must not be zero");
-      else c.up = v->normalized();
-    }
-  }
-  if (const auto f = YamlReader::child(node, "fov")) {
-    auto v = yaml_.number(*f, "'camera.fov'");
-    if (v && !angleHasUnit(*f, "'camera.fov'")) v.reset();
-    const double deg = v.value_or(40) * units_.angle * 180.0 / std::numbers::pi;
-    if (v && (deg <= 1 || deg >= 170)) yaml_.error(*f, "'camera.fov' must lie between 1 and 170 degrees");
-    c.fovYDegrees = deg;
-  }
-  if (const auto h = YamlReader::child(node, "height")) {
-    const auto v = yaml_.number(*h, "'camera.height'");
-    if (v && *v <= 0) yaml_.error(*h, "'camera.height' must be positive");
-    if (v) c.orthoHeight = *v * units_.length;
-  }
-  if (!automatic && (c.position - c.target).norm() < 1e-9)
-    yaml_.error(*position, "'camera.position' and 'camera.target' coincide: the camera has no direction");
-  if (!automatic && (c.position - c.target).normalized().cross(c.up).norm() < 1e-6)
-    yaml_.error(*position, "the camera looks along its 'up' vector: choose another up");
-}
 
 
 }  // namespace
@@ -261,6 +218,5 @@ std::optional<Eigen::Vector3f> readColor(ReaderContext& context, const YAML::Nod
   return MeshReader(context).readColor(node, what);
 }
 
-void readCamera(ReaderContext& context, const YAML::Node& camera) { MeshReader(context).readCamera(camera); }
 
 }  // namespace articula::scene::detail

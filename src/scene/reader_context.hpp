@@ -103,6 +103,9 @@ std::optional<Eigen::Vector3f> readColor(ReaderContext& context, const YAML::Nod
 // `what` names it in messages ("mesh file", "trajectory file").
 std::optional<std::filesystem::path> resolveInputFile(ReaderContext& context, const YAML::Node& node,
                                                       const std::string& value, const std::string& what);
-void readCamera(ReaderContext& context, const YAML::Node& camera);
+
+// read_camera.cpp: the scene's 'camera' or 'cameras' (root: the whole file), after the animation
+// (an orbit's range spans the clip) and the figure (a camera may ride on a link).
+void readCameras(ReaderContext& context, const YAML::Node& root);
 
 }  // namespace articula::scene::detail

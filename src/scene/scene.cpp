@@ -33,6 +33,17 @@ void Scene::sample(double t, std::span<double> q, Eigen::Isometry3d& X_WR) const
                                : kinematics::rpyRotation(root[3], root[4], root[5]);
 }
 
+bool CameraSpec::keyed(CameraValue value) const {
+  return std::any_of(keys.tracks().begin(), keys.tracks().end(),
+                     [&](const animation::Clip::Track& track) { return track.target == static_cast<int>(value); });
+}
+
+int Scene::findCamera(std::string_view cameraName) const {
+  for (std::size_t c = 0; c < cameras.size(); ++c)
+    if (cameras[c].name == cameraName) return static_cast<int>(c);
+  return -1;
+}
+
 Scene::FileUnit Scene::unitOf(const ChannelTarget& target) const {
   const FileUnit angle{angleUnit, 1.0 / angleScale}, length{lengthUnit, 1.0 / lengthScale};
   switch (target.kind) {

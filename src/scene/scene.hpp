@@ -75,6 +75,50 @@ struct AnimatedChannel {
   std::string name;  // as the scene names it: the joint's name (Figure::jointName), or "root.position.x"
 };
 
+// What a camera's keys drive: each is one scalar channel of CameraSpec::keys (its target number).
+// Metres and radians.
+enum class CameraValue : int {
+  PositionX, PositionY, PositionZ,  // a fixed camera's position
+  TargetX, TargetY, TargetZ,        // what a fixed or orbiting camera looks at
+  Fov,                              // the vertical field of view (perspective)
+  Roll,                             // a turn about the view direction, after 'up'
+  Azimuth, Elevation, Distance,     // an orbit's
+};
+inline constexpr int kCameraValueCount = 11;
+
+// One camera of the scene: where it is at each time. Pure data; pipeline::CameraRig turns it into
+// a geometry::Camera per frame (the automatic kinds need the figure's framing, a link camera the
+// link's pose).
+struct CameraSpec {
+  enum class Kind {
+    Automatic,  // frames the figure over the whole clip from a three-quarter view
+    Fixed,      // position, target, up (any of them keyed)
+    Orbit,      // circles a target: azimuth, elevation and distance (any keyed or ranged)
+    Link,       // rides on a link: the camera frame C placed by X_LC on it
+  };
+  std::string name = "default";  // 'cameras' keys; "default" for a scene's one 'camera'
+  Kind kind = Kind::Automatic;
+  // Every kind's lens: projection, fovYDegrees, orthoHeight. Fixed: also position, target, up.
+  geometry::Camera view;
+  double roll = 0;  // radians about the view direction (right-handed), after 'up'
+  // Automatic: framed once over the clip around the root, then carried with the root's position
+  // (a walker that travels stays in the picture).
+  bool follow = false;
+  // Orbit: the centre (nullopt: the automatic camera's target) and the distance (nullopt: the
+  // least at which the figure over the whole clip fits at every azimuth). Angles in radians:
+  // azimuth from +x towards +y about the world's z, elevation above the xy plane.
+  std::optional<Eigen::Vector3d> orbitTarget;
+  std::optional<double> orbitDistance;
+  double azimuth = -50.0 * 0.017453292519943295, elevation = 25.0 * 0.017453292519943295;
+  // Link: the link and the camera frame on it, OpenCV's convention (x right, y down, z forward:
+  // the camera looks along C's +z), as a ROS optical frame.
+  int link = -1;
+  Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();
+  // Keyed values: track targets are CameraValue numbers; a value not keyed keeps the fields above.
+  animation::Clip keys;
+  bool keyed(CameraValue value) const;
+};
+
 struct Scene {
   std::filesystem::path file;  // as given
   std::string name;            // the file's stem, for default output folders
@@ -107,10 +151,11 @@ struct Scene {
   std::optional<animation::RotationTrack> rootRotation;  // all three angles keyed together
 
   std::vector<MeshSpec> meshes;
-  // The camera as the scene gives it. With automaticCamera, position, target and up are chosen
-  // per render to frame the figure over the whole clip; the projection and lens are kept.
-  geometry::Camera camera;
-  bool automaticCamera = true;
+  // The cameras, at least one: a scene's 'camera' (named "default"; the automatic one when the
+  // scene gives none) or its 'cameras', in the file's order.
+  std::vector<CameraSpec> cameras{CameraSpec{}};
+  // The camera named `name`, or -1.
+  int findCamera(std::string_view cameraName) const;
 
   // The clip's target number for a channel target: a joint variable's index, or figure.dof() +
   // 0..2 for the root position's x, y, z, + 3..5 for its angles psi_x, theta_y, phi_z.

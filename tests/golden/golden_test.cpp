@@ -21,6 +21,7 @@
 #include "image/compare.hpp"
 #include "io/png.hpp"
 #include "kinematics/figure.hpp"
+#include "pipeline/cameras.hpp"
 #include "pipeline/renderer_setup.hpp"
 #include "pipeline/stage.hpp"
 #include "render/gl_context.hpp"
@@ -59,7 +60,7 @@ struct Rig {
       : scene(std::move(loaded)),
         stage(pipeline::buildStage(scene)),
         renderer(pipeline::makeRenderer(scene, stage, settings(gl))),
-        camera(pipeline::cameraFor(scene, stage, kWidth, kHeight)) {}
+        camera(pipeline::CameraRig(scene, stage, kWidth, kHeight).at(0, 0.0, {})) {}
 
   static render::Settings settings(const render::GlRequest& gl) {
     render::Settings s;  // what `articula render --size 320x240` uses

@@ -53,7 +53,8 @@ TEST(Urdf, EveryVendoredRobotLoadsWithItsCollisionMeshes) {
     EXPECT_EQ(scene.lengthUnit, "m");
     // A robot alone gets the joint sweep: 2 s at 30 fps per joint, looping.
     EXPECT_EQ(scene.frameCount(), 60 * static_cast<int>(scene.figure.independentJoints().size()));
-    EXPECT_TRUE(scene.automaticCamera);
+    EXPECT_EQ(scene.cameras.size(), 1u);
+    EXPECT_EQ(scene.cameras.front().kind, CameraSpec::Kind::Automatic);
   }
 }
 
@@ -256,7 +257,7 @@ TEST(UrdfInYaml, AYamlSceneTakesItsFigureFromAUrdfAndKeepsItsAnimationAndColours
   EXPECT_EQ(scene.figure.linkCount(), 12);
   EXPECT_NEAR(scene.rootPosition.z(), 0.45, 1e-15);
   EXPECT_NEAR(scene.rootRpy.z(), std::numbers::pi / 2, 1e-15);
-  EXPECT_FALSE(scene.automaticCamera);
+  EXPECT_EQ(scene.cameras.front().kind, CameraSpec::Kind::Fixed);
   EXPECT_EQ(scene.frameCount(), 61);
   const int hip = scene.figure.findJoint("hip_rf");
   EXPECT_NEAR(scene.jointUnitScale[static_cast<std::size_t>(hip)], std::numbers::pi / 180, 1e-18);

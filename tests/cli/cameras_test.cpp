@@ -1,0 +1,95 @@
+// `articula render`'s cameras end to end (tests/data/scenes/cameras.yaml): --camera all writes
+// what separate runs write, byte for byte; the command-line overrides, a still at --time and
+// --joints, and --orbit draw what the scene's own cameras and frames draw.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "io/png.hpp"
+#include "support/paths.hpp"
+#include "support/run_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace articula;
+
+namespace {
+
+fs::path camerasScene() { return test::sourcePath("tests/data/scenes/cameras.yaml"); }
+
+std::string render(const std::string& args, std::string* output = nullptr, const fs::path& scene = camerasScene()) {
+  return std::to_string(
+      test::runShell(test::articulaExe() + " render " + scene.string() + " --size 96x54 " + args + " 2>&1", output));
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Decoded pixels only: files of different runs carry different stamps.
+bool samePixels(const fs::path& a, const fs::path& b) { return io::readPng(a) == io::readPng(b); }
+
+TEST(RenderCameras, CameraAllWritesWhatSeparateRunsWriteByteForByte) {
+  const fs::path dir = test::freshDir("cameras_test", "all");
+  ASSERT_EQ(render("-q --frames 0,7 --camera all -o " + (dir / "all/{camera}/f_##.png").string()), "0");
+  const std::vector<std::string> cameras{"still", "dolly", "turntable", "wrist", "automatic"};
+  for (const std::string& camera : cameras) {
+    SCOPED_TRACE(camera);
+    ASSERT_EQ(render("-q --frames 0,7 --camera " + camera + " -o " + (dir / camera / "f_##.png").string()), "0");
+    for (const char* frame : {"f_00.png", "f_07.png"}) {
+      const fs::path together = dir / "all" / camera / frame, alone = dir / camera / frame;
+      ASSERT_TRUE(fs::exists(together)) << together;
+      EXPECT_EQ(bytes(together), bytes(alone)) << together << " and " << alone;
+    }
+  }
+  EXPECT_EQ(test::listing(dir / "all"), (std::vector<std::string>{"automatic", "dolly", "still", "turntable", "wrist"}));
+  // Each camera's own picture: no two cameras draw the same frame.
+  EXPECT_FALSE(samePixels(dir / "still/f_07.png", dir / "dolly/f_07.png"));
+}
+
+TEST(RenderCameras, OverridesDrawWhatTheSceneCameraTheyCopyDraws) {
+  const fs::path dir = test::freshDir("cameras_test", "overrides");
+  ASSERT_EQ(render("-q --frames 5 --camera still -o " + (dir / "still/f_##.png").string()), "0");
+  // The automatic camera moved to the 'still' camera's place and lens.
+  ASSERT_EQ(render("-q --frames 5 --camera automatic --camera-position 1.6,-1.2,1.0 --camera-target 0.1,0,0.4 --fov 40 -o " +
+                   (dir / "moved/f_##.png").string()),
+            "0");
+  EXPECT_TRUE(samePixels(dir / "still/f_05.png", dir / "moved/f_05.png"));
+  ASSERT_EQ(render("-q --frames 5 --camera automatic -o " + (dir / "automatic/f_##.png").string()), "0");
+  EXPECT_FALSE(samePixels(dir / "still/f_05.png", dir / "automatic/f_05.png"));
+}
+
+TEST(RenderCameras, AStillAtATimeOrWithJointsIsTheFrameThatShowsThem) {
+  const fs::path dir = test::freshDir("cameras_test", "still");
+  ASSERT_EQ(render("-q --frames 10 --camera still -o " + (dir / "clip/f_##.png").string()), "0");  // t = 1 s at 10 fps
+  ASSERT_EQ(render("-q --time 1 --camera still -o " + (dir / "time.png").string()), "0");
+  EXPECT_TRUE(samePixels(dir / "clip/f_10.png", dir / "time.png"));
+  // At t = 1 the keyframes say turn 60, arm -30; given at t = 0 they draw the same arm.
+  ASSERT_EQ(render("-q --joints turn=60,arm=-30 --camera still -o " + (dir / "joints.png").string()), "0");
+  EXPECT_TRUE(samePixels(dir / "clip/f_10.png", dir / "joints.png"));
+  ASSERT_EQ(render("-q --time 0 --camera still -o " + (dir / "start.png").string()), "0");
+  EXPECT_FALSE(samePixels(dir / "clip/f_10.png", dir / "start.png"));
+}
+
+TEST(RenderCameras, OrbitTurnsTheCameraOnceOverTheClipAndAStillSceneIntoATurn) {
+  const fs::path dir = test::freshDir("cameras_test", "orbit");
+  // The arm of cameras.yaml without its animation and cameras: one frame, the automatic camera.
+  std::ifstream in(camerasScene());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path still = dir / "still.yaml";
+  std::ofstream(still) << text.substr(0, text.find("animation:"));
+  std::string output;
+  ASSERT_EQ(render("-o " + (dir / "plain/f_###.png").string(), &output, still), "0") << output;
+  EXPECT_NE(output.find("1 of 1 frames"), std::string::npos) << output;
+  // With --orbit: a 4 s turn at 30 fps, from the automatic camera's azimuth round again (at the
+  // distance that frames the figure from every side).
+  ASSERT_EQ(render("--orbit --frames 0,60 -o " + (dir / "orbit/f_###.png").string(), &output, still), "0") << output;
+  EXPECT_NE(output.find("2 of 120 frames"), std::string::npos) << output;
+  EXPECT_FALSE(samePixels(dir / "orbit/f_000.png", dir / "orbit/f_060.png")) << "half way round";
+}
+
+}  // namespace
