@@ -569,7 +569,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   std::exception_ptr failure;
   std::deque<pipeline::FrameWriter> writers;  // a deque: a FrameWriter does not move
   for (std::size_t v = 0; v < frameFiles.size(); ++v)
-    writers.emplace_back(scene, frameFiles[v], png, stamps[v], options.width, options.height);
+    writers.emplace_back(scene, frameFiles[v], png, stamps[v], options.width, options.height, scene.cameras[views[v]].name);
   {
     pipeline::Encoder encoder(
         pipeline::kEncoderThreads, pipeline::kEncoderQueue,

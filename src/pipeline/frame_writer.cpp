@@ -29,8 +29,10 @@ io::PngOptions withText(io::PngOptions png, std::vector<std::pair<std::string, s
 }  // namespace
 
 FrameWriter::FrameWriter(const scene::Scene& scene, FrameOutputs outputs, io::PngOptions png, std::string stamp,
-                         int width, int height)
-    : outputs_(std::move(outputs)), sidecar_(scene, outputs_, width, height, stamp), stamp_(std::move(stamp)) {
+                         int width, int height, std::string camera)
+    : outputs_(std::move(outputs)),
+      sidecar_(scene, outputs_, width, height, stamp, std::move(camera)),
+      stamp_(std::move(stamp)) {
   const double scale = outputs_.settings().depthScale;
   color_ = withText(png, {{kStampKeyword, stamp_}});
   png.alpha = false;

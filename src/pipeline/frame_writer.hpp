@@ -29,9 +29,9 @@ class FrameWriter {
  public:
   // png: the options of every PNG (level, filter; alpha for colour); their text is replaced by
   // the stamp (pipeline/render_stamp.hpp) and what the image holds. width and height: the
-  // render's image size.
+  // render's image size. camera: the camera's name, for the sidecar.
   FrameWriter(const scene::Scene& scene, FrameOutputs outputs, io::PngOptions png, std::string stamp, int width,
-              int height);
+              int height, std::string camera = "default");
 
   const FrameOutputs& outputs() const { return outputs_; }
   const std::string& stamp() const { return stamp_; }

@@ -36,8 +36,9 @@ void pixel(std::ostream& out, const std::optional<Eigen::Vector2d>& p) {
 
 }  // namespace
 
-Sidecar::Sidecar(const scene::Scene& scene, const FrameOutputs& outputs, int width, int height, std::string stamp)
-    : outputs_(outputs), width_(width), height_(height), stamp_(std::move(stamp)) {
+Sidecar::Sidecar(const scene::Scene& scene, const FrameOutputs& outputs, int width, int height, std::string stamp,
+                 std::string camera)
+    : outputs_(outputs), width_(width), height_(height), stamp_(std::move(stamp)), camera_(std::move(camera)) {
   const kinematics::Figure& figure = scene.figure;
   for (int l = 0; l < figure.linkCount(); ++l) links_.push_back(figure.name(l));
   for (int j = 0; j < figure.dof(); ++j)
@@ -74,7 +75,9 @@ std::string Sidecar::json(const RenderedFrame& frame) const {
   const geometry::Intrinsics k = geometry::intrinsics(frame.camera, width_, height_);
   const Eigen::Isometry3d X_WC = geometry::cameraPose(frame.camera);
   const Eigen::Isometry3d X_CW = X_WC.inverse();
-  out << " \"camera\": {\"projection\": " << (k.orthographic ? "\"orthographic\"" : "\"perspective\"");
+  out << " \"camera\": {\"name\": ";
+  string(out, camera_);
+  out << ", \"projection\": " << (k.orthographic ? "\"orthographic\"" : "\"perspective\"");
   out << ", \"fx\": ";
   number(out, k.fx);
   out << ", \"fy\": ";

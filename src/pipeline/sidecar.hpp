@@ -17,8 +17,10 @@ namespace articula::pipeline {
 class Sidecar {
  public:
   // What is the same in every frame's sidecar: the scene's link and joint names and units, the
-  // files' names and settings, the image size and the render's stamp.
-  Sidecar(const scene::Scene& scene, const FrameOutputs& outputs, int width, int height, std::string stamp);
+  // files' names and settings, the image size, the render's stamp and the camera's name (the
+  // scene's, scene::CameraSpec::name).
+  Sidecar(const scene::Scene& scene, const FrameOutputs& outputs, int width, int height, std::string stamp,
+          std::string camera = "default");
 
   // One frame's sidecar, JSON text ending in a newline. The link boxes are measured on
   // frame.images.ids when the ids pass is on.
@@ -33,6 +35,7 @@ class Sidecar {
   FrameOutputs outputs_;
   int width_, height_;
   std::string stamp_;
+  std::string camera_;
 };
 
 }  // namespace articula::pipeline

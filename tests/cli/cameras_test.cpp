@@ -3,6 +3,8 @@
 // --joints, and --orbit draw what the scene's own cameras and frames draw.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -49,6 +51,23 @@ TEST(RenderCameras, CameraAllWritesWhatSeparateRunsWriteByteForByte) {
   EXPECT_EQ(test::listing(dir / "all"), (std::vector<std::string>{"automatic", "dolly", "still", "turntable", "wrist"}));
   // Each camera's own picture: no two cameras draw the same frame.
   EXPECT_FALSE(samePixels(dir / "still/f_07.png", dir / "dolly/f_07.png"));
+}
+
+TEST(RenderCameras, EachCamerasSidecarNamesItAndGivesItsPose) {
+  const fs::path dir = test::freshDir("cameras_test", "sidecar");
+  ASSERT_EQ(render("-q --frames 4 --camera all --sidecar -o " + (dir / "{camera}/f_##.png").string()), "0");
+  for (const char* camera : {"still", "wrist"}) {
+    std::ifstream in(dir / camera / "f_04.json");
+    ASSERT_TRUE(in) << camera;
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["camera"]["name"], camera);
+  }
+  // The still camera stands where the scene puts it: [1.6, -1.2, 1.0], the last column of its pose.
+  std::ifstream in(dir / "still/f_04.json");
+  const auto pose = nlohmann::json::parse(in)["camera"]["world_from_camera"];
+  EXPECT_NEAR(pose[0][3].get<double>(), 1.6, 1e-9);
+  EXPECT_NEAR(pose[1][3].get<double>(), -1.2, 1e-9);
+  EXPECT_NEAR(pose[2][3].get<double>(), 1.0, 1e-9);
 }
 
 TEST(RenderCameras, OverridesDrawWhatTheSceneCameraTheyCopyDraws) {

@@ -170,6 +170,7 @@ TEST_F(FrameWriterTest, TheSidecarGivesTheCameraPosesPixelsBoxesAndJoints) {
 
   const geometry::Intrinsics k = geometry::intrinsics(r.camera, 8, 6);
   const auto& camera = j["camera"];
+  EXPECT_EQ(camera["name"], "default");
   EXPECT_EQ(camera["projection"], "perspective");
   EXPECT_DOUBLE_EQ(camera["fx"].get<double>(), k.fx);
   EXPECT_DOUBLE_EQ(camera["cx"].get<double>(), 3.5);
