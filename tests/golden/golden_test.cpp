@@ -1,5 +1,5 @@
 // Golden images: every example scene rendered in-process through the same path as
-// `articula render` (loadScene, buildStage, makeRenderer, cameraFor, poseAt) at 320x240 and compared
+// `articula render` (loadScene, buildStage, makeRenderer, CameraRig, poseAt) at 320x240 and compared
 // with tests/golden/<scene>_<frame>.png by image::compare with its default thresholds.
 // ARTICULA_UPDATE_GOLDENS=1 writes the goldens instead (see README.md in this folder).
 // ARTICULA_GL=egl-device|egl-surfaceless|osmesa renders through that back end (default: auto), so
