@@ -70,4 +70,4 @@ target_link_libraries(test_pipeline PRIVATE nlohmann_json::nlohmann_json)  # rea
 articula_test(commands RUNS_ARTICULA LIBS articula::cli articula::render LABELS cli)
 articula_test(cli RUNS_ARTICULA LIBS articula::io articula::image articula::render LABELS gl)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json OpenEXR::OpenEXR)  # passes_test.cpp reads back
-articula_test(golden LIBS articula::pipeline LABELS gl)
+articula_test(golden RUNS_ARTICULA LIBS articula::pipeline LABELS gl)

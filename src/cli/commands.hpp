@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/gl_choice.hpp"
+#include "cli/metric_choice.hpp"
 #include "cli/scene_input.hpp"
 
 namespace articula::cli {
@@ -39,12 +40,15 @@ struct ImportOptions {
 int importCommand(const ImportOptions&, std::ostream& out);
 
 struct CompareOptions {
-  std::filesystem::path reference, actual;
-  std::optional<std::filesystem::path> diff;
-  int threshold = 3;
-  double maxFraction = 0.001;
+  std::filesystem::path reference, actual;    // two PNG files, or two folders of them
+  std::optional<std::filesystem::path> diff;  // files: the diff image; folders: a folder for them
+  MetricChoice metric;                        // --metric, --threshold, --max-fraction, --report
 };
-int compareCommand(const CompareOptions&, std::ostream& out);
+// Two files: one verdict line, kNegative when they differ. Two folders: the PNG files under the
+// reference folder (recursively, by relative name; STEM.altN.png are alternatives of STEM.png)
+// against those under the actual one; a line per frame that differs or is on one side only, a
+// summary; kNegative when one differs, kBadInput (after the report) when a frame is missing.
+int compareCommand(const CompareOptions&, std::ostream& out, std::ostream& err);
 
 struct RenderOptions {
   std::filesystem::path scene;
@@ -68,6 +72,9 @@ struct RenderOptions {
   std::optional<std::string> shard;   // "K/N"
   bool shardFromEnv = false;
   int shardCount = 0;                 // with --shard-from-env; needed for JOB_COMPLETION_INDEX
+  std::optional<std::filesystem::path> reference;  // --reference DIR: compare instead of writing
+  bool updateReference = false;       // write the frames into --reference's folder instead
+  MetricChoice metric;                // with --reference
   GlOptions gl;
 };
 int renderCommand(const RenderOptions&, std::ostream& out, std::ostream& err);

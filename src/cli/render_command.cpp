@@ -30,6 +30,7 @@
 #include "pipeline/frame_writer.hpp"
 #include "pipeline/frames.hpp"
 #include "pipeline/outputs.hpp"
+#include "pipeline/reference.hpp"
 #include "pipeline/render_stamp.hpp"
 #include "pipeline/renderer_setup.hpp"
 #include "pipeline/sequence.hpp"
@@ -292,15 +293,64 @@ void checkOutputOptions(const RenderOptions& options, const pipeline::Output& ou
                      ") has no alpha channel; use .webm, .gif, .apng, .png or PNG frames");
 }
 
+// --reference and --update-reference: PNG frames only, colour only, nothing to resume; the metric
+// (returned) from --metric, --threshold, --max-fraction.
+image::MetricOptions checkReferenceOptions(const RenderOptions& options, const pipeline::Output& output,
+                                           const pipeline::OutputSettings& outputSettings) {
+  const image::MetricOptions metric = metricOptions(options.metric);
+  const MetricChoice& m = options.metric;
+  if (!options.reference) {
+    if (options.updateReference) throw InputError("--update-reference writes into the folder --reference DIR names; give it");
+    if (m.metric != "pixel" || m.threshold || m.maxFraction || m.report)
+      throw InputError(std::string(m.report ? "--report" : m.metric != "pixel" ? "--metric" : m.threshold ? "--threshold" : "--max-fraction") +
+                       " applies to a render with --reference DIR (or to articula compare)");
+    return metric;
+  }
+  const std::string option = options.updateReference ? "--update-reference" : "--reference";
+  if (output.kind != pipeline::OutputKind::Frames)
+    throw InputError(option + ": references are PNG frames, one per frame; " +
+                     (output.kind == pipeline::OutputKind::Stream ? std::string("-o -") : "'" + output.file.filename().string() + "'") +
+                     " is not (use -o DIR/frame_####.png, or leave -o out)");
+  if (outputSettings != pipeline::OutputSettings{})
+    throw InputError(option + ": the references are the colour frames; --pass and --sidecar go without it");
+  if (options.skipExisting) throw InputError("--skip-existing goes without " + option + ": every frame is compared");
+  if (options.updateReference && m.report) throw InputError("--report goes with --reference, not --update-reference: nothing is compared");
+  return metric;
+}
+
+// With --update-reference the frames go into the reference folder, named as -o names them.
+pipeline::Output referenceOutput(const RenderOptions& options, pipeline::Output output) {
+  if (options.updateReference && output.pattern)
+    output.pattern.emplace((*options.reference / std::filesystem::path(output.pattern->text()).filename()).string());
+  return output;
+}
+
+// The end of a --reference render: a line per frame that differs and the summary on stdout, the
+// report; kNegative when a frame differs.
+int finishReference(const pipeline::ReferenceRun& reference, const RenderOptions& options,
+                    const image::MetricOptions& metric, const scene::Scene& scene,
+                    const std::filesystem::path& folder, std::ostream& out) {
+  const std::vector<pipeline::FrameCheck> checks = reference.results();
+  for (const pipeline::FrameCheck& c : checks)
+    if (pipeline::notable(c)) out << pipeline::describe(c, reference.folder()) << '\n';
+  out << pipeline::summary(checks, reference.folder(), metric) << '\n';
+  if (options.metric.report)
+    pipeline::writeReport(*options.metric.report,
+                          {.suite = "render " + scene.name, .reference = reference.folder(), .actual = folder, .options = metric},
+                          checks);
+  return pipeline::tally(checks).differ > 0 ? kNegative : kOk;
+}
+
 }  // namespace
 
 int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream& err) {
-  (void)out;
   const pipeline::OutputSettings outputSettings = readOutputSettings(options);
   const scene::Scene scene = scene::loadScene(options.scene, loadOptions(options.input));
   const std::vector<int> shownFrames = options.showFrames ? frameLinks(scene.figure, *options.showFrames) : std::vector<int>{};
-  const pipeline::Output output = pipeline::parseOutput(options.output.value_or("out/" + scene.name + "/frame_####.png"));
+  const pipeline::Output output =
+      referenceOutput(options, pipeline::parseOutput(options.output.value_or("out/" + scene.name + "/frame_####.png")));
   checkOutputOptions(options, output, outputSettings);
+  const image::MetricOptions metric = checkReferenceOptions(options, output, outputSettings);
   if (output.kind == pipeline::OutputKind::Stream && ::isatty(STDOUT_FILENO) == 1)
     throw InputError("-o -: stdout is a terminal; pipe the frames into a program (| ffplay ..., | python3 ...) or "
                      "redirect them to a file");
@@ -319,6 +369,11 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     shard = pipeline::shardFromEnvironment([](const char* n) -> const char* { return std::getenv(n); },
                                            options.shardCount);
   if (shard) frames = pipeline::shardFrames(frames, *shard);
+  std::optional<pipeline::ReferenceRun> reference;  // --reference: compare, write what differs
+  if (options.reference && !options.updateReference) {
+    reference.emplace(*options.reference, *output.pattern, metric);
+    reference->requireReferences(frames, options.width, options.height);
+  }
   const auto started = std::chrono::steady_clock::now();
 
   const pipeline::Stage stage = pipeline::buildStage(scene);
@@ -350,11 +405,11 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
 
   // The output folder is created only once everything that can fail on bad input (the scene,
   // its meshes, the frame list, the pattern) or on a missing GL context has passed: a failed
-  // run leaves no trace behind. The stream has none.
+  // run leaves no trace behind. The stream has none; --reference makes it for a frame that differs.
   const std::filesystem::path first = clip ? output.file : std::filesystem::path(output.pattern->path(0));
   const std::filesystem::path folder =
       output.kind == pipeline::OutputKind::Stream ? std::filesystem::path() : std::filesystem::absolute(first).parent_path();
-  if (!folder.empty()) {
+  if (!folder.empty() && !reference) {
     io::createFolderFor(first);
     if (::access(folder.c_str(), W_OK) != 0)
       throw EnvironmentError("output: cannot write into the folder '" + folder.string() + "'");
@@ -362,6 +417,10 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
 
   io::PngOptions png;
   if (options.pngLevel >= 0) png.level = options.pngLevel;
+  if (options.updateReference && options.pngLevel < 0) {  // references live in version control: smallest
+    png.level = 9;
+    png.filter = io::PngFilter::Adaptive;
+  }
   png.alpha = settings.transparentBackground;
   const std::string stamp = pipeline::renderStamp(scene, stage, settings, png, outputSettings);
 
@@ -423,8 +482,16 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   {
     pipeline::Encoder encoder(
         pipeline::kEncoderThreads, pipeline::kEncoderQueue,
-        [&](const pipeline::RenderedFrame& frame) { writer.write(frame); },
-        [&](int f) { progress.written(f, outputs.last(f)); });
+        [&](const pipeline::RenderedFrame& frame) {
+          if (reference) {
+            progress.written(frame.frame, reference->check(frame, writer));
+          } else {
+            writer.write(frame);
+          }
+        },
+        [&](int f) {
+          if (!reference) progress.written(f, outputs.last(f));
+        });
     try {
       stopped = pipeline::renderSequence(scene, renderer, camera, todo, encoder,
                                          [] { return StopSignals::received(); });
@@ -447,6 +514,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     err << "articula: stopped by signal " << stopped << "; frames written so far are complete, rerun with --skip-existing to finish\n";
     return kInterrupted + stopped;
   }
+  if (reference) return finishReference(*reference, options, metric, scene, folder, out);
   if (!options.quiet) {
     std::ostringstream summary;
     summary << "articula: " << (shard ? "shard " + std::to_string(shard->index) + "/" + std::to_string(shard->count) + ": " : "")

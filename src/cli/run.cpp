@@ -66,6 +66,11 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       ->excludes(shardOpt);
   renderCmd->add_option("--shard-count", render.shardCount, "number of shards, with --shard-from-env (Kubernetes)")
       ->check(CLI::Range(1, 1000000));
+  renderCmd->add_option("--reference", render.reference,
+                        "compare each frame with DIR/<its file name> instead of writing it; write only the frames "
+                        "that differ, with their diffs (exit 1 if any)");
+  renderCmd->add_flag("--update-reference", render.updateReference, "write the frames into --reference's folder instead");
+  addMetricOptions(*renderCmd, render.metric);
   addGlOptions(*renderCmd, render.gl);
 
   PoseOptions pose;
@@ -90,14 +95,12 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   addSceneInputOptions(*importCmd, import.input);
 
   CompareOptions compare;
-  CLI::App* compareCmd = app.add_subcommand("compare", "compare two PNG images with thresholds (exit 1 if they differ)");
-  compareCmd->add_option("reference", compare.reference, "reference PNG")->required();
-  compareCmd->add_option("actual", compare.actual, "PNG to check")->required();
-  compareCmd->add_option("--diff", compare.diff, "write a difference image here");
-  compareCmd->add_option("--threshold", compare.threshold, "per-channel difference that counts, 0-255 [3]")
-      ->check(CLI::Range(0, 255));
-  compareCmd->add_option("--max-fraction", compare.maxFraction, "largest fraction of differing pixels [0.001]")
-      ->check(CLI::Range(0.0, 1.0));
+  CLI::App* compareCmd =
+      app.add_subcommand("compare", "compare two PNG images, or two folders of them, by a metric (exit 1 if they differ)");
+  compareCmd->add_option("reference", compare.reference, "reference PNG, or a folder of them")->required();
+  compareCmd->add_option("actual", compare.actual, "PNG to check, or a folder of them")->required();
+  compareCmd->add_option("--diff", compare.diff, "write a difference image here (folders: a folder for them)");
+  addMetricOptions(*compareCmd, compare.metric);
 
   PreviewOptions preview;
   CLI::App* previewCmd = app.add_subcommand("preview", "render a contact sheet (or turntables) of mesh files");
@@ -180,7 +183,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
       return curvesCommand(curves, out, err);
     }
     if (importCmd->parsed()) return importCommand(import, out);
-    if (compareCmd->parsed()) return compareCommand(compare, out);
+    if (compareCmd->parsed()) return compareCommand(compare, out, err);
     if (previewCmd->parsed()) {
       if (preview.assets.empty()) {
         err << "articula: error: preview: give at least one mesh file or folder\n" << kUsage;

@@ -1,9 +1,10 @@
-// Golden images: every example scene rendered in-process through the same path as
-// `articula render` (loadScene, buildStage, makeRenderer, cameraFor, poseAt) at 320x240 and compared
-// with tests/golden/<scene>_<frame>.png by image::compare with its default thresholds.
-// ARTICULA_UPDATE_GOLDENS=1 writes the goldens instead (see README.md in this folder).
-// ARTICULA_GL=egl-device|egl-surfaceless|osmesa renders through that back end (default: auto), so
-// that CI runs the goldens once per back end; GoldenBackends compares the back ends with each other.
+// Golden images: every example scene rendered by the real `articula render --size 320x240
+// --reference tests/golden` (pixel metric, its default thresholds) at three frames, which compares
+// them with tests/golden/<scene>_<frame>.png and writes only what differs (and its diff) into the
+// build tree. ARTICULA_UPDATE_GOLDENS=1 runs it with --update-reference instead (see README.md in
+// this folder). ARTICULA_GL=egl-device|egl-surfaceless|osmesa is read by articula itself, so
+// that CI runs the goldens once per back end; GoldenBackends compares the back ends with each
+// other in-process, and GoldenMetric checks that each metric catches real changes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "image/compare.hpp"
+#include "image/metric.hpp"
 #include "io/png.hpp"
 #include "kinematics/figure.hpp"
 #include "pipeline/renderer_setup.hpp"
@@ -28,6 +30,7 @@
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 #include "support/paths.hpp"
+#include "support/run_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace articula;
@@ -41,30 +44,27 @@ bool updating() {
   return v != nullptr && std::string(v) == "1";
 }
 
-fs::path goldenDir() { return test::sourcePath("tests/golden"); }
-fs::path outputDir() { return test::binaryPath("golden"); }
-
 struct Rig {
   scene::Scene scene;
   pipeline::Stage stage;
   render::Renderer renderer;
   geometry::Camera camera;
 
-  explicit Rig(const std::string& name, const render::GlRequest& gl = render::test::requestedGl())
-      : Rig(scene::loadScene(test::sourcePath("scenes") / (name + ".yaml"),
-                             {{test::sourcePath("assets")}}),
-            gl) {}
+  explicit Rig(const std::string& name, const render::GlRequest& gl = render::test::requestedGl(), int width = kWidth,
+               int height = kHeight)
+      : Rig(scene::loadScene(test::sourcePath("scenes") / (name + ".yaml"), {{test::sourcePath("assets")}}), gl, width,
+            height) {}
 
-  Rig(scene::Scene loaded, const render::GlRequest& gl)
+  Rig(scene::Scene loaded, const render::GlRequest& gl, int width, int h)
       : scene(std::move(loaded)),
         stage(pipeline::buildStage(scene)),
-        renderer(pipeline::makeRenderer(scene, stage, settings(gl))),
-        camera(pipeline::cameraFor(scene, stage, kWidth, kHeight)) {}
+        renderer(pipeline::makeRenderer(scene, stage, settings(gl, width, h))),
+        camera(pipeline::cameraFor(scene, stage, width, h)) {}
 
-  static render::Settings settings(const render::GlRequest& gl) {
-    render::Settings s;  // what `articula render --size 320x240` uses
-    s.width = kWidth;
-    s.height = kHeight;
+  static render::Settings settings(const render::GlRequest& gl, int width, int height) {
+    render::Settings s;  // what `articula render --size WxH` uses
+    s.width = width;
+    s.height = height;
     s.gl = gl;
     return s;
   }
@@ -83,45 +83,33 @@ std::vector<int> goldenFrames(const scene::Scene& s) {
   return {0, n / 3, (2 * n) / 3};
 }
 
-// Compares (or, when updating, writes) one golden; reports a mismatch with the paths of the
-// actual image and the diff written into the build tree.
-void checkGolden(const std::string& name, const image::Image& actual) {
-  const fs::path golden = goldenDir() / (name + ".png");
+// `articula render SCENE_ARGS --size 320x240 --frames F -o <build>/golden/NAME/NAME_#.png
+// --reference tests/golden` (or --update-reference): the goldens are tests/golden/NAME_<frame>.png.
+void checkGoldens(const std::string& name, const std::string& sceneArgs, const std::vector<int>& frames) {
+  const fs::path out = test::freshDir("golden", name);
+  std::string list;
+  for (const int f : frames) list += (list.empty() ? "" : ",") + std::to_string(f);
+  const std::string command = test::articulaExe() + " render " + sceneArgs + " --size " + std::to_string(kWidth) + "x" +
+                              std::to_string(kHeight) + " --frames " + list + " -q -o " + (out / (name + "_#.png")).string() +
+                              " --reference " + test::sourcePath("tests/golden").string() +
+                              (updating() ? " --update-reference" : "") + " 2>&1";
+  const test::ShellResult r = test::capture(command);
   if (updating()) {
-    io::PngOptions small;  // goldens live in git: the smallest encoding
-    small.level = 9;
-    small.filter = io::PngFilter::Adaptive;
-    io::writePng(actual, golden, small);
-    std::printf("wrote %s\n", golden.string().c_str());
+    EXPECT_EQ(r.exitCode, 0) << command << "\n" << r.output;
+    std::printf("wrote tests/golden/%s_{%s}.png\n", name.c_str(), list.c_str());
     return;
   }
-  if (!fs::exists(golden)) {
-    ADD_FAILURE() << "missing golden tests/golden/" << name << ".png: run ARTICULA_UPDATE_GOLDENS=1 ctest -L golden";
-    return;
-  }
-  const image::Image reference = io::readPng(golden);
-  const image::CompareOptions options;  // the documented defaults: threshold 3, maxFraction 0.001
-  const image::CompareResult r = image::compare(reference, actual, options);
-  if (r.alike) return;
-  fs::create_directories(outputDir());
-  const fs::path actualPath = outputDir() / (name + ".actual.png");
-  io::writePng(actual, actualPath);
-  std::string diffNote;
-  if (r.sameSize) {
-    const fs::path diffPath = outputDir() / (name + ".diff.png");
-    io::writePng(image::diffImage(reference, actual, options.threshold), diffPath);
-    diffNote = "\n  diff:     " + diffPath.string();
-  }
-  ADD_FAILURE() << name << ": " << image::summary(r, options) << "\n  golden:   " << golden.string()
-                << "\n  actual:   " << actualPath.string() << diffNote
-                << "\n  (if the change is intended: ARTICULA_UPDATE_GOLDENS=1 ctest -L golden)";
+  // Exit 1: frames differ (each is named with its diff); 2: a golden is missing.
+  EXPECT_EQ(r.exitCode, 0) << command << "\n"
+                           << r.output << "(if the change is intended: ARTICULA_UPDATE_GOLDENS=1 ctest -L golden)";
+  EXPECT_TRUE(test::listing(out).empty()) << "frames alike, yet files written into " << out.string();
 }
 
 class Golden : public testing::TestWithParam<const char*> {};
 
 TEST_P(Golden, FramesMatchTheGoldens) {
-  Rig rig(GetParam());
-  for (const int f : goldenFrames(rig.scene)) checkGolden(std::string(GetParam()) + "_" + std::to_string(f), rig.frame(f));
+  const fs::path file = test::sourcePath("scenes") / (std::string(GetParam()) + ".yaml");
+  checkGoldens(GetParam(), file.string(), goldenFrames(scene::loadScene(file, {{test::sourcePath("assets")}})));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
@@ -151,10 +139,12 @@ TEST_P(GoldenRobot, SweepFramesMatchTheGoldens) {
   scene::LoadOptions options;
   options.packagePaths = {data / "robots"};
   options.geometry = GetParam().geometry;
-  Rig rig(scene::loadScene(data / GetParam().urdf, options), render::test::requestedGl());
-  const int n = rig.scene.frameCount();
-  for (const int f : {15, n / 3, (2 * n) / 3})
-    checkGolden(std::string(GetParam().name) + "_" + std::to_string(f), rig.frame(f));
+  const int n = scene::loadScene(data / GetParam().urdf, options).frameCount();
+  const bool collision = GetParam().geometry == scene::UrdfGeometry::Collision;
+  checkGoldens(GetParam().name,
+               (data / GetParam().urdf).string() + " --package-path " + (data / "robots").string() +
+                   (collision ? " --collision" : ""),
+               {15, n / 3, (2 * n) / 3});
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -205,54 +195,88 @@ TEST(GoldenBackends, EveryBuiltBackEndGivesTheSameBytesOnLlvmpipe) {
   }
 }
 
-// The tolerances must catch real changes, not only pass equal images.
+// Each metric, at its defaults, must catch real changes on an example scene and pass what is no
+// change: a 1 degree joint change and a one-pixel camera shift differ; the same frame rendered
+// again, and re-encoded at another PNG level, is alike. At 160x120, to keep the suite fast.
+constexpr int kSmallWidth = 160, kSmallHeight = 120;
 
-TEST(GoldenTolerance, OneDegreeOnTheUr5ShoulderLiftDiffers) {
-  Rig rig("ur5");
+class GoldenMetric : public testing::TestWithParam<image::Metric> {
+ protected:
+  static Rig& rig() {
+    static Rig r("ur5", render::test::requestedGl(), kSmallWidth, kSmallHeight);
+    return r;
+  }
+  static image::Verdict judge(const image::Image& reference, const image::Image& actual) {
+    image::MetricOptions options;  // the defaults
+    options.metric = GetParam();
+    const image::Verdict v = image::judge(reference, actual, options);
+    std::printf("%s: %s\n", std::string(image::name(GetParam())).c_str(), v.line.c_str());
+    return v;
+  }
+};
+
+TEST_P(GoldenMetric, OneDegreeOnTheUr5ShoulderLiftDiffers) {
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;
-  pipeline::poseAt(rig.scene, rig.scene.frameTime(0), q, X_WL);  // sizes q and X_WL
+  pipeline::poseAt(rig().scene, rig().scene.frameTime(0), q, X_WL);  // sizes q and X_WL
   Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
-  rig.scene.sample(rig.scene.frameTime(0), q, X_WR);
-  const image::Image base = rig.renderer.draw(X_WL, rig.camera);
+  rig().scene.sample(rig().scene.frameTime(0), q, X_WR);
+  const image::Image base = rig().renderer.draw(X_WL, rig().camera);
 
-  const int link = rig.scene.figure.findLink("shoulder_lift");
+  const int link = rig().scene.figure.findLink("shoulder_lift");
   ASSERT_GE(link, 0);
-  const int joint = rig.scene.figure.jointIndex(link);
+  const int joint = rig().scene.figure.jointIndex(link);
   ASSERT_GE(joint, 0);
   q[static_cast<std::size_t>(joint)] += std::numbers::pi / 180;
-  kinematics::forwardKinematics(rig.scene.figure, X_WR, q, X_WL);
-  const image::Image moved = rig.renderer.draw(X_WL, rig.camera);
+  kinematics::forwardKinematics(rig().scene.figure, X_WR, q, X_WL);
+  const image::Image moved = rig().renderer.draw(X_WL, rig().camera);
 
-  const image::CompareResult r = image::compare(base, moved);
-  EXPECT_FALSE(r.alike) << image::summary(r, {});
+  const image::Verdict v = judge(base, moved);
+  EXPECT_TRUE(v.sameSize);
+  EXPECT_FALSE(v.alike) << v.line;
 }
 
-TEST(GoldenTolerance, AOnePixelCameraShiftDiffers) {
-  Rig rig("ur5");
-  const image::Image base = rig.frame(0);
+TEST_P(GoldenMetric, AOnePixelCameraShiftDiffers) {
+  const image::Image base = rig().frame(0);
 
   // One pixel's worth in world units at the target's distance, along the image's x axis.
-  geometry::Camera shifted = rig.camera;
-  const Eigen::Vector3d forward = (rig.camera.target - rig.camera.position).normalized();
-  const Eigen::Vector3d right = forward.cross(rig.camera.up).normalized();
-  const double distance = (rig.camera.target - rig.camera.position).norm();
-  const double pixel = 2 * distance * std::tan(rig.camera.fovYDegrees * std::numbers::pi / 360) / kHeight;
+  const geometry::Camera& camera = rig().camera;
+  geometry::Camera shifted = camera;
+  const Eigen::Vector3d forward = (camera.target - camera.position).normalized();
+  const Eigen::Vector3d right = forward.cross(camera.up).normalized();
+  const double distance = (camera.target - camera.position).norm();
+  const double pixel = 2 * distance * std::tan(camera.fovYDegrees * std::numbers::pi / 360) / kSmallHeight;
   shifted.position += pixel * right;
   shifted.target += pixel * right;
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;
-  pipeline::poseAt(rig.scene, rig.scene.frameTime(0), q, X_WL);
-  const image::Image moved = rig.renderer.draw(X_WL, shifted);
+  pipeline::poseAt(rig().scene, rig().scene.frameTime(0), q, X_WL);
+  const image::Image moved = rig().renderer.draw(X_WL, shifted);
 
-  const image::CompareResult r = image::compare(base, moved);
-  EXPECT_FALSE(r.alike) << image::summary(r, {});
+  const image::Verdict v = judge(base, moved);
+  EXPECT_FALSE(v.alike) << v.line;
 }
 
-TEST(GoldenTolerance, TheSameFrameTwiceIsIdentical) {
-  Rig rig("ur5");
-  const image::Image a = rig.frame(10), b = rig.frame(10);
-  EXPECT_EQ(a, b);
+TEST_P(GoldenMetric, TheSameFrameRenderedAgainIsAlike) {
+  const image::Image a = rig().frame(10), b = rig().frame(10);
+  EXPECT_EQ(a, b);  // llvmpipe is deterministic
+  const image::Verdict v = judge(a, b);
+  EXPECT_TRUE(v.alike) << v.line;
+  EXPECT_EQ(v.score, GetParam() == image::Metric::Ssim ? 1.0 : 0.0);
 }
+
+TEST_P(GoldenMetric, AReEncodeAtAnotherPngLevelIsAlike) {
+  const image::Image frame = rig().frame(40);
+  io::PngOptions other;  // the render's default is level 1, no row filter
+  other.level = 9;
+  other.filter = io::PngFilter::Adaptive;
+  const std::vector<std::uint8_t> bytes = io::encodePng(frame, other);
+  ASSERT_NE(bytes, io::encodePng(frame));
+  const image::Verdict v = judge(frame, io::decodePng(bytes, "level9.png"));
+  EXPECT_TRUE(v.alike) << v.line;
+}
+
+INSTANTIATE_TEST_SUITE_P(Metrics, GoldenMetric, testing::ValuesIn(image::kAllMetrics),
+                         [](const testing::TestParamInfo<image::Metric>& p) { return std::string(image::name(p.param)); });
 
 }  // namespace
