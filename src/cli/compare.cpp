@@ -94,6 +94,7 @@ int compareFolders(const CompareOptions& options, const image::MetricOptions& me
     const image::Image image = io::readPng(actual);
     pipeline::FrameCheck c = pipeline::checkImage(name, image, pipeline::referencesOf(options.reference, name), metric);
     c.actual = actual;
+    if (c.status == pipeline::FrameStatus::MissingReference) c.reference = options.reference / name;
     if (options.diff) pipeline::writeDiff(c, image, *options.diff / diffName(name));
     checks.push_back(std::move(c));
   }

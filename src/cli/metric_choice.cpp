@@ -33,9 +33,9 @@ void addMetricOptions(CLI::App& command, MetricChoice& choice) {
 
 image::MetricOptions metricOptions(const MetricChoice& choice) {
   if (choice.metric == "flip")
-    throw InputError("--metric flip: not available in this version: articula ships no FLIP that has not been checked "
-                     "against the published reference values, and those could not be had (docs/cli.md, \"compare\"); "
-                     "use --metric ssim");
+    throw InputError("--metric flip: not available: no LDR-FLIP implementation could be checked against the published "
+                     "reference values (NVIDIA's test image pair was not to be had), and articula ships no unchecked "
+                     "metric; use --metric ssim (docs/cli.md, \"compare\")");
   image::MetricOptions options;
   options.metric = image::metricNamed(choice.metric).value();  // CLI11 checked the name
   if (choice.report) (void)pipeline::reportFormat(*choice.report);

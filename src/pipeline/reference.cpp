@@ -81,6 +81,8 @@ double totalSeconds(const std::vector<FrameCheck>& checks) {
 std::string details(const FrameCheck& check) {
   std::ostringstream out;
   for (const Tried& t : check.tried) out << "reference " << t.reference.string() << ": " << t.verdict.line << '\n';
+  if (check.tried.empty() && !check.reference.empty())
+    out << "reference " << check.reference.string() << (check.status == FrameStatus::MissingReference ? " (missing)" : "") << '\n';
   if (!check.actual.empty()) out << "actual " << check.actual.string() << '\n';
   if (check.diff) out << "diff " << check.diff->string() << '\n';
   return out.str();
