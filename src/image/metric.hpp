@@ -19,9 +19,9 @@ inline constexpr std::array kAllMetrics{Metric::Pixel, Metric::Ssim};
 std::string_view name(Metric metric);  // "pixel", "ssim", as --metric spells them
 std::optional<Metric> metricNamed(std::string_view name);
 
-// The default SSIM limit: measured on the example scenes (docs/golden-testing.md): a 1 degree
-// joint change or a one-pixel camera shift scores below it, another rasteriser (softpipe against
-// llvmpipe's goldens) above.
+// The default SSIM limit, measured on the example scenes (docs/golden-testing.md, "Which
+// metric"): a 1 degree joint change (0.992 on the UR5 at 160x120) and a one-pixel camera shift
+// (0.926) score below it; another rasteriser (softpipe against llvmpipe's goldens) 0.985-0.997.
 inline constexpr double kDefaultMinSsim = 0.995;
 
 struct MetricOptions {

@@ -8,10 +8,13 @@
 
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "image/metric.hpp"
+#include "support/paths.hpp"
 
 namespace articula::image {
 namespace {
@@ -194,8 +197,16 @@ TEST(Metric, JudgeGivesTheScoreAndTheLineOfEachMetric) {
   EXPECT_EQ(sizes.line, "differ: sizes 16x16 and 16x15");
 }
 
-TEST(Metric, EveryMetricHasItsName) {
-  for (const Metric m : kAllMetrics) EXPECT_EQ(metricNamed(name(m)), m);
+TEST(Metric, EveryMetricHasItsNameAndIsDocumented) {
+  std::ifstream file(test::sourcePath("docs/cli.md"));
+  ASSERT_TRUE(file) << "cannot read docs/cli.md";
+  std::stringstream text;
+  text << file.rdbuf();
+  for (const Metric m : kAllMetrics) {
+    EXPECT_EQ(metricNamed(name(m)), m);
+    EXPECT_NE(text.str().find("- `" + std::string(name(m)) + "`"), std::string::npos)
+        << "docs/cli.md does not describe --metric " << name(m);
+  }
   EXPECT_FALSE(metricNamed("flip"));
 }
 
