@@ -511,7 +511,9 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   }
   if (stopped) {
     removeTemporaries(folder);
-    err << "articula: stopped by signal " << stopped << "; frames written so far are complete, rerun with --skip-existing to finish\n";
+    err << "articula: stopped by signal " << stopped
+        << (reference ? "; the comparison is incomplete (no summary, no report)\n"
+                      : "; frames written so far are complete, rerun with --skip-existing to finish\n");
     return kInterrupted + stopped;
   }
   if (reference) return finishReference(*reference, options, metric, scene, folder, out);

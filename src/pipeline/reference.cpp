@@ -286,13 +286,10 @@ std::string describe(const FrameCheck& check, const fs::path& referenceFolder) {
   std::string line = check.name + ": ";
   const image::Verdict* v = check.verdict();
   switch (check.status) {
-    case FrameStatus::Alike: {
-      line += v->line;
-      if (check.tried.size() > 1) {
-        line.insert(check.name.size() + 2 + 5, " (" + check.reference.filename().string() + ")");
-      }
-      return line;
-    }
+    case FrameStatus::Alike:
+      // "alike: ..." becomes "alike (frame_0042.alt1.png): ..." when an alternative matched.
+      if (check.tried.size() > 1) return line + "alike (" + check.reference.filename().string() + ")" + v->line.substr(5);
+      return line + v->line;
     case FrameStatus::Differ:
       line += v->line;
       if (check.tried.size() > 1)
