@@ -199,3 +199,27 @@ TEST(Compare, TwoFoldersFrameByFrame) {
 }
 
 }  // namespace
+
+namespace {
+
+// Alpha: each metric sees a transparent background's frames as they are (docs/cli.md, "Alpha"):
+// the RGBA frames match their own references, and differ from the opaque render of the same frames.
+TEST(RenderReference, TransparentFramesAreComparedWithTheirAlpha) {
+  const fs::path dir = freshDir("alpha");
+  const fs::path transparent = dir / "transparent", opaque = dir / "opaque";
+  for (const auto& [refs, extra] : {std::pair{transparent, "--background transparent"}, std::pair{opaque, ""}}) {
+    const test::ShellResult r = run(
+        test::renderArgs(dir / "o" / "f_####.png", "0-5", "--reference " + refs.string() + " --update-reference " + extra), true);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+  }
+  for (const char* metric : {"pixel", "ssim"}) {
+    const std::string args = std::string("--background transparent --metric ") + metric;
+    EXPECT_EQ(check(transparent, args).exitCode, 0) << metric;
+    const test::ShellResult r = check(opaque, args);
+    EXPECT_EQ(r.exitCode, 1) << metric << ": " << r.output;
+    EXPECT_NE(r.output.find("0 alike, 6 differ"), std::string::npos) << metric << ": " << r.output;
+    fs::remove_all(dir / "out");
+  }
+}
+
+}  // namespace
