@@ -20,9 +20,12 @@ namespace {
 
 fs::path freshDir(const std::string& name) { return test::freshDir("reference_test", name); }
 
-// articula ARGS with stdout captured (stderr appended after it when `withErr`).
+// articula ARGS with stdout captured (stderr appended after it when `withErr`). Under
+// LeakSanitizer its list of suppressions, printed at exit, would follow: turned off, as in
+// test::runExecutable.
 test::ShellResult run(const std::string& args, bool withErr = false) {
-  return test::capture(test::articulaExe() + " " + args + (withErr ? " 2>&1" : " 2>/dev/null"));
+  return test::capture("LSAN_OPTIONS=\"${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0\" " + test::articulaExe() + " " +
+                       args + (withErr ? " 2>&1" : " 2>/dev/null"));
 }
 
 // Frames 0-5 of the arm into refs/f_####.png, as references.

@@ -89,7 +89,7 @@ void checkGoldens(const std::string& name, const std::string& sceneArgs, const s
   const fs::path out = test::freshDir("golden", name);
   std::string list;
   for (const int f : frames) list += (list.empty() ? "" : ",") + std::to_string(f);
-  const std::string command = test::articulaExe() + " render " + sceneArgs + " --size " + std::to_string(kWidth) + "x" +
+  const std::string command = "LSAN_OPTIONS=\"${LSAN_OPTIONS:+$LSAN_OPTIONS:}print_suppressions=0\" " + test::articulaExe() + " render " + sceneArgs + " --size " + std::to_string(kWidth) + "x" +
                               std::to_string(kHeight) + " --frames " + list + " -q -o " + (out / (name + "_#.png")).string() +
                               " --reference " + test::sourcePath("tests/golden").string() +
                               (updating() ? " --update-reference" : "") + " 2>&1";
