@@ -49,3 +49,14 @@ animation:
     - {t: 2, pose: {shoulder_pan: 90,  shoulder_lift: -100, elbow: 120, wrist_1: -110, wrist_2: -60, wrist_3: 180}}
     - {t: 3, pose: {shoulder_pan: 30,  shoulder_lift: -120, elbow: 100, wrist_1: -70, wrist_2: -90, wrist_3: 90}}
     - {t: 4, pose: {shoulder_pan: 0,   shoulder_lift: -90, elbow: 90,  wrist_1: -90, wrist_2: -90, wrist_3: 0}}
+# Four views of the same clip: `articula render scenes/ur5.yaml` uses the first, `--camera wrist`
+# another, `--camera all` each into out/ur5/<camera>/ (docs/scene-format.md, "Camera").
+cameras:
+  three_quarter: auto                                     # frames the arm over the whole clip
+  turntable: {orbit: {azimuth: [-50, 310], elevation: 20}}  # once round while the arm moves
+  close_up:                                               # a dolly in and out, keyed like the joints
+    keys:
+      - {t: 0, position: [1.4, -1.1, 0.9], target: [0, 0, 0.45], fov: 40}
+      - {t: 2, position: [0.9, -0.6, 0.7], target: [0, 0, 0.5], fov: 35}
+      - {t: 4, position: [1.4, -1.1, 0.9], target: [0, 0, 0.45], fov: 40}
+  wrist: {link: wrist_3, origin: [0, 0.07, 0.02], rpy: [-10, 0, 0], fov: 75}   # rides on the flange
