@@ -27,3 +27,6 @@ endif()
 articula_bench(animation LIBS articula::animation)
 articula_bench(render_stages LIBS articula::pipeline)
 articula_bench(urdf_load LIBS articula::pipeline articula::io)
+if(TARGET bench_urdf_load)  # BM_Ur5SweepStage reads the vendored UR5 from the source tree
+  target_compile_definitions(bench_urdf_load PRIVATE ARTICULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -8,6 +8,9 @@
 //                          over the whole clip): everything before the first frame but GL;
 //   BM_MeshesAlone         io::loadMesh of the same 30 files, the meshes' own load time.
 // The URDF's share of the first frame is BM_UrdfSceneAndStage - BM_MeshesAlone.
+//   BM_Ur5SweepStage       pipeline::buildStage alone on the vendored UR5 (tests/data/robots,
+//                          collision meshes) playing its joint sweep: meshes, bounds and the
+//                          automatic camera's framing points over the clip.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -126,6 +129,17 @@ void BM_MeshesAlone(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MeshesAlone)->Unit(benchmark::kMillisecond);
+
+void BM_Ur5SweepStage(benchmark::State& state) {
+  const fs::path data = fs::path(ARTICULA_SOURCE_DIR) / "tests" / "data" / "robots";
+  scene::LoadOptions load;
+  load.packagePaths.push_back(data);
+  load.geometry = scene::UrdfGeometry::Collision;
+  const scene::Scene s = scene::loadScene(data / "ur_description" / "urdf" / "ur5.urdf", load);
+  state.counters["frames"] = s.frameCount();
+  for (auto _ : state) benchmark::DoNotOptimize(pipeline::buildStage(s));
+}
+BENCHMARK(BM_Ur5SweepStage)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
