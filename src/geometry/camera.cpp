@@ -1,6 +1,5 @@
 #include "geometry/camera.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -42,37 +41,6 @@ Eigen::Vector3d cameraRelativeLight(const Camera& camera, double azimuth, double
 }
 
 }  // namespace
-
-Camera frameBounds(const Bounds& world, double aspect, double fovYDegrees) {
-  Camera camera;
-  camera.fovYDegrees = fovYDegrees;
-  if (world.empty()) return camera;
-  const double azimuth = -50 * kDegree, elevation = 25 * kDegree, margin = 1.08;
-  const Eigen::Vector3d back(std::cos(elevation) * std::cos(azimuth),
-                             std::cos(elevation) * std::sin(azimuth),
-                             std::sin(elevation));  // from the target towards the camera
-  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
-  const Eigen::Vector3d up = back.cross(right);
-  // The nearest distance at which all eight corners of the box are inside the view, with margin:
-  // a corner at (x, y) across the view and z towards the camera needs d - z >= |x| / tan(half fov).
-  const double tanY = std::tan(0.5 * fovYDegrees * kDegree) / margin, tanX = aspect * tanY;
-  const double radius = std::max(0.5 * world.size().norm(), 1e-3);
-  double distance = 0, halfHeight = 0;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d corner((i & 1) ? world.max.x() : world.min.x(),
-                                 (i & 2) ? world.max.y() : world.min.y(),
-                                 (i & 4) ? world.max.z() : world.min.z());
-    const Eigen::Vector3d c = corner - world.center();
-    const double x = std::abs(c.dot(right)), y = std::abs(c.dot(up)), z = c.dot(back);
-    distance = std::max({distance, z + x / tanX, z + y / tanY, z + 0.2 * radius});
-    halfHeight = std::max({halfHeight, y, x / aspect});
-  }
-  camera.target = world.center();
-  camera.position = camera.target + distance * back;
-  camera.up = Eigen::Vector3d::UnitZ();
-  camera.orthoHeight = 2 * margin * std::max(halfHeight, 1e-3);
-  return camera;
-}
 
 Eigen::Matrix4d viewMatrix(const Camera& camera) {
   const Basis b = cameraBasis(camera);

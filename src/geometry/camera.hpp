@@ -3,8 +3,6 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "geometry/mesh.hpp"
-
 namespace articula::geometry {
 
 struct Camera {
@@ -15,14 +13,6 @@ struct Camera {
   double fovYDegrees = 40;                        // perspective: full vertical field of view
   double orthoHeight = 2;                         // orthographic: world height of the view, metres
 };
-
-// The automatic camera. Frames the world bounds `world` (pass the union over the whole clip, so
-// that the camera never jitters) from a three-quarter view: azimuth -50 degrees (from +x towards
-// -y: the camera stands at +x, -y), elevation 25 degrees, looking at the centre of the bounds, at
-// the nearest distance at which all eight corners of the bounds are in view with an 8% margin
-// (orthoHeight is set to match, should the caller switch to orthographic). aspect = width /
-// height. Empty bounds give the default Camera.
-Camera frameBounds(const Bounds& world, double aspect, double fovYDegrees = 40);
 
 // World-to-eye transform (OpenGL eye space: x right, y up, looking down -z). If `up` is parallel to
 // the view direction, +y (or +x when looking along y) stands in for it.

@@ -1,7 +1,10 @@
 #include "pipeline/stage.hpp"
 
+#include <cmath>
+
 #include "common/error.hpp"
 #include "geometry/frame_setup.hpp"
+#include "geometry/framing.hpp"
 #include "io/mesh_loader.hpp"
 #include "kinematics/figure.hpp"
 
@@ -65,39 +68,56 @@ Stage buildStage(const scene::Scene& scene) {
     stage.instances.push_back({.mesh = index, .attachment = spec.attachment});
   }
 
-  // Bounds over every frame of the clip: the corners of each mesh's box, posed.
+  // Bounds over every frame of the clip: the corners of each mesh's box, posed. The framing
+  // points over at most kFramingFrames of them: each mesh's support points, posed.
   std::vector<geometry::Bounds> local;
-  for (const geometry::Mesh& m : stage.meshes) local.push_back(geometry::bounds(m));
+  std::vector<std::vector<Eigen::Vector3d>> support;
+  for (const geometry::Mesh& m : stage.meshes) {
+    local.push_back(geometry::bounds(m));
+    support.push_back(geometry::supportPoints(m));
+  }
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;
   const int frames = scene.frameCount();
+  const int framed = std::min(frames, kFramingFrames);
+  int nextFramed = 0;  // the index among the framed frames of the next one to reach
   for (int f = 0; f < frames; ++f) {
     poseAt(scene, scene.frameTime(f), q, X_WL);
+    // Frame round(i (frames - 1) / (framed - 1)) is the i-th framed one; with framed == frames, all.
+    const bool framing = nextFramed < framed &&
+                         (framed == 1 ? f == 0
+                                      : f == static_cast<int>(std::lround(static_cast<double>(nextFramed) * (frames - 1) /
+                                                                          (framed - 1))));
+    if (framing) ++nextFramed;
+    const Eigen::Vector3d p_WR = X_WL.front().translation();
+    const auto frame = [&](const Eigen::Vector3d& p_W) {
+      stage.framingPoints.push_back(p_W);
+      stage.rootRelativeFramingPoints.push_back(p_W - p_WR);
+    };
     for (const render::Instance& instance : stage.instances) {
       const geometry::MeshAttachment& attachment = instance.attachment;
       const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(attachment.link)] * attachment.X_LM;
-      stage.bounds.extend(geometry::transformedBounds(local[static_cast<std::size_t>(instance.mesh)], X_WM));
+      const auto mesh = static_cast<std::size_t>(instance.mesh);
+      stage.bounds.extend(geometry::transformedBounds(local[mesh], X_WM));
+      if (framing)
+        for (const Eigen::Vector3d& p_M : support[mesh]) frame(X_WM * p_M);
     }
-    if (stage.instances.empty())  // a figure without meshes: frame its link origins
-      for (const Eigen::Isometry3d& X : X_WL) stage.bounds.extend(X.translation());
+    if (stage.instances.empty()) {  // a figure without meshes: frame its link origins
+      for (const Eigen::Isometry3d& X : X_WL) {
+        stage.bounds.extend(X.translation());
+        if (framing) frame(X.translation());
+      }
+    }
   }
   if (stage.bounds.empty()) stage.bounds.extend(Eigen::Vector3d::Zero());
   return stage;
 }
 
 geometry::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height) {
+  if (!scene.automaticCamera) return scene.camera;
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
-  const geometry::Camera& c = scene.camera;
-  geometry::Camera camera = c;
-  if (scene.automaticCamera) {
-    camera = geometry::frameBounds(stage.bounds, aspect, c.fovYDegrees);
-    camera.projection = c.projection;
-  }
-  if (c.projection == geometry::Camera::Projection::Orthographic && scene.automaticCamera) {
-    const Eigen::Vector3d size = stage.bounds.size();
-    camera.orthoHeight = 1.15 * std::max(size.norm(), 1e-3);
-  }
-  return camera;
+  return geometry::frameView(stage.framingPoints, scene.camera, geometry::kAutomaticAzimuthDegrees,
+                             geometry::kAutomaticElevationDegrees, aspect);
 }
 
 }  // namespace articula::pipeline

@@ -25,10 +25,20 @@ struct Ignored {
 struct Stage {
   std::vector<geometry::Mesh> meshes;
   std::vector<render::Instance> instances;
-  geometry::Bounds bounds;  // world, over every frame of the clip
+  geometry::Bounds bounds;  // world, over every frame of the clip (the ground, shadow and lights)
+  // What the automatic camera frames (world, metres): each instance's geometry::supportPoints
+  // posed at every frame of the clip, or at kFramingFrames frames evenly spread over a longer
+  // one, both ends included; the link origins instead for a figure without meshes.
+  std::vector<Eigen::Vector3d> framingPoints;
+  // The same points, in the same order, less the root link's world position (X_WL[0]) at their
+  // frame: a figure that travels, as seen by a camera that moves with its root.
+  std::vector<Eigen::Vector3d> rootRelativeFramingPoints;
   // The mesh files that hold features that are not drawn, once each.
   std::vector<Ignored> ignored;
 };
+
+// The most frames of a clip that Stage::framingPoints samples.
+inline constexpr int kFramingFrames = 300;
 
 // Throws scene::SceneError, located at the mesh entry, when a mesh file fails to load.
 Stage buildStage(const scene::Scene& scene);
@@ -44,9 +54,9 @@ void poseWithJoints(const scene::Scene& scene, double t, std::span<const double>
                     std::vector<Eigen::Isometry3d>& X_WL);
 
 // The camera a render of width x height pixels uses: the scene's own, or with
-// scene.automaticCamera one that frames stage.bounds (the figure over the whole clip) from a
-// three-quarter view (geometry::frameBounds) with the scene's lens and projection; an automatic
-// orthographic view is 1.15 times the bounds' diagonal high. World frame, metres.
+// scene.automaticCamera one that frames stage.framingPoints (the figure over the whole clip)
+// from the three-quarter view (geometry::frameView at kAutomaticAzimuthDegrees and
+// kAutomaticElevationDegrees) with the scene's lens and projection. World frame, metres.
 geometry::Camera cameraFor(const scene::Scene& scene, const Stage& stage, int width, int height);
 
 }  // namespace articula::pipeline

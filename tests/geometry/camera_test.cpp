@@ -1,4 +1,5 @@
-// The camera maths (no GL): view and projection conventions, the automatic framing, the lights.
+// The camera maths (no GL): view and projection conventions, the lights (framing_test.cpp: the
+// automatic camera).
 #include "geometry/camera.hpp"
 
 #include <gtest/gtest.h>
@@ -51,34 +52,6 @@ TEST(Camera, ProjectToImageHasTheTargetInTheMiddleAndRowsTopDown) {
   const Eigen::Vector2d up = projectToImage(ortho, 320, 240, c.target + Eigen::Vector3d(0, 0, 1));
   const double tilt = std::asin((c.position - c.target).normalized().z());
   EXPECT_NEAR(up.y(), 120 - 120 * std::cos(tilt), 1e-9);
-}
-
-TEST(Camera, FrameBoundsUsesAThreeQuarterViewAndFitsEveryCorner) {
-  geometry::Bounds b;
-  b.extend(Eigen::Vector3d(-0.5, -1, 0));
-  b.extend(Eigen::Vector3d(1.5, 1, 1.2));
-  for (const double aspect : {16.0 / 9.0, 1.0, 0.5}) {
-    const Camera c = frameBounds(b, aspect, 40);
-    EXPECT_TRUE(c.target.isApprox(b.center()));
-    const Eigen::Vector3d d = (c.position - c.target).normalized();
-    EXPECT_NEAR(std::asin(d.z()) * 180 / std::numbers::pi, 25, 1e-9);
-    EXPECT_NEAR(std::atan2(d.y(), d.x()) * 180 / std::numbers::pi, -50, 1e-9);
-    const int w = 400, h = static_cast<int>(std::lround(400 / aspect));
-    double touch = 0;  // how close the nearest corner comes to the image border, as a fraction
-    for (int i = 0; i < 8; ++i) {
-      const Eigen::Vector3d p((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
-                              (i & 4) ? b.max.z() : b.min.z());
-      const Eigen::Vector2d q = projectToImage(c, w, h, p);
-      EXPECT_GT(q.x(), 0);
-      EXPECT_LT(q.x(), w);
-      EXPECT_GT(q.y(), 0);
-      EXPECT_LT(q.y(), h);
-      touch = std::max(
-          {touch, std::abs(q.x() - w / 2.0) / (w / 2.0), std::abs(q.y() - h / 2.0) / (h / 2.0)});
-    }
-    EXPECT_GT(touch, 0.85) << "the bounds fill the view (with a small margin), aspect " << aspect;
-  }
-  EXPECT_TRUE(frameBounds(geometry::Bounds{}, 1.5).position.isApprox(Camera{}.position));
 }
 
 TEST(Camera, KeyLightIsHighOverTheViewersLeftShoulderAndFillFromTheRight) {

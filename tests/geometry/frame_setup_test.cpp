@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/framing.hpp"
+
 namespace articula::geometry {
 namespace {
 
@@ -29,9 +31,11 @@ FrameOptions options(bool ground = true) {
   return o;
 }
 
-Camera orthographic(Camera c) {
-  c.projection = Camera::Projection::Orthographic;
-  return c;
+// The automatic camera's view of the stage's corners.
+Camera framed(const Bounds& stage, Camera::Projection projection = Camera::Projection::Perspective) {
+  Camera lens;
+  lens.projection = projection;
+  return frameView(corners(stage), lens, kAutomaticAzimuthDegrees, kAutomaticElevationDegrees, kAspect);
 }
 
 // The four corners of the ground square.
@@ -84,7 +88,7 @@ TEST(FrameSetup, TransformedBoundsFollowAPlacementThatRotatesAndMoves) {
 
 TEST(FrameSetup, NearAndFarEncloseTheStageAndTheGround) {
   const Bounds stage = offsetStage();
-  const Camera camera = frameBounds(stage, kAspect);
+  const Camera camera = framed(stage);
   for (const bool ground : {true, false}) {
     const FrameSetup f = setUpFrame(stage, camera, options(ground));
     EXPECT_FALSE(f.orthographic);
@@ -103,7 +107,7 @@ TEST(FrameSetup, NearAndFarEncloseTheStageAndTheGround) {
 
 TEST(FrameSetup, OrthographicCameraEnclosesTheStageAndTheGround) {
   const Bounds stage = offsetStage();
-  const Camera camera = orthographic(frameBounds(stage, kAspect));
+  const Camera camera = framed(stage, Camera::Projection::Orthographic);
   const FrameSetup f = setUpFrame(stage, camera, options());
   EXPECT_TRUE(f.orthographic);
   EXPECT_LT(f.nearDistance, f.farDistance);
@@ -125,7 +129,7 @@ TEST(FrameSetup, LightSpaceFrustumContainsEveryPosedCorner) {
   Bounds stage = transformedBounds(box, X_WA);
   stage.extend(transformedBounds(box, X_WB));
   for (const Camera& camera :
-       {frameBounds(stage, kAspect), orthographic(frameBounds(stage, kAspect))}) {
+       {framed(stage), framed(stage, Camera::Projection::Orthographic)}) {
     const FrameSetup f = setUpFrame(stage, camera, options());
     for (const Eigen::Affine3d& X_WM : {X_WA, X_WB}) {
       for (const Eigen::Vector3d& c_M : corners(box)) {
@@ -151,7 +155,7 @@ TEST(FrameSetup, LightSpaceFrustumContainsEveryPosedCorner) {
 
 TEST(FrameSetup, ShadowFootprintCoversTheStagePushedAlongTheLight) {
   const Bounds stage = offsetStage();
-  const FrameSetup f = setUpFrame(stage, frameBounds(stage, kAspect), options());
+  const FrameSetup f = setUpFrame(stage, framed(stage), options());
   const Eigen::Vector3d& l = f.keyDirection;
   ASSERT_GT(l.z(), 0.05);
   EXPECT_NEAR(f.footprintA.dot(f.footprintB), 0, 1e-12) << "a rectangle";

@@ -222,7 +222,7 @@ TEST(Passes, GroundBackgroundAndFramesAreNothingInEveryPass) {
   geometry::Bounds stage;
   stage.extend(Eigen::Vector3d(-1, -1, 0));
   stage.extend(Eigen::Vector3d(1, 1, 0.8));
-  const geometry::Camera camera = frameBounds(stage, static_cast<double>(kWidth) / kHeight);
+  const geometry::Camera camera = test::framedCamera(stage, kWidth, kHeight);
   const FrameImages passes =
       drawBoxes(settings, {{0, {0.4, 0.4, 0.8}, Eigen::Affine3d(Eigen::Translation3d(0, 0, 0.4))}}, camera);
   // The bottom row is ground in the colour pass, the top row background.
@@ -240,7 +240,7 @@ TEST(Passes, TheColourPassIsTheSameWithThemOrWithout) {
   geometry::Bounds stage;
   stage.extend(Eigen::Vector3d(-1, -1, 0));
   stage.extend(Eigen::Vector3d(1, 1, 0.8));
-  const geometry::Camera camera = frameBounds(stage, static_cast<double>(kWidth) / kHeight);
+  const geometry::Camera camera = test::framedCamera(stage, kWidth, kHeight);
   const std::vector<Box> box = {{0, {0.4, 0.4, 0.8}, Eigen::Affine3d(Eigen::Translation3d(0, 0, 0.4))}};
   for (const AntiAliasing aa : {AntiAliasing::Msaa, AntiAliasing::Fxaa}) {
     const FrameImages alone = drawBoxes(passSettings({Pass::Color}, aa), box, camera);

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/frame_setup.hpp"
+#include "geometry/framing.hpp"
 #include "image/image.hpp"
 #include "render/gl_context.hpp"
 #include "support/paths.hpp"
@@ -26,6 +28,13 @@ inline GlRequest requestedGl() {
   const std::optional<GlBackend> backend = parseGlBackend(value);
   if (!backend) throw std::invalid_argument(std::string("ARTICULA_GL=") + value + " names no GL back end");
   return {.backend = backend, .device = std::nullopt};
+}
+
+// The automatic camera's three-quarter view framing the eight corners of `stage` in a width x
+// height image.
+inline geometry::Camera framedCamera(const geometry::Bounds& stage, int width, int height) {
+  return geometry::frameView(geometry::corners(stage), geometry::Camera{}, geometry::kAutomaticAzimuthDegrees,
+                             geometry::kAutomaticElevationDegrees, static_cast<double>(width) / height);
 }
 
 // Writes the image to <build>/test_output/render/NAME.pam and returns the path.

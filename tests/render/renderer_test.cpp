@@ -42,7 +42,7 @@ struct BoxScene {
   BoxScene() {
     stage.extend(Eigen::Vector3d(-1, -1, 0));
     stage.extend(Eigen::Vector3d(1, 1, 0.8));
-    camera = frameBounds(stage, static_cast<double>(kWidth) / kHeight);
+    camera = test::framedCamera(stage, kWidth, kHeight);
   }
   void addTo(Renderer& r, std::optional<Eigen::Vector3f> color = std::nullopt) const {
     const int box = r.addMesh(geometry::makeBox({0.4, 0.4, 0.8}));
@@ -292,7 +292,7 @@ TEST(Renderer, OrientationPlusXIsRightAndUpIsUp) {
   stage.extend(Eigen::Vector3d(-1, -1, 0));
   stage.extend(Eigen::Vector3d(1, 1, 2));
   r.setStageBounds(stage);
-  const geometry::Camera camera = frameBounds(stage, static_cast<double>(kWidth) / kHeight);
+  const geometry::Camera camera = test::framedCamera(stage, kWidth, kHeight);
   const int sphere = r.addMesh(geometry::makeSphere(0.15));
   const std::vector<Eigen::Isometry3d> X_WL{Eigen::Isometry3d::Identity()};
   const image::Image empty = r.draw(X_WL, camera);
@@ -313,8 +313,8 @@ TEST(Renderer, OrientationPlusXIsRightAndUpIsUp) {
   const test::Blob low = blobAt({0, 0, 0.2}, "orientation_low");
   EXPECT_GT(plusX.x, kWidth / 2 + 30);
   EXPECT_LT(minusX.x, kWidth / 2 - 30);
-  EXPECT_LT(high.y, kHeight / 2 - 30);  // rows are top-down
-  EXPECT_GT(low.y, kHeight / 2 + 30);
+  EXPECT_LT(high.y, kHeight / 2 - 20);  // rows are top-down
+  EXPECT_GT(low.y, kHeight / 2 + 20);
 }
 
 TEST(Renderer, ColourComesFromTheInstanceThenThePartThenTheDefaultThenThePalette) {
