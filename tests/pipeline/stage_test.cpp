@@ -8,9 +8,11 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/fingerprint.hpp"
+#include "geometry/framing.hpp"
 #include "pipeline/readings.hpp"
 #include "pipeline/render_stamp.hpp"
 #include "support/paths.hpp"
@@ -35,6 +37,78 @@ TEST(Stage, BoundsCoverEveryPosedMeshOfTheClip) {
           << "frame " << f << ": " << p_W.transpose();
     }
   }
+}
+
+// The framing points: each instance's support points posed, frame after frame; a clip longer than
+// kFramingFrames (the UR5's sweep, 360 frames) sampled evenly with both ends.
+TEST(Stage, FramingPointsAreTheSupportPointsPosedOverTheClip) {
+  scene::LoadOptions options;
+  options.packagePaths = {test::sourcePath("tests/data/robots")};
+  options.geometry = scene::UrdfGeometry::Collision;
+  const scene::Scene scene = scene::loadScene(test::sourcePath("tests/data/robots/ur_description/urdf/ur5.urdf"), options);
+  ASSERT_GT(scene.frameCount(), kFramingFrames);
+  const Stage stage = buildStage(scene);
+  std::size_t perFrame = 0;
+  for (const render::Instance& instance : stage.instances)
+    perFrame += geometry::supportPoints(stage.meshes[static_cast<std::size_t>(instance.mesh)]).size();
+  ASSERT_GT(perFrame, 0u);
+  ASSERT_EQ(stage.framingPoints.size(), perFrame * kFramingFrames);
+  ASSERT_EQ(stage.rootRelativeFramingPoints.size(), stage.framingPoints.size());
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  for (const auto& [f, first] : {std::pair{0, std::size_t{0}}, std::pair{scene.frameCount() - 1, stage.framingPoints.size() - perFrame}}) {
+    poseAt(scene, scene.frameTime(f), q, X_WL);
+    std::size_t i = first;
+    for (const render::Instance& instance : stage.instances) {
+      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(instance.attachment.link)] * instance.attachment.X_LM;
+      for (const Eigen::Vector3d& p_M : geometry::supportPoints(stage.meshes[static_cast<std::size_t>(instance.mesh)])) {
+        EXPECT_TRUE(stage.framingPoints[i].isApprox(X_WM * p_M, 1e-12)) << "frame " << f << ", point " << i;
+        EXPECT_TRUE(stage.rootRelativeFramingPoints[i].isApprox(X_WM * p_M - X_WL[0].translation(), 1e-12)) << i;
+        ++i;
+      }
+    }
+  }
+  for (const Eigen::Vector3d& p : stage.framingPoints)  // posed mesh vertices, inside the posed boxes
+    EXPECT_TRUE((p.array() >= stage.bounds.min.array() - 1e-9).all() && (p.array() <= stage.bounds.max.array() + 1e-9).all());
+}
+
+// A moving root: the root-relative points are the world ones less the root's position at their frame.
+TEST(Stage, RootRelativeFramingPointsFollowAWalkingRoot) {
+  const scene::Scene scene = scene::loadScene(test::sourcePath("scenes/walker.yaml"), {{test::sourcePath("assets")}});
+  ASSERT_LE(scene.frameCount(), kFramingFrames);
+  const Stage stage = buildStage(scene);
+  const std::size_t perFrame = stage.framingPoints.size() / static_cast<std::size_t>(scene.frameCount());
+  ASSERT_EQ(perFrame * static_cast<std::size_t>(scene.frameCount()), stage.framingPoints.size());
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  for (int f = 0; f < scene.frameCount(); ++f) {
+    poseAt(scene, scene.frameTime(f), q, X_WL);
+    for (std::size_t i = perFrame * static_cast<std::size_t>(f); i < perFrame * static_cast<std::size_t>(f + 1); ++i)
+      ASSERT_TRUE((stage.framingPoints[i] - stage.rootRelativeFramingPoints[i]).isApprox(X_WL[0].translation(), 1e-12)) << f;
+  }
+  // The walker travels 1.2 m along x; relative to its root it stays within its own size.
+  Eigen::Array3d lo = Eigen::Array3d::Constant(1e9), hi = -lo, relLo = lo, relHi = hi;
+  for (std::size_t i = 0; i < stage.framingPoints.size(); ++i) {
+    lo = lo.min(stage.framingPoints[i].array());
+    hi = hi.max(stage.framingPoints[i].array());
+    relLo = relLo.min(stage.rootRelativeFramingPoints[i].array());
+    relHi = relHi.max(stage.rootRelativeFramingPoints[i].array());
+  }
+  EXPECT_GT(hi.x() - lo.x(), (relHi.x() - relLo.x()) + 1.0);
+}
+
+TEST(Stage, AFigureWithoutMeshesIsFramedByItsLinkOrigins) {
+  const scene::Scene scene = scene::loadScene(test::sourcePath("tests/data/scenes/no_meshes.yaml"));
+  const Stage stage = buildStage(scene);
+  ASSERT_TRUE(stage.instances.empty());
+  const auto links = static_cast<std::size_t>(scene.figure.linkCount());
+  ASSERT_EQ(stage.framingPoints.size(), links * static_cast<std::size_t>(scene.frameCount()));
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  poseAt(scene, scene.frameTime(scene.frameCount() - 1), q, X_WL);
+  for (std::size_t l = 0; l < links; ++l)
+    EXPECT_TRUE(stage.framingPoints[stage.framingPoints.size() - links + l].isApprox(X_WL[l].translation())) << l;
+  EXPECT_TRUE(X_WL.back().translation().isApprox(Eigen::Vector3d(0, 1, 0.5), 1e-12)) << "the tip swung to +y";
 }
 
 TEST(Stage, InstancesCarryTheScenesAttachmentsUnchanged) {
