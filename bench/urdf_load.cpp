@@ -10,7 +10,8 @@
 // The URDF's share of the first frame is BM_UrdfSceneAndStage - BM_MeshesAlone.
 //   BM_Ur5SweepStage       pipeline::buildStage alone on the vendored UR5 (tests/data/robots,
 //                          collision meshes) playing its joint sweep: meshes, bounds and the
-//                          automatic camera's framing points over the clip.
+//                          automatic camera's framing points over the clip;
+//   BM_Ur5SweepCamera      pipeline::cameraFor on that stage: the automatic camera fitted to them.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -130,16 +131,28 @@ void BM_MeshesAlone(benchmark::State& state) {
 }
 BENCHMARK(BM_MeshesAlone)->Unit(benchmark::kMillisecond);
 
-void BM_Ur5SweepStage(benchmark::State& state) {
+scene::Scene ur5Sweep() {
   const fs::path data = fs::path(ARTICULA_SOURCE_DIR) / "tests" / "data" / "robots";
   scene::LoadOptions load;
   load.packagePaths.push_back(data);
   load.geometry = scene::UrdfGeometry::Collision;
-  const scene::Scene s = scene::loadScene(data / "ur_description" / "urdf" / "ur5.urdf", load);
+  return scene::loadScene(data / "ur_description" / "urdf" / "ur5.urdf", load);
+}
+
+void BM_Ur5SweepStage(benchmark::State& state) {
+  const scene::Scene s = ur5Sweep();
   state.counters["frames"] = s.frameCount();
   for (auto _ : state) benchmark::DoNotOptimize(pipeline::buildStage(s));
 }
 BENCHMARK(BM_Ur5SweepStage)->Unit(benchmark::kMillisecond);
+
+void BM_Ur5SweepCamera(benchmark::State& state) {
+  const scene::Scene s = ur5Sweep();
+  const pipeline::Stage stage = pipeline::buildStage(s);
+  state.counters["points"] = static_cast<double>(stage.framingPoints.size());
+  for (auto _ : state) benchmark::DoNotOptimize(pipeline::cameraFor(s, stage, 1280, 720));
+}
+BENCHMARK(BM_Ur5SweepCamera)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

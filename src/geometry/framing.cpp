@@ -87,26 +87,35 @@ double centred(const ViewPoints& v, int axis, double s, double lo, double hi) {
 }  // namespace
 
 std::vector<Eigen::Vector3d> supportPoints(const Mesh& mesh) {
-  static const std::array<Eigen::Vector3d, kSupportDirections> directions = supportDirections();
-  std::array<double, kSupportDirections> best;
-  best.fill(-std::numeric_limits<double>::infinity());
-  std::array<Eigen::Vector3d, kSupportDirections> point;
-  for (const MeshPart& part : mesh.parts) {
-    for (const Eigen::Vector3f& pf : part.positions) {
-      const Eigen::Vector3d p = pf.cast<double>();
-      for (std::size_t i = 0; i < directions.size(); ++i) {
-        const double h = directions[i].dot(p);
-        if (h > best[i]) {
-          best[i] = h;
-          point[i] = p;
-        }
-      }
+  // In float, all 64 directions at once per vertex (vectorised): a mesh of a robot's link has tens
+  // of thousands of vertices, and which one is farthest does not need double precision.
+  using Heights = Eigen::Array<float, kSupportDirections, 1>;
+  static const Eigen::Matrix<float, kSupportDirections, 3> directions = [] {
+    Eigen::Matrix<float, kSupportDirections, 3> d;
+    const std::array<Eigen::Vector3d, kSupportDirections> unit = supportDirections();
+    for (int i = 0; i < kSupportDirections; ++i) d.row(i) = unit[static_cast<std::size_t>(i)].cast<float>().transpose();
+    return d;
+  }();
+  Heights best = Heights::Constant(-std::numeric_limits<float>::infinity());
+  Eigen::Array<int, kSupportDirections, 1> part = decltype(part)::Constant(-1), vertex = part;
+  for (std::size_t m = 0; m < mesh.parts.size(); ++m) {
+    const std::vector<Eigen::Vector3f>& positions = mesh.parts[m].positions;
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+      const Heights h = (directions * positions[v]).array();
+      const Eigen::Array<bool, kSupportDirections, 1> farther = h > best;
+      if (!farther.any()) continue;
+      best = farther.select(h, best);
+      part = farther.select(static_cast<int>(m), part);
+      vertex = farther.select(static_cast<int>(v), vertex);
     }
   }
   std::vector<Eigen::Vector3d> points;
-  if (!std::isfinite(best[0])) return points;
-  for (const Eigen::Vector3d& p : point)
+  if (part[0] < 0) return points;
+  for (int i = 0; i < kSupportDirections; ++i) {
+    const Eigen::Vector3d p =
+        mesh.parts[static_cast<std::size_t>(part[i])].positions[static_cast<std::size_t>(vertex[i])].cast<double>();
     if (std::find(points.begin(), points.end(), p) == points.end()) points.push_back(p);
+  }
   return points;
 }
 

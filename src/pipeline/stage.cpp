@@ -1,6 +1,7 @@
 #include "pipeline/stage.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "common/error.hpp"
 #include "geometry/frame_setup.hpp"
@@ -69,7 +70,9 @@ Stage buildStage(const scene::Scene& scene) {
   }
 
   // Bounds over every frame of the clip: the corners of each mesh's box, posed. The framing
-  // points over at most kFramingFrames of them: each mesh's support points, posed.
+  // points over at most kFramingFrames of them: each mesh's support points, posed, unless neither
+  // the mesh nor the root has moved since the last framed frame (a sweep moves one joint at a
+  // time: this halves the points of an arm's, and their memory).
   std::vector<geometry::Bounds> local;
   std::vector<std::vector<Eigen::Vector3d>> support;
   for (const geometry::Mesh& m : stage.meshes) {
@@ -81,6 +84,14 @@ Stage buildStage(const scene::Scene& scene) {
   const int frames = scene.frameCount();
   const int framed = std::min(frames, kFramingFrames);
   int nextFramed = 0;  // the index among the framed frames of the next one to reach
+  std::size_t perFrame = stage.instances.empty() ? static_cast<std::size_t>(scene.figure.linkCount()) : 0;
+  for (const render::Instance& instance : stage.instances) perFrame += support[static_cast<std::size_t>(instance.mesh)].size();
+  stage.framingPoints.reserve(perFrame * static_cast<std::size_t>(framed));
+  stage.rootRelativeFramingPoints.reserve(perFrame * static_cast<std::size_t>(framed));
+  // Where each instance (or, without meshes, each link) and the root were last framed.
+  std::vector<Eigen::Matrix4d> lastFramed(std::max(stage.instances.size(), static_cast<std::size_t>(scene.figure.linkCount())),
+                                          Eigen::Matrix4d::Zero());
+  Eigen::Vector3d lastRoot = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   for (int f = 0; f < frames; ++f) {
     poseAt(scene, scene.frameTime(f), q, X_WL);
     // Frame round(i (frames - 1) / (framed - 1)) is the i-th framed one; with framed == frames, all.
@@ -90,24 +101,32 @@ Stage buildStage(const scene::Scene& scene) {
                                                                           (framed - 1))));
     if (framing) ++nextFramed;
     const Eigen::Vector3d p_WR = X_WL.front().translation();
+    const bool rootMoved = p_WR != lastRoot;
+    // Whether the i-th instance or link, now at X_WM, is framed on this frame.
+    const auto framedNow = [&](std::size_t i, const Eigen::Matrix4d& X_WM) {
+      if (!framing || (!rootMoved && X_WM == lastFramed[i])) return false;
+      lastFramed[i] = X_WM;
+      return true;
+    };
     const auto frame = [&](const Eigen::Vector3d& p_W) {
       stage.framingPoints.push_back(p_W);
       stage.rootRelativeFramingPoints.push_back(p_W - p_WR);
     };
-    for (const render::Instance& instance : stage.instances) {
-      const geometry::MeshAttachment& attachment = instance.attachment;
+    for (std::size_t i = 0; i < stage.instances.size(); ++i) {
+      const geometry::MeshAttachment& attachment = stage.instances[i].attachment;
       const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(attachment.link)] * attachment.X_LM;
-      const auto mesh = static_cast<std::size_t>(instance.mesh);
+      const auto mesh = static_cast<std::size_t>(stage.instances[i].mesh);
       stage.bounds.extend(geometry::transformedBounds(local[mesh], X_WM));
-      if (framing)
+      if (framedNow(i, X_WM.matrix()))
         for (const Eigen::Vector3d& p_M : support[mesh]) frame(X_WM * p_M);
     }
     if (stage.instances.empty()) {  // a figure without meshes: frame its link origins
-      for (const Eigen::Isometry3d& X : X_WL) {
-        stage.bounds.extend(X.translation());
-        if (framing) frame(X.translation());
+      for (std::size_t l = 0; l < X_WL.size(); ++l) {
+        stage.bounds.extend(X_WL[l].translation());
+        if (framedNow(l, X_WL[l].matrix())) frame(X_WL[l].translation());
       }
     }
+    if (framing) lastRoot = p_WR;
   }
   if (stage.bounds.empty()) stage.bounds.extend(Eigen::Vector3d::Zero());
   return stage;

@@ -28,7 +28,9 @@ struct Stage {
   geometry::Bounds bounds;  // world, over every frame of the clip (the ground, shadow and lights)
   // What the automatic camera frames (world, metres): each instance's geometry::supportPoints
   // posed at every frame of the clip, or at kFramingFrames frames evenly spread over a longer
-  // one, both ends included; the link origins instead for a figure without meshes.
+  // one, both ends included; the link origins instead for a figure without meshes. An instance
+  // (a link) that has not moved, with a root that has not either, since the last of those frames
+  // is not repeated. In frame order.
   std::vector<Eigen::Vector3d> framingPoints;
   // The same points, in the same order, less the root link's world position (X_WL[0]) at their
   // frame: a figure that travels, as seen by a camera that moves with its root.

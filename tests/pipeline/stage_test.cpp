@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -40,7 +41,8 @@ TEST(Stage, BoundsCoverEveryPosedMeshOfTheClip) {
 }
 
 // The framing points: each instance's support points posed, frame after frame; a clip longer than
-// kFramingFrames (the UR5's sweep, 360 frames) sampled evenly with both ends.
+// kFramingFrames (the UR5's sweep, 360 frames) sampled evenly with both ends; a mesh that has not
+// moved since the last sampled frame is not repeated.
 TEST(Stage, FramingPointsAreTheSupportPointsPosedOverTheClip) {
   scene::LoadOptions options;
   options.packagePaths = {test::sourcePath("tests/data/robots")};
@@ -48,28 +50,37 @@ TEST(Stage, FramingPointsAreTheSupportPointsPosedOverTheClip) {
   const scene::Scene scene = scene::loadScene(test::sourcePath("tests/data/robots/ur_description/urdf/ur5.urdf"), options);
   ASSERT_GT(scene.frameCount(), kFramingFrames);
   const Stage stage = buildStage(scene);
-  std::size_t perFrame = 0;
-  for (const render::Instance& instance : stage.instances)
-    perFrame += geometry::supportPoints(stage.meshes[static_cast<std::size_t>(instance.mesh)]).size();
-  ASSERT_GT(perFrame, 0u);
-  ASSERT_EQ(stage.framingPoints.size(), perFrame * kFramingFrames);
   ASSERT_EQ(stage.rootRelativeFramingPoints.size(), stage.framingPoints.size());
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;
-  for (const auto& [f, first] : {std::pair{0, std::size_t{0}}, std::pair{scene.frameCount() - 1, stage.framingPoints.size() - perFrame}}) {
+  const auto posedSupport = [&](int f) {
     poseAt(scene, scene.frameTime(f), q, X_WL);
-    std::size_t i = first;
+    std::vector<Eigen::Vector3d> points;
     for (const render::Instance& instance : stage.instances) {
       const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(instance.attachment.link)] * instance.attachment.X_LM;
-      for (const Eigen::Vector3d& p_M : geometry::supportPoints(stage.meshes[static_cast<std::size_t>(instance.mesh)])) {
-        EXPECT_TRUE(stage.framingPoints[i].isApprox(X_WM * p_M, 1e-12)) << "frame " << f << ", point " << i;
-        EXPECT_TRUE(stage.rootRelativeFramingPoints[i].isApprox(X_WM * p_M - X_WL[0].translation(), 1e-12)) << i;
-        ++i;
-      }
+      for (const Eigen::Vector3d& p_M : geometry::supportPoints(stage.meshes[static_cast<std::size_t>(instance.mesh)]))
+        points.push_back(X_WM * p_M);
     }
-  }
-  for (const Eigen::Vector3d& p : stage.framingPoints)  // posed mesh vertices, inside the posed boxes
+    return points;
+  };
+  // The first frame: every mesh, in order.
+  const std::vector<Eigen::Vector3d> first = posedSupport(0);
+  ASSERT_GT(first.size(), 0u);
+  ASSERT_LT(first.size(), stage.framingPoints.size());
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_TRUE(stage.framingPoints[i] == first[i]) << i;
+  // The last frame's points are all there (the last frames of the sweep move the last joint: its
+  // mesh's points are the last ones).
+  const std::vector<Eigen::Vector3d> last = posedSupport(scene.frameCount() - 1);
+  for (const Eigen::Vector3d& p : last)
+    EXPECT_NE(std::find(stage.framingPoints.begin(), stage.framingPoints.end(), p), stage.framingPoints.end()) << p.transpose();
+  EXPECT_TRUE(stage.framingPoints.back() == last.back());
+  // A sweep moves one joint at a time: far fewer points than every mesh at every sampled frame.
+  EXPECT_LT(stage.framingPoints.size(), first.size() * kFramingFrames * 3 / 4);
+  for (std::size_t i = 0; i < stage.framingPoints.size(); ++i) {  // the root stands at the origin
+    EXPECT_TRUE(stage.rootRelativeFramingPoints[i] == stage.framingPoints[i] - X_WL[0].translation()) << i;
+    const Eigen::Vector3d& p = stage.framingPoints[i];  // posed mesh vertices, inside the posed boxes
     EXPECT_TRUE((p.array() >= stage.bounds.min.array() - 1e-9).all() && (p.array() <= stage.bounds.max.array() + 1e-9).all());
+  }
 }
 
 // A moving root: the root-relative points are the world ones less the root's position at their frame.
@@ -101,14 +112,18 @@ TEST(Stage, AFigureWithoutMeshesIsFramedByItsLinkOrigins) {
   const scene::Scene scene = scene::loadScene(test::sourcePath("tests/data/scenes/no_meshes.yaml"));
   const Stage stage = buildStage(scene);
   ASSERT_TRUE(stage.instances.empty());
-  const auto links = static_cast<std::size_t>(scene.figure.linkCount());
-  ASSERT_EQ(stage.framingPoints.size(), links * static_cast<std::size_t>(scene.frameCount()));
+  ASSERT_EQ(scene.figure.linkCount(), 3);
+  // The base stands still: framed on the first frame only; the arm turns and the tip swings.
+  const auto frames = static_cast<std::size_t>(scene.frameCount());
+  ASSERT_EQ(stage.framingPoints.size(), 3 + 2 * (frames - 1));
   std::vector<double> q;
   std::vector<Eigen::Isometry3d> X_WL;
+  poseAt(scene, scene.frameTime(0), q, X_WL);
+  for (std::size_t l = 0; l < 3; ++l) EXPECT_TRUE(stage.framingPoints[l] == X_WL[l].translation()) << l;
   poseAt(scene, scene.frameTime(scene.frameCount() - 1), q, X_WL);
-  for (std::size_t l = 0; l < links; ++l)
-    EXPECT_TRUE(stage.framingPoints[stage.framingPoints.size() - links + l].isApprox(X_WL[l].translation())) << l;
-  EXPECT_TRUE(X_WL.back().translation().isApprox(Eigen::Vector3d(0, 1, 0.5), 1e-12)) << "the tip swung to +y";
+  EXPECT_TRUE(stage.framingPoints.rbegin()[1] == X_WL[1].translation());
+  EXPECT_TRUE(stage.framingPoints.back() == X_WL[2].translation());
+  EXPECT_TRUE(X_WL[2].translation().isApprox(Eigen::Vector3d(0, 1, 0.5), 1e-12)) << "the tip swung to +y";
 }
 
 TEST(Stage, InstancesCarryTheScenesAttachmentsUnchanged) {
