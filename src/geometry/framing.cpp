@@ -110,8 +110,8 @@ std::vector<Eigen::Vector3d> supportPoints(const Mesh& mesh) {
     }
   }
   std::vector<Eigen::Vector3d> points;
-  if (part[0] < 0) return points;
   for (int i = 0; i < kSupportDirections; ++i) {
+    if (part[i] < 0) continue;  // no vertex (or none with a finite height)
     const Eigen::Vector3d p =
         mesh.parts[static_cast<std::size_t>(part[i])].positions[static_cast<std::size_t>(vertex[i])].cast<double>();
     if (std::find(points.begin(), points.end(), p) == points.end()) points.push_back(p);
