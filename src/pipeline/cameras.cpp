@@ -4,8 +4,9 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
-#include "geometry/frame_setup.hpp"
+#include "geometry/framing.hpp"
 
 namespace articula::pipeline {
 namespace {
@@ -21,25 +22,6 @@ Eigen::Vector3d orbitDirection(double azimuth, double elevation) {
   return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth), std::sin(elevation)};
 }
 
-// The least distance from target, looking along `view`, at which every point of `points` lies
-// inside the field of view of `lens` with the automatic camera's margin.
-double distanceToFit(std::span<const Eigen::Vector3d> points, const Eigen::Vector3d& target, const Eigen::Vector3d& view,
-                     const geometry::Camera& lens, double aspect) {
-  constexpr double kMargin = 0.08;
-  const Eigen::Vector3d d = view.normalized();
-  const Eigen::Vector3d r = d.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d u = r.cross(d);
-  const double ky = std::tan(lens.fovYDegrees * kDegree / 2) * (1 - 2 * kMargin);
-  const double kx = ky * aspect;
-  double s = 1e-3;
-  for (const Eigen::Vector3d& p : points) {
-    const Eigen::Vector3d v = p - target;
-    const double z = v.dot(d);
-    s = std::max({s, std::abs(v.dot(r)) / kx - z, std::abs(v.dot(u)) / ky - z});
-  }
-  return s;
-}
-
 // A camera whose up is `up` turned by roll about its view direction.
 void applyRoll(geometry::Camera& camera, double roll) {
   if (roll == 0) return;
@@ -52,20 +34,46 @@ void applyRoll(geometry::Camera& camera, double roll) {
 CameraRig::CameraRig(const scene::Scene& scene, const Stage& stage, int width, int height, CameraOverrides overrides)
     : cameras_(scene.cameras), overrides_(std::move(overrides)) {
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
-  const std::array<Eigen::Vector3d, 8> corners = geometry::corners(stage.bounds);
+  // A follow camera is carried at the root's mean height over the clip, so a walker's bob stays
+  // in the picture instead of shaking the ground.
+  double rootHeight = 0;
+  {
+    std::vector<double> q(static_cast<std::size_t>(scene.figure.dof()));
+    Eigen::Isometry3d X_WR;
+    const int frames = scene.frameCount();
+    for (int f = 0; f < frames; ++f) {
+      scene.sample(scene.frameTime(f), q, X_WR);
+      rootHeight += X_WR.translation().z() / frames;
+    }
+  }
   for (const CameraSpec& c : cameras_) {
-    geometry::Camera automatic = geometry::frameBounds(stage.bounds, aspect, c.view.fovYDegrees);
-    automatic.orthoHeight = 1.15 * std::max(stage.bounds.size().norm(), 1e-3);
+    geometry::Camera automatic =
+        geometry::frameView(c.follow ? stage.rootRelativeFramingPoints : stage.framingPoints, c.view,
+                            geometry::kAutomaticAzimuthDegrees, geometry::kAutomaticElevationDegrees, aspect);
+    if (c.follow) {
+      automatic.position.z() += rootHeight;
+      automatic.target.z() += rootHeight;
+    }
     automatic_.push_back(automatic);
     // An orbit without a distance: the least at which the clip fits at every azimuth of the orbit
-    // (sampled each degree; the elevation as at the start), so the distance never pumps.
+    // (each 5 degrees) and at each elevation it takes (sampled over the clip), so the distance
+    // never pumps.
     double distance = 0;
     if (c.kind == CameraSpec::Kind::Orbit && !c.orbitDistance) {
       const Eigen::Vector3d target = c.orbitTarget.value_or(automatic.target);
-      for (int a = 0; a < 360; ++a) {
-        const Eigen::Vector3d away = orbitDirection(a * kDegree, c.elevation);
-        distance = std::max(distance, distanceToFit(corners, target, -away, c.view, aspect));
+      std::vector<double> elevations{c.elevation};
+      std::array<double, scene::kCameraValueCount> v{};
+      for (int i = 0; i <= 20; ++i) {
+        v[static_cast<std::size_t>(CameraValue::Elevation)] = c.elevation;
+        c.keys.sampleRange(scene.timing.duration * i / 20.0, 0, v);
+        elevations.push_back(v[static_cast<std::size_t>(CameraValue::Elevation)]);
       }
+      geometry::Camera lens = c.view;
+      lens.up = Eigen::Vector3d::UnitZ();
+      for (const double elevation : elevations)
+        for (int a = 0; a < 360; a += 5)
+          distance = std::max(distance, geometry::distanceToFit(stage.framingPoints, target,
+                                                                -orbitDirection(a * kDegree, elevation), lens, aspect));
     }
     orbitDistance_.push_back(distance);
   }
@@ -96,6 +104,12 @@ geometry::Camera CameraRig::at(std::size_t index, double t, std::span<const Eige
       camera.position = automatic.position;
       camera.target = automatic.target;
       camera.up = automatic.up;
+      if (spec.follow) {  // carried with the root's horizontal position (X_WL[0] is the root's pose)
+        if (X_WL.empty()) throw std::invalid_argument("CameraRig::at: a follow camera needs the frame's link poses");
+        const Eigen::Vector3d root(X_WL[0].translation().x(), X_WL[0].translation().y(), 0);
+        camera.position += root;
+        camera.target += root;
+      }
       if (spec.view.projection == geometry::Camera::Projection::Orthographic) camera.orthoHeight = automatic.orthoHeight;
       break;
     case CameraSpec::Kind::Fixed:

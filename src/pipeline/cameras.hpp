@@ -29,7 +29,8 @@ class CameraRig {
   std::size_t size() const { return cameras_.size(); }
   const scene::CameraSpec& spec(std::size_t camera) const { return cameras_[camera]; }
   // Camera `camera` (an index of scene.cameras) at time t, the links posed at X_WL (the root is
-  // X_WL[0]; a link camera rides on its link).
+  // X_WL[0]; a link camera rides on its link, a follow camera with the root: both need X_WL, the
+  // other kinds take an empty span).
   geometry::Camera at(std::size_t camera, double t, std::span<const Eigen::Isometry3d> X_WL) const;
 
  private:

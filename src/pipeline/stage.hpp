@@ -25,10 +25,22 @@ struct Ignored {
 struct Stage {
   std::vector<geometry::Mesh> meshes;
   std::vector<render::Instance> instances;
-  geometry::Bounds bounds;  // world, over every frame of the clip
+  geometry::Bounds bounds;  // world, over every frame of the clip (the ground, shadow and lights)
+  // What the automatic camera frames (world, metres): each instance's geometry::supportPoints
+  // posed at every frame of the clip, or at kFramingFrames frames evenly spread over a longer
+  // one, both ends included; the link origins instead for a figure without meshes. An instance
+  // (a link) that has not moved, with a root that has not either, since the last of those frames
+  // is not repeated. In frame order.
+  std::vector<Eigen::Vector3d> framingPoints;
+  // The same points, in the same order, less the root link's world position (X_WL[0]) at their
+  // frame: a figure that travels, as seen by a camera that moves with its root.
+  std::vector<Eigen::Vector3d> rootRelativeFramingPoints;
   // The mesh files that hold features that are not drawn, once each.
   std::vector<Ignored> ignored;
 };
+
+// The most frames of a clip that Stage::framingPoints samples.
+inline constexpr int kFramingFrames = 300;
 
 // Throws scene::SceneError, located at the mesh entry, when a mesh file fails to load.
 Stage buildStage(const scene::Scene& scene);

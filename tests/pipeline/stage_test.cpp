@@ -4,13 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/fingerprint.hpp"
+#include "geometry/framing.hpp"
 #include "pipeline/readings.hpp"
 #include "pipeline/render_stamp.hpp"
 #include "support/paths.hpp"
@@ -35,6 +38,92 @@ TEST(Stage, BoundsCoverEveryPosedMeshOfTheClip) {
           << "frame " << f << ": " << p_W.transpose();
     }
   }
+}
+
+// The framing points: each instance's support points posed, frame after frame; a clip longer than
+// kFramingFrames (the UR5's sweep, 360 frames) sampled evenly with both ends; a mesh that has not
+// moved since the last sampled frame is not repeated.
+TEST(Stage, FramingPointsAreTheSupportPointsPosedOverTheClip) {
+  scene::LoadOptions options;
+  options.packagePaths = {test::sourcePath("tests/data/robots")};
+  options.geometry = scene::UrdfGeometry::Collision;
+  const scene::Scene scene = scene::loadScene(test::sourcePath("tests/data/robots/ur_description/urdf/ur5.urdf"), options);
+  ASSERT_GT(scene.frameCount(), kFramingFrames);
+  const Stage stage = buildStage(scene);
+  ASSERT_EQ(stage.rootRelativeFramingPoints.size(), stage.framingPoints.size());
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  const auto posedSupport = [&](int f) {
+    poseAt(scene, scene.frameTime(f), q, X_WL);
+    std::vector<Eigen::Vector3d> points;
+    for (const render::Instance& instance : stage.instances) {
+      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(instance.attachment.link)] * instance.attachment.X_LM;
+      for (const Eigen::Vector3d& p_M : geometry::supportPoints(stage.meshes[static_cast<std::size_t>(instance.mesh)]))
+        points.push_back(X_WM * p_M);
+    }
+    return points;
+  };
+  // The first frame: every mesh, in order.
+  const std::vector<Eigen::Vector3d> first = posedSupport(0);
+  ASSERT_GT(first.size(), 0u);
+  ASSERT_LT(first.size(), stage.framingPoints.size());
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_TRUE(stage.framingPoints[i] == first[i]) << i;
+  // The last frame's points are all there (the last frames of the sweep move the last joint: its
+  // mesh's points are the last ones).
+  const std::vector<Eigen::Vector3d> last = posedSupport(scene.frameCount() - 1);
+  for (const Eigen::Vector3d& p : last)
+    EXPECT_NE(std::find(stage.framingPoints.begin(), stage.framingPoints.end(), p), stage.framingPoints.end()) << p.transpose();
+  EXPECT_TRUE(stage.framingPoints.back() == last.back());
+  // A sweep moves one joint at a time: far fewer points than every mesh at every sampled frame.
+  EXPECT_LT(stage.framingPoints.size(), first.size() * kFramingFrames * 3 / 4);
+  for (std::size_t i = 0; i < stage.framingPoints.size(); ++i) {  // the root stands at the origin
+    EXPECT_TRUE(stage.rootRelativeFramingPoints[i] == stage.framingPoints[i] - X_WL[0].translation()) << i;
+    const Eigen::Vector3d& p = stage.framingPoints[i];  // posed mesh vertices, inside the posed boxes
+    EXPECT_TRUE((p.array() >= stage.bounds.min.array() - 1e-9).all() && (p.array() <= stage.bounds.max.array() + 1e-9).all());
+  }
+}
+
+// A moving root: the root-relative points are the world ones less the root's position at their frame.
+TEST(Stage, RootRelativeFramingPointsFollowAWalkingRoot) {
+  const scene::Scene scene = scene::loadScene(test::sourcePath("scenes/walker.yaml"), {{test::sourcePath("assets")}});
+  ASSERT_LE(scene.frameCount(), kFramingFrames);
+  const Stage stage = buildStage(scene);
+  const std::size_t perFrame = stage.framingPoints.size() / static_cast<std::size_t>(scene.frameCount());
+  ASSERT_EQ(perFrame * static_cast<std::size_t>(scene.frameCount()), stage.framingPoints.size());
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  for (int f = 0; f < scene.frameCount(); ++f) {
+    poseAt(scene, scene.frameTime(f), q, X_WL);
+    for (std::size_t i = perFrame * static_cast<std::size_t>(f); i < perFrame * static_cast<std::size_t>(f + 1); ++i)
+      ASSERT_TRUE((stage.framingPoints[i] - stage.rootRelativeFramingPoints[i]).isApprox(X_WL[0].translation(), 1e-12)) << f;
+  }
+  // The walker travels 1.2 m along x; relative to its root it stays within its own size.
+  Eigen::Array3d lo = Eigen::Array3d::Constant(1e9), hi = -lo, relLo = lo, relHi = hi;
+  for (std::size_t i = 0; i < stage.framingPoints.size(); ++i) {
+    lo = lo.min(stage.framingPoints[i].array());
+    hi = hi.max(stage.framingPoints[i].array());
+    relLo = relLo.min(stage.rootRelativeFramingPoints[i].array());
+    relHi = relHi.max(stage.rootRelativeFramingPoints[i].array());
+  }
+  EXPECT_GT(hi.x() - lo.x(), (relHi.x() - relLo.x()) + 1.0);
+}
+
+TEST(Stage, AFigureWithoutMeshesIsFramedByItsLinkOrigins) {
+  const scene::Scene scene = scene::loadScene(test::sourcePath("tests/data/scenes/no_meshes.yaml"));
+  const Stage stage = buildStage(scene);
+  ASSERT_TRUE(stage.instances.empty());
+  ASSERT_EQ(scene.figure.linkCount(), 3);
+  // The base stands still: framed on the first frame only; the arm turns and the tip swings.
+  const auto frames = static_cast<std::size_t>(scene.frameCount());
+  ASSERT_EQ(stage.framingPoints.size(), 3 + 2 * (frames - 1));
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  poseAt(scene, scene.frameTime(0), q, X_WL);
+  for (std::size_t l = 0; l < 3; ++l) EXPECT_TRUE(stage.framingPoints[l] == X_WL[l].translation()) << l;
+  poseAt(scene, scene.frameTime(scene.frameCount() - 1), q, X_WL);
+  EXPECT_TRUE(stage.framingPoints.rbegin()[1] == X_WL[1].translation());
+  EXPECT_TRUE(stage.framingPoints.back() == X_WL[2].translation());
+  EXPECT_TRUE(X_WL[2].translation().isApprox(Eigen::Vector3d(0, 1, 0.5), 1e-12)) << "the tip swung to +y";
 }
 
 TEST(Stage, InstancesCarryTheScenesAttachmentsUnchanged) {
