@@ -83,3 +83,8 @@ animation:
     - {joint: right_foot, keys: [[0, 15], [0.2, -10], [0.6, -5], [0.9, 5], [1.2, 15]]}
     - {joint: right_upper_arm, keys: [[0, -20], [0.6, 20], [1.2, -20]]}
     - {joint: right_forearm, keys: [[0, -35], [0.6, -25], [1.2, -35]]}
+# The camera walks along: framed around the root, carried with it (docs/scene-format.md, "Camera").
+# `--camera wide` is the automatic camera that frames the whole walk instead.
+cameras:
+  alongside: {follow: true}
+  wide: auto

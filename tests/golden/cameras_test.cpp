@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,31 @@ TEST(Cameras, ALinkCameraKeepsTheMarkerOnItsAxisAtTheImageCentreWhileTheArmMoves
   }
   // While the world around it turns: the fixed camera sees the arm move.
   EXPECT_FALSE(views.draw("still", 0).color == views.draw("still", 1).color);
+}
+
+TEST(Cameras, AFollowCameraIsCarriedWithTheRootsHorizontalPosition) {
+  // scenes/walker.yaml: its first camera follows the walker, which travels along x and bobs.
+  const scene::Scene scene = scene::loadScene(test::sourcePath("scenes/walker.yaml"), {{test::sourcePath("assets")}});
+  ASSERT_TRUE(scene.cameras.front().follow);
+  const pipeline::Stage stage = pipeline::buildStage(scene);
+  const pipeline::CameraRig rig(scene, stage, kWidth, kHeight);
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  pipeline::poseAt(scene, 0, q, X_WL);
+  const geometry::Camera first = rig.at(0, 0, X_WL);
+  const Eigen::Vector3d start = X_WL[0].translation();
+  double travelled = 0;
+  for (int f = 0; f < scene.frameCount(); f += 7) {
+    pipeline::poseAt(scene, scene.frameTime(f), q, X_WL);
+    const geometry::Camera c = rig.at(0, scene.frameTime(f), X_WL);
+    Eigen::Vector3d moved = X_WL[0].translation() - start;
+    moved.z() = 0;  // carried horizontally: the walker's bob stays in the picture
+    travelled = std::max(travelled, moved.norm());
+    EXPECT_LT((c.position - first.position - moved).norm(), 1e-12) << "frame " << f;
+    EXPECT_LT((c.target - first.target - moved).norm(), 1e-12) << "frame " << f;
+  }
+  EXPECT_GT(travelled, 1.0) << "the walker should travel";
+  EXPECT_THROW(rig.at(0, 0, {}), std::invalid_argument) << "a follow camera needs the link poses";
 }
 
 }  // namespace

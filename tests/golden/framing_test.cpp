@@ -1,13 +1,14 @@
-// Issue 16's framing check: the automatic camera fills the image. Every example scene and the two
+// Issue 16's framing check: the automatic camera (each scene's first) fills the image. Every example scene and the two
 // vendored robots (their joint sweeps), drawn in-process as `articula render` does (loadScene,
 // buildStage, makeRenderer, CameraRig, poseAt) at 160x90 with a transparent background and no
 // ground, so that alpha is the figure's silhouette, on every fifth frame of the clip: on no frame
 // does it touch the border; over the clip (the union of the frames' silhouettes) it spans at least
 // 75% of the image in its tighter dimension; and for a figure that stays in place, so does the
-// frame where it is largest. A figure that travels (the walker) or sweeps each joint through its
-// whole range (the robots' sweeps: the UR5's shoulder through +-360 degrees) covers much more over
-// the clip than on any frame, and one camera that keeps every frame in view cannot fill the image
-// with one of them: those record their largest frame's fill (the `fill` property) unchecked.
+// frame where it is largest (the walker's first camera follows it, so it stays in place in the
+// picture). A figure that sweeps each joint through its whole range (the robots' sweeps: the
+// UR5's shoulder through +-360 degrees) covers much more over the clip than on any frame, and one
+// camera that keeps every frame in view cannot fill the image with one of them: those record their
+// largest frame's fill (the `fill` property) unchecked.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,7 +39,7 @@ struct Framed {
   const char* name;
   const char* file;  // under the source tree
   bool robot;        // a vendored URDF: packages under tests/data/robots, collision meshes
-  bool inPlace;      // the figure stays in place: its largest frame fills the image too
+  bool inPlace;      // the figure stays in place in the picture: its largest frame fills the image too
 };
 
 void PrintTo(const Framed& f, std::ostream* out) { *out << f.file; }
@@ -75,7 +76,7 @@ TEST_P(Framing, TheSilhouetteFillsTheImageAndNeverLeavesIt) {
   settings.transparentBackground = true;
   settings.ground = false;
   render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
-  const geometry::Camera camera = pipeline::CameraRig(scene, stage, kWidth, kHeight).at(0, 0.0, {});
+  const pipeline::CameraRig rig(scene, stage, kWidth, kHeight);  // the scene's first camera
 
   const int n = scene.frameCount();
   double largest = 0;
@@ -86,7 +87,7 @@ TEST_P(Framing, TheSilhouetteFillsTheImageAndNeverLeavesIt) {
   image::Image image;
   for (const int f : checkedFrames(n)) {
     pipeline::poseAt(scene, scene.frameTime(f), q, X_WL);
-    renderer.draw(X_WL, camera, image);
+    renderer.draw(X_WL, rig.at(0, scene.frameTime(f), X_WL), image);
     int left = kWidth, right = -1, top = kHeight, bottom = -1;
     for (int y = 0; y < kHeight; ++y)
       for (int x = 0; x < kWidth; ++x)
@@ -129,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
                     Framed{"ur5recorded", "scenes/ur5_recorded.yaml", false, true},
                     Framed{"puma560", "scenes/puma560.yaml", false, true},
                     Framed{"stanfordarm", "scenes/stanford_arm.yaml", false, true},
-                    Framed{"walker", "scenes/walker.yaml", false, false},
+                    Framed{"walker", "scenes/walker.yaml", false, true},  // its first camera follows it
                     Framed{"interpolation", "scenes/interpolation.yaml", false, true},
                     Framed{"ur5urdf", "tests/data/robots/ur_description/urdf/ur5.urdf", true, false},
                     Framed{"panda", "tests/data/robots/panda_description/urdf/panda.urdf", true, false}),

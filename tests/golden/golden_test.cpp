@@ -49,7 +49,8 @@ struct Rig {
   scene::Scene scene;
   pipeline::Stage stage;
   render::Renderer renderer;
-  geometry::Camera camera;
+  pipeline::CameraRig cameras;
+  geometry::Camera camera;  // the scene's first camera at frame 0
 
   explicit Rig(const std::string& name, const render::GlRequest& gl = render::test::requestedGl(), int width = kWidth,
                int height = kHeight)
@@ -60,7 +61,15 @@ struct Rig {
       : scene(std::move(loaded)),
         stage(pipeline::buildStage(scene)),
         renderer(pipeline::makeRenderer(scene, stage, settings(gl, width, h))),
-        camera(pipeline::CameraRig(scene, stage, width, h).at(0, 0.0, {})) {}
+        cameras(scene, stage, width, h),
+        camera(cameraAt(0)) {}
+
+  geometry::Camera cameraAt(int f) const {
+    std::vector<double> q;
+    std::vector<Eigen::Isometry3d> X_WL;
+    pipeline::poseAt(scene, scene.frameTime(f), q, X_WL);
+    return cameras.at(0, scene.frameTime(f), X_WL);
+  }
 
   static render::Settings settings(const render::GlRequest& gl, int width, int height) {
     render::Settings s;  // what `articula render --size WxH` uses
@@ -74,7 +83,7 @@ struct Rig {
     std::vector<double> q;
     std::vector<Eigen::Isometry3d> X_WL;
     pipeline::poseAt(scene, scene.frameTime(f), q, X_WL);
-    return renderer.draw(X_WL, camera);
+    return renderer.draw(X_WL, cameras.at(0, scene.frameTime(f), X_WL));
   }
 };
 
@@ -106,6 +115,12 @@ void checkGoldens(const std::string& name, const std::string& sceneArgs, const s
   EXPECT_TRUE(test::listing(out).empty()) << "frames alike, yet files written into " << out.string();
 }
 
+// A parameter's name as GoogleTest allows it: no underscores.
+std::string testName(std::string name) {
+  name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
+  return name;
+}
+
 class Golden : public testing::TestWithParam<const char*> {};
 
 TEST_P(Golden, FramesMatchTheGoldens) {
@@ -115,11 +130,20 @@ TEST_P(Golden, FramesMatchTheGoldens) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
                          testing::Values("ur5", "puma560", "stanford_arm", "walker", "interpolation"),
-                         [](const testing::TestParamInfo<const char*>& p) {
-                           std::string name = p.param;
-                           name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
-                           return name;
-                         });
+                         [](const testing::TestParamInfo<const char*>& p) { return testName(p.param); });
+
+// Each kind of camera (scenes/ur5.yaml names one of each; its first, the automatic one, is the
+// ur5 golden above): the goldens are ur5_camera_<camera>_<frame>.png.
+class GoldenCamera : public testing::TestWithParam<const char*> {};
+
+TEST_P(GoldenCamera, FramesMatchTheGoldens) {
+  const fs::path file = test::sourcePath("scenes/ur5.yaml");
+  checkGoldens(std::string("ur5_camera_") + GetParam(), file.string() + " --camera " + GetParam(),
+               goldenFrames(scene::loadScene(file, {{test::sourcePath("assets")}})));
+}
+
+INSTANTIATE_TEST_SUITE_P(Ur5, GoldenCamera, testing::Values("turntable", "close_up", "wrist"),
+                         [](const testing::TestParamInfo<const char*>& p) { return testName(p.param); });
 
 // Robots from their URDF files, with no animation of their own: the joint sweep, at the first
 // joint's upper limit (frame 15) and a third and two thirds into the sweep. The vendored robots
@@ -158,11 +182,7 @@ INSTANTIATE_TEST_SUITE_P(
                     // Real CAD meshes, visual: sub-millimetre triangles and the files' own materials.
                     RobotGolden{"ur5_wrist", "robots/ur_description/urdf/ur5_wrist.urdf",
                                 scene::UrdfGeometry::Visual}),
-    [](const testing::TestParamInfo<RobotGolden>& p) {
-      std::string name = p.param.name;
-      name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
-      return name;
-    });
+    [](const testing::TestParamInfo<RobotGolden>& p) { return testName(p.param.name); });
 
 // On llvmpipe every back end runs the same rasteriser: the goldens' frames are byte-identical
 // through each back end this build has (egl-device where its device is Mesa's software one).
