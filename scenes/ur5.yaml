@@ -54,9 +54,9 @@ animation:
 cameras:
   three_quarter: auto                                     # frames the arm over the whole clip
   turntable: {orbit: {azimuth: [-50, 310], elevation: 20}}  # once round while the arm moves
-  close_up:                                               # a dolly in and out, keyed like the joints
+  dolly:                                                  # in and out again, keyed like the joints
     keys:
-      - {t: 0, position: [1.4, -1.1, 0.9], target: [0, 0, 0.45], fov: 40}
-      - {t: 2, position: [0.9, -0.6, 0.7], target: [0, 0, 0.5], fov: 35}
-      - {t: 4, position: [1.4, -1.1, 0.9], target: [0, 0, 0.45], fov: 40}
-  wrist: {link: wrist_3, origin: [0, 0.07, 0.02], rpy: [-10, 0, 0], fov: 75}   # rides on the flange
+      - {t: 0, position: [2.0, -1.6, 1.2], target: [0.05, 0, 0.4], fov: 40}
+      - {t: 2, position: [1.2, -0.9, 0.8], target: [0.0, 0.1, 0.3], fov: 38}
+      - {t: 4, position: [2.0, -1.6, 1.2], target: [0.05, 0, 0.4], fov: 40}
+  wrist: {link: wrist_3, origin: [0, 0.1, -0.12], rpy: [18, 0, 0], fov: 75}   # rides behind the flange, looking past it

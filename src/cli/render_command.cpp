@@ -402,6 +402,17 @@ image::MetricOptions checkReferenceOptions(const RenderOptions& options, const p
   return metric;
 }
 
+// --update-reference keeps a reference whose pixels are already the frame's: references live in
+// version control, and rewriting one for its text chunk (the render's stamp) alone would churn.
+bool sameReference(const std::filesystem::path& reference, const image::Image& frame) {
+  if (!std::filesystem::exists(reference)) return false;
+  try {
+    return io::readPng(reference) == frame;
+  } catch (const std::exception&) {
+    return false;  // unreadable: written again
+  }
+}
+
 // With --update-reference the frames go into the reference folder, named as -o names them.
 pipeline::Output referenceOutput(const RenderOptions& options, pipeline::Output output) {
   if (options.updateReference && options.reference && output.pattern)
@@ -638,6 +649,8 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
         [&](const pipeline::RenderedFrame& frame) {
           if (reference) {
             progress.written(frame.frame, reference->check(frame, writers[frame.view]));
+          } else if (options.updateReference && sameReference(frameFiles[frame.view].last(frame.frame), frame.images.color)) {
+            progress.written(frame.frame, frameFiles[frame.view].last(frame.frame).string() + " (unchanged)");
           } else {
             writers[frame.view].write(frame);
             progress.written(frame.frame, frameFiles[frame.view].last(frame.frame));

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -152,6 +153,26 @@ TEST(RenderReference, UpdateReferenceReplacesOnlyTheFramesRendered) {
           true);
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(fs::exists(refs / "f_0002.alt1.png"));
+  EXPECT_EQ(check(refs).exitCode, 0);
+}
+
+// References live in version control: one whose pixels are already the frame's is not rewritten
+// (its bytes would change with the render's stamp alone), one that differs is.
+TEST(RenderReference, UpdateReferenceKeepsAReferenceWhosePixelsMatch) {
+  const fs::path refs = references("unchanged");
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string kept = bytes(refs / "f_0001.png");
+  // A smaller PNG level gives other bytes for the same pixels: the file must stay as it was.
+  fs::copy_file(refs / "f_0000.png", refs / "f_0003.png", fs::copy_options::overwrite_existing);
+  const test::ShellResult r = run(
+      test::renderArgs(refs.parent_path() / "o" / "f_####.png", "1,3", "--png-level 1 --reference " + refs.string() + " --update-reference"),
+      true);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(bytes(refs / "f_0001.png"), kept) << "a reference with the frame's pixels was rewritten";
+  EXPECT_NE(bytes(refs / "f_0003.png"), bytes(refs / "f_0000.png")) << "a reference that differs must be written";
   EXPECT_EQ(check(refs).exitCode, 0);
 }
 

@@ -142,7 +142,7 @@ TEST_P(GoldenCamera, FramesMatchTheGoldens) {
                goldenFrames(scene::loadScene(file, {{test::sourcePath("assets")}})));
 }
 
-INSTANTIATE_TEST_SUITE_P(Ur5, GoldenCamera, testing::Values("turntable", "close_up", "wrist"),
+INSTANTIATE_TEST_SUITE_P(Ur5, GoldenCamera, testing::Values("turntable", "dolly", "wrist"),
                          [](const testing::TestParamInfo<const char*>& p) { return testName(p.param); });
 
 // Robots from their URDF files, with no animation of their own: the joint sweep, at the first
