@@ -510,7 +510,14 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   }
   const auto started = std::chrono::steady_clock::now();
 
-  const pipeline::Stage stage = pipeline::buildStage(scene);
+  pipeline::Stage stage = pipeline::buildStage(scene);
+  if (still) {
+    std::vector<double> q;
+    std::vector<Eigen::Isometry3d> X_WL;
+    pipeline::poseAt(scene, still->time, q, X_WL);
+    if (still->q) pipeline::poseWithJoints(scene, still->time, *still->q, X_WL);
+    pipeline::frameOnePose(stage, X_WL);
+  }
   if (options.strict && !stage.ignored.empty()) {
     const std::size_t more = stage.ignored.size() - 1;
     fileError(stage.ignored.front().file,

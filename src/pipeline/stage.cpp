@@ -133,4 +133,22 @@ Stage buildStage(const scene::Scene& scene) {
 }
 
 
+void frameOnePose(Stage& stage, std::span<const Eigen::Isometry3d> X_WL) {
+  stage.framingPoints.clear();
+  stage.rootRelativeFramingPoints.clear();
+  const Eigen::Vector3d p_WR = X_WL.front().translation();
+  const auto frame = [&](const Eigen::Vector3d& p_W) {
+    stage.framingPoints.push_back(p_W);
+    stage.rootRelativeFramingPoints.push_back(p_W - p_WR);
+  };
+  std::vector<std::vector<Eigen::Vector3d>> support;
+  for (const geometry::Mesh& m : stage.meshes) support.push_back(geometry::supportPoints(m));
+  for (const render::Instance& instance : stage.instances) {
+    const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(instance.attachment.link)] * instance.attachment.X_LM;
+    for (const Eigen::Vector3d& p_M : support[static_cast<std::size_t>(instance.mesh)]) frame(X_WM * p_M);
+  }
+  if (stage.instances.empty())
+    for (const Eigen::Isometry3d& X : X_WL) frame(X.translation());
+}
+
 }  // namespace articula::pipeline

@@ -45,6 +45,10 @@ inline constexpr int kFramingFrames = 300;
 // Throws scene::SceneError, located at the mesh entry, when a mesh file fails to load.
 Stage buildStage(const scene::Scene& scene);
 
+// A still (`render --time`/`--joints`) frames its own pose, not the clip's: the stage's framing
+// points become those of the links posed at X_WL (bounds, ground and shadow stay the clip's).
+void frameOnePose(Stage& stage, std::span<const Eigen::Isometry3d> X_WL);
+
 // The link poses at time t (the scene's animation sampled, then forward kinematics). q receives
 // the joint variables (radians, metres); both vectors are resized.
 void poseAt(const scene::Scene& scene, double t, std::vector<double>& q, std::vector<Eigen::Isometry3d>& X_WL);

@@ -5,12 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <vector>
 
+#include "image/raster.hpp"
 #include "io/png.hpp"
 #include "support/paths.hpp"
 #include "support/run_support.hpp"
@@ -92,6 +94,34 @@ TEST(RenderCameras, AStillAtATimeOrWithJointsIsTheFrameThatShowsThem) {
   EXPECT_TRUE(samePixels(dir / "clip/f_10.png", dir / "joints.png"));
   ASSERT_EQ(render("-q --time 0 --camera still -o " + (dir / "start.png").string()), "0");
   EXPECT_FALSE(samePixels(dir / "clip/f_10.png", dir / "start.png"));
+}
+
+// A still frames its own pose, not the clip's: the UR5's joint sweep covers a disc two arms wide,
+// a pose of it fills the image to the automatic camera's margin (its ids pass: the silhouette).
+TEST(RenderCameras, AStillFramesItsOwnPose) {
+  const fs::path dir = test::freshDir("cameras_test", "still_framing");
+  const fs::path robots = test::sourcePath("tests/data/robots");
+  const std::string robot = (robots / "ur_description/urdf/ur5.urdf").string() + " --package-path " + robots.string() +
+                            " --collision --size 160x90 --pass color,ids -q ";
+  auto fill = [&](const std::string& args, const std::string& name) {
+    EXPECT_EQ(test::runShell(test::articulaExe() + " render " + robot + args + " -o " + (dir / (name + "_#.png")).string()), 0);
+    const image::Image16 ids = io::readPng16(dir / (name + "_0.ids.png"));
+    int left = ids.width, right = -1, top = ids.height, bottom = -1;
+    for (int y = 0; y < ids.height; ++y)
+      for (int x = 0; x < ids.width; ++x)
+        if (ids.at(x, y) != 0) {
+          left = std::min(left, x);
+          right = std::max(right, x);
+          top = std::min(top, y);
+          bottom = std::max(bottom, y);
+        }
+    EXPECT_TRUE(left > 0 && top > 0 && right < ids.width - 1 && bottom < ids.height - 1) << name << " touches the border";
+    return std::max(static_cast<double>(right - left + 1) / ids.width, static_cast<double>(bottom - top + 1) / ids.height);
+  };
+  const double still = fill("--joints shoulder_lift_joint=-1.2,elbow_joint=1.5", "still");
+  EXPECT_GE(still, 0.8) << "a still fills the image to the 8% margin";
+  const double inTheSweep = fill("--frames 0", "sweep");
+  EXPECT_LT(inTheSweep, 0.7) << "frame 0 of the sweep is framed with the whole sweep";
 }
 
 TEST(RenderCameras, OrbitTurnsTheCameraOnceOverTheClipAndAStillSceneIntoATurn) {
