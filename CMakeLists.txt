@@ -48,6 +48,8 @@ find_package(Freetype REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+# JPEG textures: libjpeg-turbo's TurboJPEG API (Debian: libturbojpeg0-dev), no CMake package.
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 
 # OpenGL: entry points through a glad loader generated at build time (src/render), contexts from
 # EGL (GLVND's libEGL; the device and surfaceless platforms) and, where the system still has it,

@@ -23,6 +23,7 @@
 
 #include "common/error.hpp"
 #include "io/output_file.hpp"
+#include "io/read_file.hpp"
 
 namespace articula::io {
 namespace {
@@ -186,37 +187,6 @@ struct ReadStructGuard {
   }
 };
 
-// ---- Files --------------------------------------------------------------------------------------
-
-std::string errnoText(int error) {
-  return std::system_category().message(error);
-}
-
-std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
-  std::vector<std::uint8_t> bytes;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fileError(path, "cannot read PNG: " + errnoText(errno));
-  std::uint8_t buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int error = errno;
-      ::close(fd);
-      fileError(path, "cannot read PNG: " + errnoText(error));
-    }
-    if (n == 0) break;
-    try {
-      bytes.insert(bytes.end(), buffer, buffer + n);
-    } catch (...) {
-      ::close(fd);
-      throw;
-    }
-  }
-  ::close(fd);
-  return bytes;
-}
-
 // Frees the simplified API's internal state on every path (png_image_free is a no-op once a read
 // has finished or failed).
 struct PngImageGuard {
@@ -335,7 +305,7 @@ image::Image16 decodePng16(std::span<const std::uint8_t> bytes, const std::files
 }
 
 image::Image16 readPng16(const std::filesystem::path& path) {
-  const std::vector<std::uint8_t> bytes = readFileBytes(path);
+  const std::vector<std::uint8_t> bytes = readFileBytes(path, "PNG");
   return decodePng16(bytes, path);
 }
 
@@ -386,7 +356,7 @@ std::optional<std::string> readPngText(const std::filesystem::path& path, std::s
 }
 
 image::Image readPng(const std::filesystem::path& path) {
-  const std::vector<std::uint8_t> bytes = readFileBytes(path);
+  const std::vector<std::uint8_t> bytes = readFileBytes(path, "PNG");
   return decodePng(bytes, path);
 }
 
