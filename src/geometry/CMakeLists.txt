@@ -1,1 +1,1 @@
-articula_module(geometry PUBLIC_DEPS Eigen3::Eigen PRIVATE_DEPS articula::image)
+articula_module(geometry PUBLIC_DEPS Eigen3::Eigen articula::image)

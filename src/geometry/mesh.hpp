@@ -9,19 +9,42 @@
 #include <string>
 #include <vector>
 
+#include "image/image.hpp"
+
 namespace articula::geometry {
 
-// One material's worth of triangles. positions and normals are parallel arrays; indices are
-// triangles (three per face, counter-clockwise seen from outside).
+// glTF's metallic-roughness factors; other formats' materials get these defaults, which the
+// renderer draws exactly as it draws every part without them (docs/scene-format.md, Meshes).
+inline constexpr float kDefaultMetallic = 0.0f;
+inline constexpr float kDefaultRoughness = 0.5f;
+
+// One material's worth of triangles. positions, normals, and uvs and colors when not empty, are
+// parallel arrays; indices are triangles (three per face, counter-clockwise seen from outside).
 struct MeshPart {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;
+  // The first texture-coordinate set, (u, v) with v = 0 at the image's bottom row (OpenGL's and
+  // assimp's convention); empty when the part has no texture.
+  std::vector<Eigen::Vector2f> uvs;
+  // Per-vertex colours, linear RGB in [0, 1], multiplying `color` and the texture; empty: none.
+  std::vector<Eigen::Vector3f> colors;
   std::vector<std::uint32_t> indices;
   std::optional<Eigen::Vector3f> color;  // linear RGB in [0, 1], from the file's material
+  // The base-colour (diffuse) texture, an index into Mesh::textures (needs uvs), or -1.
+  int texture = -1;
+  float metallic = kDefaultMetallic;    // [0, 1]
+  float roughness = kDefaultRoughness;  // [0, 1]
+
+  // Drawn as every part was before textures: no texture, no vertex colours, default factors.
+  bool plain() const {
+    return texture < 0 && colors.empty() && metallic == kDefaultMetallic && roughness == kDefaultRoughness;
+  }
 };
 
 struct Mesh {
   std::vector<MeshPart> parts;
+  // Base-colour textures: RGBA8, sRGB-encoded colour, rows top-down (image::Image).
+  std::vector<image::Image> textures;
   // What the file holds that is not drawn, one phrase each ("textures (2 materials)"), for the
   // warning its users print once per file.
   std::vector<std::string> ignored;

@@ -6,6 +6,7 @@
 #include <assimp/metadata.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/texture.h>
 #include <fcntl.h>
 #include <unistd.h>
 #include <assimp/Importer.hpp>
@@ -32,6 +33,8 @@
 #include "common/error.hpp"
 #include "image/color.hpp"
 #include "io/assimp_guard.hpp"
+#include "io/read_file.hpp"
+#include "io/texture_image.hpp"
 
 namespace articula::io {
 namespace {
@@ -198,23 +201,38 @@ std::vector<std::string> ignoredFeatures(const aiScene& scene) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
   };
   std::vector<std::string> ignored;
-  unsigned textured = 0;
+  // Base-colour textures are drawn (or reported one by one where they cannot be: loadTextures);
+  // every other kind (normal, emissive, occlusion, metallic-roughness maps...) is not.
+  unsigned otherTextured = 0;
+  std::vector<std::string> otherKinds;
   for (unsigned m = 0; m < scene.mNumMaterials; ++m) {
     const aiMaterial& material = *scene.mMaterials[m];
-    if (material.GetTextureCount(aiTextureType_DIFFUSE) + material.GetTextureCount(aiTextureType_BASE_COLOR) > 0)
-      ++textured;
+    bool other = false;
+    for (int type = aiTextureType_NONE + 1; type <= AI_TEXTURE_TYPE_MAX; ++type) {
+      if (type == aiTextureType_DIFFUSE || type == aiTextureType_BASE_COLOR) continue;
+      if (material.GetTextureCount(static_cast<aiTextureType>(type)) == 0) continue;
+      other = true;
+      std::string kind = aiTextureTypeToString(static_cast<aiTextureType>(type));
+      std::transform(kind.begin(), kind.end(), kind.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (std::find(otherKinds.begin(), otherKinds.end(), kind) == otherKinds.end()) otherKinds.push_back(kind);
+    }
+    if (other) ++otherTextured;
   }
-  if (textured > 0)
-    ignored.push_back("textures (" + count(textured, "material", "materials") + "; drawn in their colour factor)");
-  unsigned varyingColors = 0, linesOrPoints = 0, skinned = 0, morphed = 0;
+  if (otherTextured > 0) {
+    std::string kinds;
+    for (const std::string& kind : otherKinds) kinds += (kinds.empty() ? "" : ", ") + kind;
+    ignored.push_back("textures other than base colour (" + kinds + "; " +
+                      count(otherTextured, "material", "materials") + ")");
+  }
+  unsigned secondUvSet = 0, linesOrPoints = 0, skinned = 0, morphed = 0;
   for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
     const aiMesh& mesh = *scene.mMeshes[i];
-    if (mesh.mColors[0] != nullptr && !uniformVertexColor(mesh)) ++varyingColors;
+    if (mesh.HasTextureCoords(1)) ++secondUvSet;
     if ((mesh.mPrimitiveTypes & (aiPrimitiveType_LINE | aiPrimitiveType_POINT)) != 0) ++linesOrPoints;
     if (mesh.mNumBones > 0) ++skinned;
     if (mesh.mNumAnimMeshes > 0) ++morphed;
   }
-  if (varyingColors > 0) ignored.push_back("per-vertex colours (" + count(varyingColors, "mesh", "meshes") + ")");
+  if (secondUvSet > 0) ignored.push_back("texture coordinates past the first set (" + count(secondUvSet, "mesh", "meshes") + ")");
   if (linesOrPoints > 0) ignored.push_back("lines and points (" + count(linesOrPoints, "mesh", "meshes") + ")");
   if (skinned > 0) ignored.push_back("skinning (" + count(skinned, "mesh", "meshes") + "; drawn in the bind pose)");
   if (morphed > 0) ignored.push_back("morph targets (" + count(morphed, "mesh", "meshes") + "; the base shape is drawn)");
@@ -224,6 +242,124 @@ std::vector<std::string> ignoredFeatures(const aiScene& scene) {
   return ignored;
 }
 
+// ---- Textures ----------------------------------------------------------------------------------
+
+bool inside(const std::filesystem::path& p, const std::filesystem::path& folder) {
+  auto pi = p.begin();
+  for (auto fi = folder.begin(); fi != folder.end(); ++fi, ++pi) {
+    if (fi->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *fi) return false;
+  }
+  return true;
+}
+
+// The base-colour texture of each material: an index into Mesh::textures, or -1 (none, or it
+// could not be loaded: then one phrase in `ignored` says why).
+struct MaterialTextures {
+  std::vector<int> ofMaterial;
+  std::vector<std::string> names;  // by material, for the message when its meshes have no UVs
+};
+
+class TextureLoader {
+ public:
+  TextureLoader(const aiScene& scene, const std::filesystem::path& file, const MeshOptions& options,
+                std::vector<image::Image>& textures, std::vector<std::string>& ignored)
+      : scene_(scene), file_(file), textures_(textures), ignored_(ignored) {
+    std::error_code ec;
+    const std::vector<std::filesystem::path> given =
+        options.textureFolders.empty() ? std::vector{file.parent_path()} : options.textureFolders;
+    for (const std::filesystem::path& folder : given)
+      folders_.push_back(std::filesystem::weakly_canonical(std::filesystem::absolute(folder, ec), ec));
+  }
+
+  MaterialTextures load(Format format) {
+    MaterialTextures result;
+    for (unsigned m = 0; m < scene_.mNumMaterials; ++m) {
+      const aiMaterial& material = *scene_.mMaterials[m];
+      // glTF's importer lists baseColorTexture as both kinds; the other formats as diffuse.
+      const aiTextureType type = format == Format::Gltf && material.GetTextureCount(aiTextureType_BASE_COLOR) > 0
+                                     ? aiTextureType_BASE_COLOR
+                                     : aiTextureType_DIFFUSE;
+      aiString path;
+      unsigned uvIndex = 0;
+      if (material.GetTextureCount(type) == 0 ||
+          material.GetTexture(type, 0, &path, nullptr, &uvIndex) != AI_SUCCESS) {
+        result.ofMaterial.push_back(-1);
+        result.names.emplace_back();
+        continue;
+      }
+      const std::string reference = path.C_Str();
+      result.names.push_back(reference);
+      if (uvIndex != 0) {
+        notDrawn(reference, "on texture-coordinate set " + std::to_string(uvIndex) + "; only the first is drawn");
+        result.ofMaterial.push_back(-1);
+        continue;
+      }
+      result.ofMaterial.push_back(textureFor(reference));
+    }
+    return result;
+  }
+
+  void notDrawn(const std::string& reference, const std::string& reason) {
+    const std::string phrase = "texture '" + reference + "' (" + reason + ")";
+    if (std::find(ignored_.begin(), ignored_.end(), phrase) == ignored_.end()) ignored_.push_back(phrase);
+  }
+
+ private:
+  // The texture's index, loaded on first use; -1 after reporting why it cannot be.
+  int textureFor(const std::string& reference) {
+    const auto known = byReference_.find(reference);
+    if (known != byReference_.end()) return known->second;
+    int index = -1;
+    try {
+      textures_.push_back(read(reference));
+      index = static_cast<int>(textures_.size()) - 1;
+    } catch (const FileError& e) {
+      notDrawn(reference, e.reason());
+    }
+    byReference_.emplace(reference, index);
+    return index;
+  }
+
+  image::Image read(const std::string& reference) {
+    if (const aiTexture* embedded = scene_.GetEmbeddedTexture(reference.c_str())) {
+      if (embedded->mHeight == 0) {  // compressed: mWidth bytes of a PNG, JPEG, ... file
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(embedded->pcData);
+        return decodeTextureImage({bytes, embedded->mWidth}, reference);
+      }
+      image::Image texels(static_cast<int>(embedded->mWidth), static_cast<int>(embedded->mHeight));
+      for (std::size_t i = 0; i < std::size_t{embedded->mWidth} * embedded->mHeight; ++i) {
+        const aiTexel& t = embedded->pcData[i];
+        std::uint8_t* out = texels.rgba.data() + 4 * i;
+        out[0] = t.r, out[1] = t.g, out[2] = t.b, out[3] = t.a;
+      }
+      return texels;
+    }
+    if (reference.starts_with('*')) fileError(reference, "the embedded texture is missing");
+    // Paths written on Windows; a file:// URI; otherwise relative to the mesh file's folder.
+    std::string given = reference;
+    std::replace(given.begin(), given.end(), '\\', '/');
+    if (given.starts_with("file://")) given = given.substr(7);
+    std::error_code ec;
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(
+        std::filesystem::path(given).is_absolute() ? std::filesystem::path(given) : file_.parent_path() / given, ec);
+    if (ec) fileError(reference, "cannot resolve the path: " + ec.message());
+    if (std::none_of(folders_.begin(), folders_.end(),
+                     [&](const std::filesystem::path& folder) { return inside(resolved, folder); }))
+      fileError(reference, resolved.string() + " is outside the folders the scene may read; --allow-path " +
+                               resolved.parent_path().string() + " would allow it");
+    const std::vector<std::uint8_t> bytes = readFileBytes(resolved, resolved.string());
+    return decodeTextureImage(bytes, reference);
+  }
+
+  const aiScene& scene_;
+  const std::filesystem::path& file_;
+  std::vector<image::Image>& textures_;
+  std::vector<std::string>& ignored_;
+  std::vector<std::filesystem::path> folders_;  // canonical
+  std::map<std::string, int> byReference_;
+};
+
 // ---- Normals ------------------------------------------------------------------------------------
 
 struct PositionKey {
@@ -232,7 +368,7 @@ struct PositionKey {
 };
 
 struct VertexKey {
-  std::array<float, 6> v;
+  std::array<float, 11> v;  // position, normal, uv, colour
   bool operator==(const VertexKey&) const = default;
 };
 
@@ -263,8 +399,24 @@ PositionKey keyOf(const Eigen::Vector3f& p) {
 struct Triangles {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;  // empty, or one per position
+  std::vector<Eigen::Vector2f> uvs;      // empty, or one per position
+  std::vector<Eigen::Vector3f> colors;   // empty, or one per position
   std::vector<std::array<std::uint32_t, 3>> faces;
 };
+
+// Keeps a part's uvs and colours parallel to its positions once either is in use: the vertices of
+// instances without them get (0, 0) and white.
+void matchAttributes(Triangles& t, MeshPart& part) {
+  const bool uvs = !t.uvs.empty() || !part.uvs.empty(), colors = !t.colors.empty() || !part.colors.empty();
+  if (uvs) {
+    part.uvs.resize(part.positions.size(), Eigen::Vector2f::Zero());
+    t.uvs.resize(t.positions.size(), Eigen::Vector2f::Zero());
+  }
+  if (colors) {
+    part.colors.resize(part.positions.size(), Eigen::Vector3f::Ones());
+    t.colors.resize(t.positions.size(), Eigen::Vector3f::Ones());
+  }
+}
 
 double angleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
   return std::atan2(u.cross(v).norm(), u.dot(v));
@@ -328,12 +480,17 @@ void appendWithGeneratedNormals(const Triangles& t, MeshPart& part) {
       const Eigen::Vector3f n =
           (length > 0.0 ? Eigen::Vector3d(sum / length) : unit[f]).cast<float>();
       const PositionKey p = keyOf(t.positions[v]);
-      const VertexKey key{{p.p[0], p.p[1], p.p[2], n.x() + 0.0f, n.y() + 0.0f, n.z() + 0.0f}};
+      const Eigen::Vector2f uv = t.uvs.empty() ? Eigen::Vector2f::Zero() : t.uvs[v];
+      const Eigen::Vector3f c = t.colors.empty() ? Eigen::Vector3f::Ones() : t.colors[v];
+      const VertexKey key{{p.p[0], p.p[1], p.p[2], n.x() + 0.0f, n.y() + 0.0f, n.z() + 0.0f, uv.x(), uv.y(), c.x(),
+                           c.y(), c.z()}};
       const auto [it, inserted] =
           vertexOf.try_emplace(key, static_cast<std::uint32_t>(part.positions.size()));
       if (inserted) {
         part.positions.push_back(t.positions[v]);
         part.normals.push_back(n);
+        if (!t.uvs.empty()) part.uvs.push_back(uv);
+        if (!t.colors.empty()) part.colors.push_back(c);
       }
       part.indices.push_back(it->second);
     }
@@ -344,6 +501,8 @@ void appendWithFileNormals(const Triangles& t, MeshPart& part) {
   const auto base = static_cast<std::uint32_t>(part.positions.size());
   part.positions.insert(part.positions.end(), t.positions.begin(), t.positions.end());
   part.normals.insert(part.normals.end(), t.normals.begin(), t.normals.end());
+  part.uvs.insert(part.uvs.end(), t.uvs.begin(), t.uvs.end());
+  part.colors.insert(part.colors.end(), t.colors.begin(), t.colors.end());
   for (const auto& face : t.faces)
     for (std::uint32_t v : face) part.indices.push_back(base + v);
 }
@@ -355,6 +514,8 @@ struct Converter {
   Format format;
   const std::filesystem::path& file;
   Mesh mesh;
+  MaterialTextures textures;
+  TextureLoader& loader;
   std::vector<std::size_t> partOfMaterial;  // index into mesh.parts, or npos
 
   static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
@@ -395,6 +556,27 @@ struct Converter {
       }
       if (!fileNormals) t.normals.clear();
     }
+    const unsigned material = std::min(source.mMaterialIndex, scene.mNumMaterials);
+    const int texture = material < textures.ofMaterial.size() ? textures.ofMaterial[material] : -1;
+    if (texture >= 0 && source.HasTextureCoords(0)) {
+      t.uvs.resize(source.mNumVertices);
+      for (unsigned v = 0; v < source.mNumVertices; ++v) {
+        const aiVector3D& uv = source.mTextureCoords[0][v];
+        t.uvs[v] = Eigen::Vector2f(uv.x, uv.y);
+        if (!t.uvs[v].allFinite()) t.uvs[v].setZero();
+      }
+    } else if (texture >= 0) {
+      loader.notDrawn(textures.names[material], "its meshes have no texture coordinates");
+    }
+    const bool placeholder = material < scene.mNumMaterials && isPlaceholder(*scene.mMaterials[material]);
+    // A placeholder material's uniform vertex colour is the part's colour (colorOf).
+    if (source.mColors[0] != nullptr && !(placeholder && uniformVertexColor(source))) {
+      t.colors.resize(source.mNumVertices);
+      for (unsigned v = 0; v < source.mNumVertices; ++v) {
+        const aiColor4D& c = source.mColors[0][v];
+        t.colors[v] = decode({c.r, c.g, c.b}, format == Format::Gltf).value_or(Eigen::Vector3f::Ones());
+      }
+    }
     t.faces.reserve(source.mNumFaces);
     for (unsigned f = 0; f < source.mNumFaces; ++f) {
       const aiFace& face = source.mFaces[f];
@@ -412,10 +594,23 @@ struct Converter {
         partOfMaterial[std::min<std::size_t>(source.mMaterialIndex, partOfMaterial.size() - 1)];
     if (slot == npos) {
       slot = mesh.parts.size();
-      mesh.parts.emplace_back();
-      mesh.parts.back().color = colorOf(scene, source, format);
+      MeshPart& created = mesh.parts.emplace_back();
+      created.color = colorOf(scene, source, format);
+      // Vertex colours on a placeholder material are the whole colour, not tinted by the palette.
+      if (!created.color && !t.colors.empty()) created.color = Eigen::Vector3f::Ones();
+      if (!t.uvs.empty()) created.texture = texture;
+      if (format == Format::Gltf && material < scene.mNumMaterials && !placeholder) {
+        const aiMaterial& m = *scene.mMaterials[material];
+        float metallic = geometry::kDefaultMetallic, roughness = geometry::kDefaultRoughness;
+        if (m.Get(AI_MATKEY_METALLIC_FACTOR, metallic) == AI_SUCCESS && std::isfinite(metallic))
+          created.metallic = std::clamp(metallic, 0.0f, 1.0f);
+        if (m.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness) == AI_SUCCESS && std::isfinite(roughness))
+          created.roughness = std::clamp(roughness, 0.0f, 1.0f);
+      }
     }
     MeshPart& part = mesh.parts[slot];
+    if (part.texture < 0) t.uvs.clear();  // another instance of the material had none
+    matchAttributes(t, part);
     if (part.positions.size() + t.positions.size() > std::numeric_limits<std::uint32_t>::max())
       fileError(file, "too many vertices for 32-bit indices");
     if (fileNormals)
@@ -540,7 +735,7 @@ std::string meshFormatList(std::string_view separator) {
   return list;
 }
 
-Mesh loadMesh(const std::filesystem::path& file) {
+Mesh loadMesh(const std::filesystem::path& file, const MeshOptions& options) {
   checkReadable(file);
   // The formats whose conventions io knows and tests; assimp's other readers (about forty, some
   // barely maintained) stay out of reach of scene files.
@@ -568,7 +763,7 @@ Mesh loadMesh(const std::filesystem::path& file) {
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
   if (scene == nullptr) fileError(file, importFailure(file, importer.GetErrorString()));
   checkFinite(*scene, file);
-  std::vector<std::string> ignored = ignoredFeatures(*scene);
+  std::vector<std::string> features = ignoredFeatures(*scene);
   // No aiProcess_GenSmoothNormals: assimp computes it per vertex index, which is wrong for indexed
   // files (glTF, PLY: a shared box corner gets one face's normal); normals are generated below.
   scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType |
@@ -579,8 +774,13 @@ Mesh loadMesh(const std::filesystem::path& file) {
   if (scene->mRootNode == nullptr) fileError(file, "no triangles (empty mesh)");
 
   const Format format = formatOf(*scene, file);
-  Converter converter{*scene, format, file, {}, {}};
+  std::vector<image::Image> images;
+  std::vector<std::string> ignored;  // the textures that are not drawn first, then the features
+  TextureLoader loader(*scene, file, options, images, ignored);
+  Converter converter{*scene, format, file, {}, loader.load(format), loader, {}};
   converter.walk(worldFromFile(*scene, format, file));
+  converter.mesh.textures = std::move(images);
+  ignored.insert(ignored.end(), features.begin(), features.end());
   std::vector<MeshPart>& parts = converter.mesh.parts;
   parts.erase(std::remove_if(parts.begin(), parts.end(),
                              [](const MeshPart& p) { return p.indices.empty(); }),
@@ -599,7 +799,7 @@ const Mesh& MeshCache::load(const std::filesystem::path& file) {
   }
   const auto it = meshes_.find(key);
   if (it != meshes_.end()) return it->second;
-  return meshes_.emplace(key, loadMesh(file)).first->second;
+  return meshes_.emplace(key, loadMesh(file, options_)).first->second;
 }
 
 }  // namespace articula::io

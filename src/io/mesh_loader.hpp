@@ -45,11 +45,31 @@
 //   - a mesh whose material is one of assimp's placeholders (named "DefaultMaterial", or unnamed
 //     and white, as for STL, OBJ without MTL, PLY, glTF primitives without material) gets the
 //     per-vertex colour if every vertex has the same one (sRGB-decoded as above, except glTF), and
-//     otherwise no colour (std::nullopt: the scene or renderer chooses).
+//     otherwise no colour (std::nullopt: the scene or renderer chooses), or white if its vertex
+//     colours vary (they are then its whole colour).
 //
-// * Not drawn, and listed in Mesh::ignored (one phrase each): textures (their material's colour
-//   factor is drawn), per-vertex colours that vary, lines and points, skinning (drawn in the bind
-//   pose), morph targets (the base shape is drawn), embedded cameras, lights and animations.
+// * Vertex colours (glTF COLOR_0, assimp's colour set 0, any format) are MeshPart::colors, linear
+//   (glTF) or sRGB-decoded (the others), multiplying the part's colour, as glTF specifies.
+//
+// * Textures: a material's base-colour texture (glTF baseColorTexture, else the diffuse texture:
+//   OBJ map_Kd, Collada <diffuse><texture>, FBX DiffuseColor) becomes one of Mesh::textures, and
+//   the part gets MeshPart::uvs (texture-coordinate set 0) and MeshPart::texture. The image is
+//   embedded (assimp's aiTexture: a glTF data URI or GLB buffer, compressed or raw texels) or a
+//   file, relative to the mesh file's folder (backslashes read as slashes, file:// stripped), that
+//   must lie under one of MeshOptions::textureFolders; PNG or JPEG by content. Each texture file
+//   is read once per mesh file. glTF's metallicFactor and roughnessFactor become
+//   MeshPart::metallic and roughness (other formats and glTF placeholders keep the defaults).
+//
+// * Not drawn, and listed in Mesh::ignored (one phrase each): a base-colour texture that cannot be
+//   drawn, one phrase per texture, "texture 'REFERENCE' (REASON)", REASON being that it is outside
+//   the folders ("/abs/path is outside the folders the scene may read; --allow-path /abs would
+//   allow it"), cannot be read ("cannot read /abs/path: No such file or directory"), is corrupt
+//   ("not a valid PNG: ...", "not a valid JPEG: ...") or neither PNG nor JPEG ("not a PNG or JPEG
+//   image"), is on a texture-coordinate set other than the first, or that its meshes have no
+//   texture coordinates (the material's colour factor is drawn instead); then textures of other
+//   kinds (normal, emissive, occlusion, metallic-roughness maps...), texture coordinates past the
+//   first set, lines and points, skinning (drawn in the bind pose), morph targets (the base shape
+//   is drawn), embedded cameras, lights and animations.
 //
 // Errors: loadMesh throws articula::InputError, whose message is "<path>: <reason>", when the file
 // is missing or unreadable ("cannot read mesh: No such file or directory"), has an unsupported
@@ -62,6 +82,8 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "geometry/mesh.hpp"
 
@@ -87,15 +109,25 @@ std::string meshFormatList(std::string_view separator);
 // larger than a 12-sided cylinder's 30 deg between sides, smaller than a 45 deg chamfer.
 inline constexpr double kCreaseAngleDegrees = 40.0;
 
+// Where a mesh file's textures may come from.
+struct MeshOptions {
+  // Folders under which an external texture file may be read: those from which the scene may read
+  // mesh files (its folder, --allow-path, the packages, the asset library). Empty: the mesh file's
+  // own folder.
+  std::vector<std::filesystem::path> textureFolders;
+};
+
 // Loads every triangle of the mesh file as described above, in metres, Z-up.
-// Throws InputError (see above).
-geometry::Mesh loadMesh(const std::filesystem::path& file);
+// Throws InputError (see above); a texture that cannot be drawn is listed in Mesh::ignored.
+geometry::Mesh loadMesh(const std::filesystem::path& file, const MeshOptions& options = {});
 
 // Loads each distinct file once, however many links use it. Files are keyed by their canonical
 // path, so "a/../b.stl" and "b.stl" are the same file. A failed load is not remembered: the next
 // load of that file tries again and throws again. Not thread-safe.
 class MeshCache {
  public:
+  explicit MeshCache(MeshOptions options = {}) : options_(std::move(options)) {}
+
   // The mesh in file, loaded on first use; the reference stays valid as long as the cache.
   // Throws InputError as loadMesh.
   const geometry::Mesh& load(const std::filesystem::path& file);
@@ -104,6 +136,7 @@ class MeshCache {
   std::size_t size() const { return meshes_.size(); }
 
  private:
+  MeshOptions options_;
   std::map<std::filesystem::path, geometry::Mesh> meshes_;
 };
 

@@ -82,6 +82,7 @@ Scene parseScene(std::string_view text, const std::filesystem::path& fileName, c
   } catch (const YamlReader::TooManyErrors&) {
     fail(context, text);
   }
+  context.scene.readableFolders = detail::readableFolders(fileName, options.allowedPaths, options.packagePaths);
   return std::move(context.scene);
 }
 

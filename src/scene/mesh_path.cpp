@@ -76,6 +76,14 @@ std::vector<std::string> PackageFinder::names() {
   return result;
 }
 
+std::vector<fs::path> readableFolders(const fs::path& file, const std::vector<fs::path>& allowedPaths,
+                                     const std::vector<fs::path>& packagePaths) {
+  std::vector<fs::path> folders{fs::absolute(file).parent_path()};
+  for (const fs::path& folder : allowedPaths) folders.push_back(fs::absolute(folder));
+  for (const fs::path& folder : packagePaths) folders.push_back(fs::absolute(folder));
+  return folders;
+}
+
 std::variant<fs::path, PathProblem> resolveFileReference(const std::string& reference, std::string_view what,
                                                          const PathRules& rules) {
   const std::string named = std::string(what) + " " + quote(reference);

@@ -51,6 +51,11 @@ struct PathRules {
   PackageFinder& packages;
 };
 
+// What Scene::readableFolders holds for a scene or URDF file loaded with these options.
+std::vector<std::filesystem::path> readableFolders(const std::filesystem::path& file,
+                                                   const std::vector<std::filesystem::path>& allowedPaths,
+                                                   const std::vector<std::filesystem::path>& packagePaths);
+
 // The reference resolved to an existing regular file inside the allowed folders (canonical), or
 // why not. `what` names the reference in messages ("mesh file").
 std::variant<std::filesystem::path, PathProblem> resolveFileReference(const std::string& reference,

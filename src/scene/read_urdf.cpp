@@ -793,6 +793,7 @@ Scene loadUrdf(const fs::path& file, const LoadOptions& options) {
   if (!readUrdfFigure(file, text, options, packages, scene, diagnostics))
     throw SceneError(formatDiagnostics(diagnostics, SourceText{file.string(), text}), diagnostics);
   makeDefaultClip(scene);
+  scene.readableFolders = readableFolders(file, options.allowedPaths, options.packagePaths);
   return scene;
 }
 

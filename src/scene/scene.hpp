@@ -151,6 +151,9 @@ struct Scene {
   std::optional<animation::RotationTrack> rootRotation;  // all three angles keyed together
 
   std::vector<MeshSpec> meshes;
+  // The folders under which the scene may read files, absolute: its own (a URDF's, for a .urdf),
+  // LoadOptions::allowedPaths and packagePaths. What the mesh files' textures are confined to.
+  std::vector<std::filesystem::path> readableFolders;
   // The cameras, at least one: a scene's 'camera' (named "default"; the automatic one when the
   // scene gives none) or its 'cameras', in the file's order.
   std::vector<CameraSpec> cameras{CameraSpec{}};

@@ -169,7 +169,7 @@ TEST(Render, AMeshFeatureThatIsNotDrawnIsAWarningOnceAndAnErrorWithStrict) {
   const fs::path dir = freshDir("not_drawn");
   const std::string args = texturedScene(dir, dir);
   const std::string warning = (articula::test::sourcePath("tests/data/meshes") / "ignored_texture.gltf").string() +
-                              ": warning: not drawn: textures (1 material; drawn in their colour factor)\n";
+                              ": warning: not drawn: texture '*0' (its meshes have no texture coordinates)\n";
   articula::test::ShellResult r = articula::test::capture(articula() + args + " 2>&1 >/dev/null");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::string out = r.output;
@@ -182,7 +182,7 @@ TEST(Render, AMeshFeatureThatIsNotDrawnIsAWarningOnceAndAnErrorWithStrict) {
   r = articula::test::capture(articula() + texturedScene(dir, dir / "strict") + " --strict 2>&1 >/dev/null");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.output, (articula::test::sourcePath("tests/data/meshes") / "ignored_texture.gltf").string() +
-                     ": error: not drawn: textures (1 material; drawn in their colour factor) (an error with --strict)\n");
+                     ": error: not drawn: texture '*0' (its meshes have no texture coordinates) (an error with --strict)\n");
   EXPECT_FALSE(fs::exists(dir / "strict")) << "nothing written";
 }
 

@@ -289,9 +289,16 @@ TEST_P(LoadMeshIgnored, ListsEachFeatureThatIsNotDrawn) {
 
 INSTANTIATE_TEST_SUITE_P(
     Features, LoadMeshIgnored,
-    testing::Values(IgnoredCase{"ignored_texture.gltf", {"textures (1 material; drawn in their colour factor)"}},
-                    IgnoredCase{"ignored_texture.obj", {"textures (1 material; drawn in their colour factor)"}},
-                    IgnoredCase{"ignored_vertex_colours.ply", {"per-vertex colours (1 mesh)"}},
+    testing::Values(IgnoredCase{"ignored_texture.gltf", {"texture '*0' (its meshes have no texture coordinates)"}},
+                    IgnoredCase{"ignored_texture.obj",
+                                {"texture 'checker.png' (cannot read " +
+                                 std::filesystem::weakly_canonical(kMeshes / "checker.png").string() +
+                                 ": No such file or directory)"}},
+                    IgnoredCase{"ignored_normal_map.gltf",
+                                {"textures other than base colour (normals; 1 material)",
+                                 "texture coordinates past the first set (1 mesh)"}},
+                    // Vertex colours are drawn, varying or not.
+                    IgnoredCase{"varying_vertex_colours.ply", {}}, IgnoredCase{"textured_cube_embedded.gltf", {}},
                     IgnoredCase{"ignored_lines.obj", {"lines and points (1 mesh)"}},
                     IgnoredCase{"ignored_skin.gltf", {"skinning (1 mesh; drawn in the bind pose)"}},
                     IgnoredCase{"ignored_morph_target.gltf", {"morph targets (1 mesh; the base shape is drawn)"}},
@@ -361,6 +368,88 @@ TEST(LoadMesh, UniformVertexColourBecomesThePartColour) {
   const Mesh mesh = loadMesh(kMeshes / "vertex_colour.ply");
   ASSERT_EQ(mesh.parts.size(), 1u);
   expectColor(mesh.parts[0], {1.0f, srgbToLinear(128.0f / 255.0f), 0.0f});
+}
+
+TEST(LoadMesh, VaryingVertexColoursArePerVertexAndSrgbDecoded) {
+  const Mesh mesh = loadMesh(kMeshes / "varying_vertex_colours.ply");
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  const MeshPart& part = mesh.parts[0];
+  ASSERT_EQ(part.colors.size(), part.positions.size());
+  expectColor(part, {1.0f, 1.0f, 1.0f});  // a placeholder material: the vertex colours are the colour
+  bool found = false;  // the file's red channel is 30 * (vertex index): 120 somewhere
+  for (const Eigen::Vector3f& c : part.colors) found = found || std::abs(c.x() - srgbToLinear(120.0f / 255.0f)) < 1e-6f;
+  EXPECT_TRUE(found);
+  EXPECT_FALSE(part.plain());
+}
+
+TEST(LoadMesh, GltfVertexColoursAreLinear) {
+  const Mesh mesh = loadMesh(kMeshes / "vertex_colours.gltf");
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  const MeshPart& part = mesh.parts[0];
+  ASSERT_EQ(part.colors.size(), part.positions.size());
+  expectColor(part, {1.0f, 0.5f, 1.0f});  // baseColorFactor, multiplied by the renderer
+  for (std::size_t v = 0; v < part.positions.size(); ++v)
+    if (part.normals[v].y() < -0.5f) {
+      EXPECT_TRUE(part.colors[v].isApprox(Eigen::Vector3f(0.6f, 0.8f, 0.2f))) << v;
+    }
+}
+
+TEST(LoadMesh, EmbeddedBaseColourTextureWithItsUvs) {
+  const Mesh mesh = loadMesh(kMeshes / "textured_cube_embedded.gltf");
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  ASSERT_EQ(mesh.textures.size(), 1u);
+  const MeshPart& part = mesh.parts[0];
+  EXPECT_EQ(part.texture, 0);
+  ASSERT_EQ(part.uvs.size(), part.positions.size());
+  EXPECT_EQ(part.metallic, 0.0f);
+  EXPECT_EQ(part.roughness, 0.5f);
+  const image::Image& checker = mesh.textures[0];
+  ASSERT_EQ(checker.width, 64);
+  ASSERT_EQ(checker.height, 64);
+  EXPECT_EQ((std::array{checker.pixel(16, 16)[0], checker.pixel(16, 16)[1], checker.pixel(16, 16)[2]}),
+            (std::array<std::uint8_t, 3>{200, 40, 40}));
+  // The -Y face's corner at -X, +Z (the image's top-left, seen from outside) has (u, v) = (0, 1):
+  // assimp's convention, v = 0 at the image's bottom row.
+  for (std::size_t v = 0; v < part.positions.size(); ++v)
+    if (part.normals[v].y() < -0.5f && part.positions[v].x() < 0 && part.positions[v].z() > 0) {
+      EXPECT_TRUE(part.uvs[v].isApprox(Eigen::Vector2f(0, 1))) << part.uvs[v].transpose();
+    }
+}
+
+TEST(LoadMesh, TexturesOfEveryFormatAreTheSameImage) {
+  const Mesh reference = loadMesh(kMeshes / "textured_cube_embedded.gltf");
+  for (const char* file : {"textured_cube_external.gltf", "textured_cube.obj"}) {
+    const Mesh mesh = loadMesh(kMeshes / file);
+    ASSERT_EQ(mesh.textures.size(), 1u) << file;
+    EXPECT_EQ(mesh.textures[0], reference.textures[0]) << file;
+    EXPECT_TRUE(mesh.ignored.empty()) << file << ": " << mesh.ignored.front();
+  }
+  const Mesh jpeg = loadMesh(kMeshes / "textured_cube_jpeg.dae");
+  ASSERT_EQ(jpeg.textures.size(), 1u);
+  EXPECT_EQ(jpeg.textures[0].width, 64);
+  EXPECT_EQ(jpeg.parts[0].texture, 0);
+}
+
+TEST(LoadMesh, GltfWithoutFactorsGetsTheSpecificationsDefaults) {
+  const Mesh mesh = loadMesh(kMeshes / "box_y_up.gltf");
+  ASSERT_EQ(mesh.parts.size(), 1u);
+  EXPECT_EQ(mesh.parts[0].metallic, 1.0f);
+  EXPECT_EQ(mesh.parts[0].roughness, 1.0f);
+  EXPECT_FALSE(mesh.parts[0].plain());
+}
+
+TEST(LoadMesh, ATextureOutsideTheFoldersIsNotRead) {
+  const std::filesystem::path file = kMeshes / "confined" / "texture_outside.obj";
+  const std::string root = std::filesystem::weakly_canonical(kMeshes).string();
+  const Mesh alone = loadMesh(file);  // by default the mesh file's own folder only
+  EXPECT_TRUE(alone.textures.empty());
+  EXPECT_EQ(alone.parts[0].texture, -1);
+  EXPECT_EQ(alone.ignored, (std::vector<std::string>{"texture '../checker_2x2.png' (" + root +
+                                                      "/checker_2x2.png is outside the folders the scene may read; "
+                                                      "--allow-path " + root + " would allow it)"}));
+  const Mesh allowed = loadMesh(file, {.textureFolders = {kMeshes}});
+  EXPECT_EQ(allowed.textures.size(), 1u);
+  EXPECT_TRUE(allowed.ignored.empty());
 }
 
 TEST(LoadMesh, ObjMaterialsGiveOnePartEachWithLinearisedKd) {
