@@ -58,3 +58,30 @@ vec3 shade(vec3 albedo, vec3 n, vec3 position, float shininess, float f0) {
   color += directLight(albedo, n, v, uFillDirection, uFillRadiance, shininess, f0);
   return color;
 }
+
+// The material program's lighting (mesh.frag with MATERIAL 1): glTF's metallic-roughness mapped
+// onto the lights above (docs/scene-format.md, Meshes). The specular colour f0 goes from the
+// dielectric 0.04 to the albedo as metallic goes to 1, and the direct lights' diffuse fades by
+// (1 - metallic); the hemisphere term keeps the albedo, standing in for the rough reflection of
+// the surroundings that a metal shows and this renderer has no environment for. With metallic 0
+// this is shade() with the same shininess.
+vec3 directLightMetal(vec3 albedo, vec3 n, vec3 v, vec3 l, vec3 radiance, float shininess, vec3 f0,
+                      float diffuse) {
+  float nl = max(dot(n, l), 0.0);
+  vec3 h = normalize(l + v);
+  float nh = max(dot(n, h), 0.0);
+  vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - max(dot(v, h), 0.0), 5.0);
+  vec3 specular = fresnel * (shininess + 8.0) / 8.0 * pow(nh, shininess);
+  return radiance * nl * (diffuse * albedo * (1.0 - fresnel) + specular);
+}
+
+vec3 shadeMetal(vec3 albedo, vec3 n, vec3 position, float shininess, float metallic) {
+  vec3 v = viewVector(position);
+  vec3 f0 = mix(vec3(0.04), albedo, metallic);
+  float diffuse = 1.0 - metallic;
+  vec3 color = albedo * mix(uGroundAmbient, uSkyAmbient, 0.5 + 0.5 * n.z);
+  color += keyVisibility(position, n) *
+           directLightMetal(albedo, n, v, uKeyDirection, uKeyRadiance, shininess, f0, diffuse);
+  color += directLightMetal(albedo, n, v, uFillDirection, uFillRadiance, shininess, f0, diffuse);
+  return color;
+}

@@ -1,7 +1,16 @@
 // Compiled twice: UNLIT 0 for the figure, UNLIT 1 for the axis triads (flat colour with a hint of
-// shading, so that they read clearly over anything).
+// shading, so that they read clearly over anything); and MATERIAL 1 (with UNLIT 0) for the
+// figure's parts that have a texture, vertex colours or glTF metallic-roughness factors, apart so
+// that every other part is drawn by exactly the code it always was.
 in vec3 vPosition;
 in vec3 vNormal;
+#if MATERIAL
+in vec2 vUv;
+in vec3 vColor;
+uniform sampler2D uBaseColorTexture;  // sRGB texels, read as linear; a white texel if none
+uniform float uShininess;             // from roughness
+uniform float uMetallic;
+#endif
 
 uniform vec3 uBaseColor;  // linear RGB
 
@@ -12,6 +21,9 @@ void main() {
   if (!gl_FrontFacing) n = -n;  // open meshes: light the inside as a surface too
 #if UNLIT
   vec3 color = uBaseColor * (0.65 + 0.35 * max(dot(n, viewVector(vPosition)), 0.0));
+#elif MATERIAL
+  vec3 albedo = uBaseColor * vColor * texture(uBaseColorTexture, vUv).rgb;
+  vec3 color = shadeMetal(albedo, n, vPosition, uShininess, uMetallic);
 #else
   vec3 color = shade(uBaseColor, n, vPosition, 48.0, 0.04);
 #endif

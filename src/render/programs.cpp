@@ -94,15 +94,19 @@ void LightingUniforms::setShadowMapUnit(int textureUnit) const {
   glUniform1i(shadowMap_, textureUnit);
 }
 
-MeshProgram::MeshProgram(std::string_view name, Shading shading)
+MeshProgram::MeshProgram(std::string_view name, Shading shading, bool material)
     : ShaderProgram(name, "mesh.vert", "mesh.frag", true,
                     define("SHADOWS", shading == Shading::LitWithShadows) +
-                        define("UNLIT", shading == Shading::Unlit)),
+                        define("UNLIT", shading == Shading::Unlit) +
+                        define("MATERIAL", material && shading != Shading::Unlit)),
       lighting_(id()),
       model_(location("uModel")),
       normalMatrix_(location("uNormalMatrix")),
       viewProjection_(location("uViewProjection")),
-      baseColor_(location("uBaseColor")) {}
+      baseColor_(location("uBaseColor")),
+      baseColorTexture_(location("uBaseColorTexture")),
+      shininess_(location("uShininess")),
+      metallic_(location("uMetallic")) {}
 
 void MeshProgram::setViewProjection(const Eigen::Matrix4d& worldToClip) const {
   setMat4(viewProjection_, worldToClip);
@@ -115,6 +119,13 @@ void MeshProgram::setNormalMatrix(const Eigen::Matrix3d& normal_WM) const {
 }
 void MeshProgram::setBaseColor(const Eigen::Vector3f& linearRgb) const {
   setVec3(baseColor_, linearRgb);
+}
+void MeshProgram::setBaseColorTextureUnit(int textureUnit) const {
+  glUniform1i(baseColorTexture_, textureUnit);
+}
+void MeshProgram::setSurface(float shininess, float metallic) const {
+  glUniform1f(shininess_, shininess);
+  glUniform1f(metallic_, metallic);
 }
 
 PassesProgram::PassesProgram(std::string_view name)

@@ -57,22 +57,28 @@ class LightingUniforms {
         shadowTexel_ = -1;
 };
 
-// mesh.vert + mesh.frag: lit meshes (the figure), or unlit ones (the axis triads).
+// mesh.vert + mesh.frag: lit meshes (the figure), or unlit ones (the axis triads). With material
+// (lit only), the variant for parts with a texture, vertex colours or glTF factors.
 class MeshProgram : public ShaderProgram {
  public:
   enum class Shading { Lit, LitWithShadows, Unlit };
   MeshProgram() = default;
-  MeshProgram(std::string_view name, Shading shading);
+  MeshProgram(std::string_view name, Shading shading, bool material = false);
 
   const LightingUniforms& lighting() const { return lighting_; }
   void setViewProjection(const Eigen::Matrix4d& worldToClip) const;
   void setModel(const Eigen::Matrix4d& X_WM) const;
   void setNormalMatrix(const Eigen::Matrix3d& normal_WM) const;  // inverse transpose of X_WM's
   void setBaseColor(const Eigen::Vector3f& linearRgb) const;
+  // The material variant's: the texture unit of the base-colour texture, and the Blinn-Phong
+  // exponent and metallic factor of lighting.glsl's shadeMetal.
+  void setBaseColorTextureUnit(int textureUnit) const;
+  void setSurface(float shininess, float metallic) const;
 
  private:
   LightingUniforms lighting_;
-  GLint model_ = -1, normalMatrix_ = -1, viewProjection_ = -1, baseColor_ = -1;
+  GLint model_ = -1, normalMatrix_ = -1, viewProjection_ = -1, baseColor_ = -1, baseColorTexture_ = -1,
+        shininess_ = -1, metallic_ = -1;
 };
 
 // passes.vert + passes.frag: depth, ids and normals of the figure, into three targets at once.

@@ -48,6 +48,8 @@ struct Look {
 
 // The texture unit from which the lit programs sample the shadow map (not kSceneTextureUnit).
 constexpr int kShadowMapUnit = 1;
+// The texture unit of the material program's base-colour texture.
+constexpr int kBaseColorUnit = 2;
 
 // One glDrawElements: a mesh part on a link, everything but the link pose resolved in advance.
 struct DrawItem {
@@ -60,6 +62,10 @@ struct DrawItem {
       Eigen::Matrix3d::Identity();  // inverse transpose of X_LM's linear part
   Eigen::Vector3f color = Eigen::Vector3f::Ones();
   bool mirrored = false;  // X_LM flips handedness: front faces wind clockwise
+  // Drawn with the material program, with this texture (0: the white texel) and surface.
+  bool material = false;
+  GLuint texture = 0;
+  float shininess = 48.0f, metallic = 0.0f;
 };
 
 }  // namespace
@@ -72,6 +78,8 @@ struct Renderer::Impl {
   Look look;
 
   MeshProgram meshProgram, axesProgram;
+  MeshProgram materialProgram;  // built when an instance first needs it
+  Texture whiteTexel;           // the material program's texture for parts without one
   ShadowProgram shadowProgram;
   GroundProgram groundProgram, groundShadowProgram;
   BackgroundProgram backgroundProgram;
@@ -161,6 +169,23 @@ struct Renderer::Impl {
     glUseProgram(0);
   }
 
+  void buildMaterialProgram() {
+    if (materialProgram) return;
+    context->makeCurrent();
+    materialProgram = MeshProgram("mesh material",
+                                  settings.shadows ? MeshProgram::Shading::LitWithShadows : MeshProgram::Shading::Lit,
+                                  /*material=*/true);
+    materialProgram.use();
+    materialProgram.lighting().setShadowMapUnit(kShadowMapUnit);
+    materialProgram.lighting().setRadiances(look.radiances());
+    materialProgram.setBaseColorTextureUnit(kBaseColorUnit);
+    image::Image white(1, 1);
+    std::fill(white.rgba.begin(), white.rgba.end(), std::uint8_t{255});
+    whiteTexel = uploadTexture(white);
+    glUseProgram(0);
+    checkGlError("creating the material program");
+  }
+
   void rebuildItems() {
     items.clear();
     maxLink = -1;
@@ -182,10 +207,21 @@ struct Renderer::Impl {
                      : attachment.defaultColor ? *attachment.defaultColor
                                                : paletteColor(attachment.link);
         item.mirrored = A.determinant() < 0;
+        // A scene's colour wins over everything the file says: such a part is drawn plain.
+        item.material = part.material && !attachment.color;
+        if (item.material) {
+          item.texture = part.texture >= 0 ? mesh.textures[static_cast<std::size_t>(part.texture)].id() : 0;
+          item.shininess = shininessOf(part.roughness);
+          item.metallic = part.metallic;
+        }
         items.push_back(item);
       }
       maxLink = std::max(maxLink, attachment.link);
     }
+    // Plain parts first, in their order, then the material ones: one program switch per frame.
+    const auto firstMaterial =
+        std::stable_partition(items.begin(), items.end(), [](const DrawItem& item) { return !item.material; });
+    if (firstMaterial != items.end()) buildMaterialProgram();
   }
 
   geometry::Bounds posedBounds(std::span<const Eigen::Isometry3d> X_WL) const {
@@ -355,11 +391,32 @@ struct Renderer::Impl {
     meshProgram.setViewProjection(f.viewProjection);
     meshProgram.lighting().setFrame(f, shadowMap.size());
     GLuint boundVao = 0;
+    bool materialInUse = false;
+    GLuint boundTexture = 0;
     for (const DrawItem& item : items) {
+      if (item.material && !materialInUse) {  // items are sorted: the plain ones came first
+        materialInUse = true;
+        materialProgram.use();
+        materialProgram.setViewProjection(f.viewProjection);
+        materialProgram.lighting().setFrame(f, shadowMap.size());
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kBaseColorUnit));
+      }
       const Eigen::Isometry3d& X_WL_i = X_WL[static_cast<std::size_t>(item.link)];
-      drawMeshItem(meshProgram, boundVao, X_WL_i.matrix() * item.X_LM,
+      if (item.material) {
+        const GLuint texture = item.texture != 0 ? item.texture : whiteTexel.id();
+        if (texture != boundTexture) {
+          glBindTexture(GL_TEXTURE_2D, texture);
+          boundTexture = texture;
+        }
+        materialProgram.setSurface(item.shininess, item.metallic);
+      }
+      drawMeshItem(item.material ? materialProgram : meshProgram, boundVao, X_WL_i.matrix() * item.X_LM,
                    X_WL_i.linear() * item.normal_LM, item.color, item.mirrored, item.vao,
                    item.count, item.offsetBytes);
+    }
+    if (materialInUse) {
+      glBindTexture(GL_TEXTURE_2D, 0);
+      glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kShadowMapUnit));
     }
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);

@@ -2,6 +2,7 @@
 // Draws a posed articulated figure into an Image, off-screen, with OpenGL (a GlContext: EGL or
 // OSMesa, render/gl_context.hpp).
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <span>
@@ -146,6 +147,13 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The Blinn-Phong exponent that a glTF roughness in [0, 1] is drawn with: 3 / roughness^4, within
+// [2, 2048], so that roughness 0.5 gives 48, the exponent of every part without glTF factors.
+inline float shininessOf(float roughness) {
+  const float r2 = roughness * roughness;
+  return r2 * r2 * 2048.0f <= 3.0f ? 2048.0f : std::max(3.0f / (r2 * r2), 2.0f);
+}
 
 // The link colours (image/color.hpp), where the renderer's callers and an instance's colour find
 // them.
