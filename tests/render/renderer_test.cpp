@@ -345,6 +345,44 @@ TEST(Renderer, ColourComesFromTheInstanceThenThePartThenTheDefaultThenThePalette
   EXPECT_TRUE(renderBox(s) == renderBox(s, paletteColor(0))) << "palette colour of link 0";
 }
 
+TEST(ShininessOf, RoughnessHalfIsTheExponentOfPartsWithoutFactors) {
+  EXPECT_EQ(shininessOf(0.5f), 48.0f);
+  EXPECT_EQ(shininessOf(1.0f), 3.0f);
+  EXPECT_EQ(shininessOf(0.0f), 2048.0f);
+  EXPECT_GT(shininessOf(0.3f), shininessOf(0.4f));
+}
+
+// The material program (vertex colours, glTF factors) lights a part as the plain one does when its
+// factors are the defaults and it is white; metallic 1 darkens the diffuse and tints the highlight;
+// an instance's colour draws the part plain.
+TEST(Renderer, MaterialPartsAreLitLikePlainOnesAtTheDefaultsAndMetalDiffers) {
+  const Settings s = smallSettings();
+  const Eigen::Vector3f orange(0.8f, 0.3f, 0.05f);
+  const image::Image plain = renderBox(s, orange);
+  const auto draw = [&](float metallic, std::optional<Eigen::Vector3f> instanceColor) {
+    Renderer r(s);
+    BoxScene scene;
+    geometry::Mesh box = geometry::makeBox({0.4, 0.4, 0.8});
+    box.parts[0].color = orange;
+    box.parts[0].colors.assign(box.parts[0].positions.size(), Eigen::Vector3f::Ones());
+    box.parts[0].metallic = metallic;
+    Instance instance;
+    instance.mesh = r.addMesh(box);
+    instance.attachment.X_LM = Eigen::Translation3d(0, 0, 0.4);
+    instance.attachment.color = instanceColor;
+    r.setInstances({instance});
+    r.setStageBounds(scene.stage);
+    return r.draw(scene.X_WL, scene.camera);
+  };
+  const image::Image dielectric = draw(0.0f, std::nullopt);
+  const image::Image metal = draw(1.0f, std::nullopt);
+  const int x = kWidth / 2, y = kHeight / 2;  // on the box
+  EXPECT_NE(test::pixel(plain, x, y), test::pixel(renderBox(s), x, y)) << "the box is at the centre";
+  EXPECT_LE(test::maxChannelDifference(dielectric, plain, x, y), 1);
+  EXPECT_GT(test::maxChannelDifference(metal, plain, x, y), 10);
+  EXPECT_TRUE(draw(1.0f, orange) == plain) << "an instance's colour draws the part plain";
+}
+
 TEST(Renderer, MirroredPlacementStillShowsItsOutside) {
   // A box is symmetric, so mirroring it must not change the picture (with back-face culling, a
   // mirrored mesh winds the other way and needs its front faces flipped).
