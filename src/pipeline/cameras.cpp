@@ -62,11 +62,12 @@ CameraRig::CameraRig(const scene::Scene& scene, const Stage& stage, int width, i
     if (c.kind == CameraSpec::Kind::Orbit && !c.orbitDistance) {
       const Eigen::Vector3d target = c.orbitTarget.value_or(automatic.target);
       std::vector<double> elevations{c.elevation};
-      std::array<double, scene::kCameraValueCount> v{};
-      for (int i = 0; i <= 20; ++i) {
-        v[static_cast<std::size_t>(CameraValue::Elevation)] = c.elevation;
-        c.keys.sampleRange(scene.timing.duration * i / 20.0, 0, v);
-        elevations.push_back(v[static_cast<std::size_t>(CameraValue::Elevation)]);
+      if (c.keyed(CameraValue::Elevation)) {
+        std::array<double, scene::kCameraValueCount> v{};
+        for (int i = 0; i <= 20; ++i) {
+          c.keys.sampleRange(scene.timing.duration * i / 20.0, 0, v);
+          elevations.push_back(v[static_cast<std::size_t>(CameraValue::Elevation)]);
+        }
       }
       geometry::Camera lens = c.view;
       lens.up = Eigen::Vector3d::UnitZ();
