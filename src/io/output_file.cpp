@@ -102,6 +102,19 @@ void writeOutputFile(const fs::path& path, std::span<const std::byte> bytes, con
     throw EnvironmentError(std::string(options.subsystem) + ": cannot write '" + path.string() + "': " + reason);
   };
   if (path.filename().empty()) fail("the path names no file");
+  // rename(2) would replace a device or a FIFO with a regular file: as root, `-o /dev/null` would
+  // destroy /dev/null. A folder in the file's place fails at the rename, as before.
+  std::error_code statusError;
+  const fs::file_status status = fs::status(path, statusError);
+  if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
+    const char* kind = fs::is_character_file(status) ? "a character device"
+                       : fs::is_block_file(status)   ? "a block device"
+                       : fs::is_fifo(status)         ? "a FIFO"
+                       : fs::is_socket(status)       ? "a socket"
+                                                     : "not a regular file";
+    throw InputError(std::string(options.subsystem) + ": '" + path.string() + "' is " + kind +
+                     ", not a file articula writes: refusing to replace it (name a new or a regular file)");
+  }
   createFolderFor(path);
   const fs::path temporary = temporaryName(path);
   TemporaryFile file(temporary);

@@ -45,7 +45,11 @@ std::vector<int> parseFrameList(std::string_view spec, int frameCount) {
       if (b < a) throw bad(part, "ends before it starts");
     }
     if (a < 0 || b >= frameCount) throw bad(part, "is outside the clip");
-    for (long long f = a; f <= b; f += step) frames.push_back(static_cast<int>(f));
+    // b - f < step, not f + step > b: a step near the largest number must not overflow.
+    for (long long f = a;; f += step) {
+      frames.push_back(static_cast<int>(f));
+      if (b - f < step) break;
+    }
     start = comma + 1;
   }
   std::sort(frames.begin(), frames.end());
@@ -130,7 +134,7 @@ Shard parseShard(std::string_view spec) {
   const std::size_t slash = spec.find('/');
   long long k = 0, n = 0;
   if (slash == std::string_view::npos || !parseInt(spec.substr(0, slash), k) || !parseInt(spec.substr(slash + 1), n) ||
-      n < 1 || k < 0 || k >= n || n > 1000000)
+      n < 1 || k < 0 || k >= n || n > kMaxShards)
     throw InputError("--shard '" + std::string(spec) + "' is not K/N with 0 <= K < N (e.g. 0/4 is the first of four)");
   return {static_cast<int>(k), static_cast<int>(n)};
 }
@@ -145,6 +149,9 @@ Shard shardFromEnvironment(const char* (*getenv)(const char*), int count) {
   long long id = 0, n = 0, lo = 0, hi = 0;
   if (number("SLURM_ARRAY_TASK_ID", id)) {
     if (number("SLURM_ARRAY_TASK_MIN", lo) && number("SLURM_ARRAY_TASK_MAX", hi)) {
+      if (lo < 0 || hi < lo || hi - lo >= kMaxShards)
+        throw InputError("--shard-from-env: SLURM_ARRAY_TASK_MIN=" + std::to_string(lo) + " and SLURM_ARRAY_TASK_MAX=" +
+                         std::to_string(hi) + " are not an array of 1 to " + std::to_string(kMaxShards) + " tasks");
       n = hi - lo + 1;
       id -= lo;
     } else if (!number("SLURM_ARRAY_TASK_COUNT", n)) {
@@ -162,7 +169,10 @@ Shard shardFromEnvironment(const char* (*getenv)(const char*), int count) {
   if (count > 0 && n != count)
     throw InputError("--shard-from-env: the environment says " + std::to_string(n) + " shards, --shard-count " +
                      std::to_string(count));
-  if (n < 1 || id < 0 || id >= n)
+  if (n < 1 || n > kMaxShards)
+    throw InputError("--shard-from-env: " + std::to_string(n) + " shards is out of range (1 to " +
+                     std::to_string(kMaxShards) + ")");
+  if (id < 0 || id >= n)
     throw InputError("--shard-from-env: shard " + std::to_string(id) + " of " + std::to_string(n) + " is out of range");
   return {static_cast<int>(id), static_cast<int>(n)};
 }

@@ -37,6 +37,10 @@ class OutputPattern {
 // One process's share of a frame list: shard K of N takes the K-th of N contiguous chunks, as
 // even as they can be (sizes differ by at most one frame). Contiguous, not interleaved, so that
 // each process writes one unbroken piece of the clip, which can be checked or encoded on its own.
+// The most shards a render is split into (--shard, --shard-from-env): more than any cluster's
+// job array, and every shard index fits an int.
+inline constexpr long long kMaxShards = 1000000;
+
 struct Shard {
   int index = 0;  // K, 0-based
   int count = 1;  // N

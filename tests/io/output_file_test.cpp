@@ -3,6 +3,7 @@
 #include "io/output_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <span>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "common/error.hpp"
 
@@ -57,6 +59,27 @@ TEST_F(OutputFile, AFullDiskSaysTheSubsystemAndLeavesNothing) {
     EXPECT_EQ(std::string(e.what()), "output: cannot write '" + (dir_ / "big.yaml").string() + "': No space left on device");
   }
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// A device or a FIFO is never replaced by the rename (#19 item 1: `-o /dev/null` as root).
+TEST_F(OutputFile, ADeviceOrAFifoIsRefusedAndLeftAsItIs) {
+  const std::string text = "x";
+  const fs::path fifo = dir_ / "pipe.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const auto& [path, kind] : {std::pair{fifo, "a FIFO"}, std::pair{fs::path("/dev/null"), "a character device"}}) {
+    try {
+      writeOutputFile(path, std::as_bytes(std::span(text)));
+      FAIL() << "no InputError for " << path;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "output: '" + path.string() + "' is " + kind +
+                                           ", not a file articula writes: refusing to replace it (name a new or a regular file)");
+    }
+  }
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++files;
+  EXPECT_EQ(files, 1u) << "no temporary is left";
 }
 
 TEST(OutputFileTemporaries, AreRecognisedByNameAndProcess) {

@@ -21,6 +21,13 @@ TEST(FrameList, ParsesRangesStepsAndLists) {
   EXPECT_EQ(parseFrameList("7", 10), (std::vector<int>{7}));
 }
 
+// A step near the largest number neither overflows nor wraps to a negative frame (#19 item 6).
+TEST(FrameList, AHugeStepTakesTheFirstFrameOnly) {
+  EXPECT_EQ(parseFrameList("1-5x9223372036854775807", 10), (std::vector<int>{1}));
+  EXPECT_EQ(parseFrameList("0-9x9223372036854775806", 10), (std::vector<int>{0}));
+  EXPECT_THROW(parseFrameList("1-5x9223372036854775808", 10), InputError);  // past the largest number
+}
+
 TEST(FrameList, RejectsBadRanges) {
   for (const char* bad : {"", "3-1", "0-10", "-1", "a-b", "0-4x0", "1,,2", "0-"})
     EXPECT_THROW(parseFrameList(bad, 10), InputError) << bad;
@@ -127,6 +134,38 @@ TEST(Shards, ParseAndComeFromTheEnvironment) {
   EXPECT_EQ(shardFromEnvironment(k8sEnv, 3).index, 2);
   EXPECT_THROW(shardFromEnvironment(k8sEnv, 0), InputError);
   EXPECT_THROW(shardFromEnvironment(noEnv, 4), InputError);
+}
+
+// Numbers from the environment are range-checked before they become an int (#19 item 6):
+// 2^32 shards once divided by zero, 2^32 + 1 read past the frame list.
+TEST(Shards, EnvironmentNumbersOutOfRangeAreInputErrors) {
+  struct Env {
+    std::map<std::string, std::string> values;
+  };
+  static Env env;
+  const auto fromEnv = [](const char* name) -> const char* {
+    const auto it = env.values.find(name);
+    return it == env.values.end() ? nullptr : it->second.c_str();
+  };
+  auto message = [&](std::map<std::string, std::string> values) {
+    env.values = std::move(values);
+    try {
+      shardFromEnvironment(fromEnv, 0);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "4294967296"}}),
+            "--shard-from-env: 4294967296 shards is out of range (1 to 1000000)");
+  EXPECT_EQ(message({{"SLURM_ARRAY_TASK_ID", "3"}, {"SLURM_ARRAY_TASK_COUNT", "4294967297"}}),
+            "--shard-from-env: 4294967297 shards is out of range (1 to 1000000)");
+  EXPECT_EQ(message({{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_MIN", "-9223372036854775807"},
+                     {"SLURM_ARRAY_TASK_MAX", "9223372036854775807"}}),
+            "--shard-from-env: SLURM_ARRAY_TASK_MIN=-9223372036854775807 and SLURM_ARRAY_TASK_MAX=9223372036854775807 "
+            "are not an array of 1 to 1000000 tasks");
+  EXPECT_EQ(message({{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "1000000"}}), "no error");
+  EXPECT_THROW(parseShard("0/1000001"), InputError);
 }
 
 }  // namespace
