@@ -37,7 +37,7 @@ CameraRig::CameraRig(const scene::Scene& scene, const Stage& stage, int width, i
   // A follow camera is carried at the root's mean height over the clip, so a walker's bob stays
   // in the picture instead of shaking the ground.
   double rootHeight = 0;
-  {
+  if (std::any_of(cameras_.begin(), cameras_.end(), [](const CameraSpec& c) { return c.follow; })) {
     std::vector<double> q(static_cast<std::size_t>(scene.figure.dof()));
     Eigen::Isometry3d X_WR;
     const int frames = scene.frameCount();
