@@ -16,6 +16,9 @@ using scene::CameraValue;
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
+// A time this close below a shot's start (seconds) is in that shot, as Stage counts frames.
+constexpr double kShotTimeTolerance = 1e-9;
+
 // The unit vector from an orbit's target to its camera: azimuth from +x towards +y about z,
 // elevation above the xy plane.
 Eigen::Vector3d orbitDirection(double azimuth, double elevation) {
@@ -46,15 +49,27 @@ CameraRig::CameraRig(const scene::Scene& scene, const Stage& stage, int width, i
       rootHeight += X_WR.translation().z() / frames;
     }
   }
-  for (const CameraSpec& c : cameras_) {
-    geometry::Camera automatic =
-        geometry::frameView(c.follow ? stage.rootRelativeFramingPoints : stage.framingPoints, c.view,
-                            geometry::kAutomaticAzimuthDegrees, geometry::kAutomaticElevationDegrees, aspect);
+  const auto frame = [&](const CameraSpec& c, std::span<const Eigen::Vector3d> points) {
+    geometry::Camera framed = geometry::frameView(points, c.view, geometry::kAutomaticAzimuthDegrees,
+                                                  geometry::kAutomaticElevationDegrees, aspect);
     if (c.follow) {
-      automatic.position.z() += rootHeight;
-      automatic.target.z() += rootHeight;
+      framed.position.z() += rootHeight;
+      framed.target.z() += rootHeight;
     }
+    return framed;
+  };
+  for (const Stage::Shot& shot : stage.shots) shotStarts_.push_back(shot.start);
+  for (const CameraSpec& c : cameras_) {
+    const geometry::Camera automatic = frame(c, c.follow ? stage.rootRelativeFramingPoints : stage.framingPoints);
     automatic_.push_back(automatic);
+    // The automatic kind frames each shot on its own (one shot: the clip's framing).
+    std::vector<geometry::Camera> shots;
+    if (c.kind == CameraSpec::Kind::Automatic && stage.shots.size() > 1)
+      for (std::size_t i = 0; i < stage.shots.size(); ++i)
+        shots.push_back(frame(c, c.follow ? stage.shotRootRelativePoints(i) : stage.shotPoints(i)));
+    else
+      shots.push_back(automatic);
+    shotFraming_.push_back(std::move(shots));
     // An orbit without a distance: the least at which the clip fits at every azimuth of the orbit
     // (each 5 degrees) and at each elevation it takes (sampled over the clip), so the distance
     // never pumps.
@@ -83,6 +98,11 @@ CameraRig::CameraRig(const scene::Scene& scene, const Stage& stage, int width, i
 geometry::Camera CameraRig::at(std::size_t index, double t, std::span<const Eigen::Isometry3d> X_WL) const {
   const CameraSpec& spec = cameras_[index];
   const geometry::Camera& automatic = automatic_[index];
+  const auto shot = static_cast<std::size_t>(
+      std::max<std::ptrdiff_t>(0, std::upper_bound(shotStarts_.begin(), shotStarts_.end(), t + kShotTimeTolerance) -
+                                      shotStarts_.begin() - 1));
+  const std::vector<geometry::Camera>& shots = shotFraming_[index];
+  const geometry::Camera& framed = shots[std::min(shot, shots.size() - 1)];
   std::array<double, scene::kCameraValueCount> v{};
   auto value = [&](CameraValue which) -> double& { return v[static_cast<std::size_t>(which)]; };
   for (int i = 0; i < 3; ++i) {
@@ -102,16 +122,16 @@ geometry::Camera CameraRig::at(std::size_t index, double t, std::span<const Eige
   const Eigen::Vector3d target(value(CameraValue::TargetX), value(CameraValue::TargetY), value(CameraValue::TargetZ));
   switch (spec.kind) {
     case CameraSpec::Kind::Automatic:
-      camera.position = automatic.position;
-      camera.target = automatic.target;
-      camera.up = automatic.up;
+      camera.position = framed.position;
+      camera.target = framed.target;
+      camera.up = framed.up;
       if (spec.follow) {  // carried with the root's horizontal position (X_WL[0] is the root's pose)
         if (X_WL.empty()) throw std::invalid_argument("CameraRig::at: a follow camera needs the frame's link poses");
         const Eigen::Vector3d root(X_WL[0].translation().x(), X_WL[0].translation().y(), 0);
         camera.position += root;
         camera.target += root;
       }
-      if (spec.view.projection == geometry::Camera::Projection::Orthographic) camera.orthoHeight = automatic.orthoHeight;
+      if (spec.view.projection == geometry::Camera::Projection::Orthographic) camera.orthoHeight = framed.orthoHeight;
       break;
     case CameraSpec::Kind::Fixed:
       camera.position = {value(CameraValue::PositionX), value(CameraValue::PositionY), value(CameraValue::PositionZ)};

@@ -23,7 +23,8 @@ struct CameraOverrides {
 
 class CameraRig {
  public:
-  // Frames the figure once for the automatic kinds (the whole clip, so no camera jitters).
+  // Frames the figure once for the automatic kinds: the whole clip, so no camera jitters, or for
+  // the automatic kind each of the clip's shots (Stage::shots: a joint sweep's joints).
   CameraRig(const scene::Scene& scene, const Stage& stage, int width, int height, CameraOverrides overrides = {});
 
   std::size_t size() const { return cameras_.size(); }
@@ -40,6 +41,10 @@ class CameraRig {
   // orbit's distance when the scene gives none.
   std::vector<geometry::Camera> automatic_;
   std::vector<double> orbitDistance_;
+  // Stage::shots' starts, and per camera its framing in each (the automatic kind; the others hold
+  // one, the clip's).
+  std::vector<double> shotStarts_;
+  std::vector<std::vector<geometry::Camera>> shotFraming_;
 };
 
 }  // namespace articula::pipeline

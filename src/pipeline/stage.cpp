@@ -1,5 +1,6 @@
 #include "pipeline/stage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,13 @@
 #include "kinematics/figure.hpp"
 
 namespace articula::pipeline {
+namespace {
+
+// A frame whose time is this close below a cut (seconds) already belongs to the new shot: frame
+// times are computed, cut times given.
+constexpr double kShotTimeTolerance = 1e-9;
+
+}  // namespace
 
 void poseAt(const scene::Scene& scene, double t, std::vector<double>& q, std::vector<Eigen::Isometry3d>& X_WL) {
   q.resize(static_cast<std::size_t>(scene.figure.dof()));
@@ -92,14 +100,28 @@ Stage buildStage(const scene::Scene& scene) {
   std::vector<Eigen::Matrix4d> lastFramed(std::max(stage.instances.size(), static_cast<std::size_t>(scene.figure.linkCount())),
                                           Eigen::Matrix4d::Zero());
   Eigen::Vector3d lastRoot = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::size_t nextShot = 0;  // the index in scene.shotStarts of the next cut
+  stage.shots = {Stage::Shot{scene.timing.start, 0}};
   for (int f = 0; f < frames; ++f) {
-    poseAt(scene, scene.frameTime(f), q, X_WL);
+    const double t = scene.frameTime(f);
+    poseAt(scene, t, q, X_WL);
     // Frame round(i (frames - 1) / (framed - 1)) is the i-th framed one; with framed == frames, all.
-    const bool framing = nextFramed < framed &&
-                         (framed == 1 ? f == 0
-                                      : f == static_cast<int>(std::lround(static_cast<double>(nextFramed) * (frames - 1) /
-                                                                          (framed - 1))));
+    bool framing = nextFramed < framed &&
+                   (framed == 1 ? f == 0
+                                : f == static_cast<int>(std::lround(static_cast<double>(nextFramed) * (frames - 1) /
+                                                                    (framed - 1))));
     if (framing) ++nextFramed;
+    bool cut = false;  // this frame is the first of a new shot: framed whole
+    while (nextShot < scene.shotStarts.size() && t >= scene.shotStarts[nextShot] - kShotTimeTolerance) {
+      if (!cut) stage.shots.push_back({scene.shotStarts[nextShot], stage.framingPoints.size()});
+      cut = true;
+      ++nextShot;
+    }
+    if (cut) {
+      framing = true;
+      std::fill(lastFramed.begin(), lastFramed.end(), Eigen::Matrix4d::Zero());
+      lastRoot = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    }
     const Eigen::Vector3d p_WR = X_WL.front().translation();
     const bool rootMoved = p_WR != lastRoot;
     // Whether the i-th instance or link, now at X_WM, is framed on this frame.
@@ -136,6 +158,7 @@ Stage buildStage(const scene::Scene& scene) {
 void frameOnePose(Stage& stage, std::span<const Eigen::Isometry3d> X_WL) {
   stage.framingPoints.clear();
   stage.rootRelativeFramingPoints.clear();
+  stage.shots = {Stage::Shot{}};
   const Eigen::Vector3d p_WR = X_WL.front().translation();
   const auto frame = [&](const Eigen::Vector3d& p_W) {
     stage.framingPoints.push_back(p_W);

@@ -28,15 +28,34 @@ struct Stage {
   geometry::Bounds bounds;  // world, over every frame of the clip (the ground, shadow and lights)
   // What the automatic camera frames (world, metres): each instance's geometry::supportPoints
   // posed at every frame of the clip, or at kFramingFrames frames evenly spread over a longer
-  // one, both ends included; the link origins instead for a figure without meshes. An instance
+  // one, both ends included (and each shot's first frame); the link origins instead for a figure without meshes. An instance
   // (a link) that has not moved, with a root that has not either, since the last of those frames
   // is not repeated. In frame order.
   std::vector<Eigen::Vector3d> framingPoints;
   // The same points, in the same order, less the root link's world position (X_WL[0]) at their
   // frame: a figure that travels, as seen by a camera that moves with its root.
   std::vector<Eigen::Vector3d> rootRelativeFramingPoints;
+  // The clip's shots (Scene::shotStarts), at least one: from `start` (seconds) the automatic
+  // camera frames the points from `firstPoint` to the next shot's. Each shot's first frame is
+  // framed whole, whatever the sampling and whether or not the figure moved.
+  struct Shot {
+    double start = 0;
+    std::size_t firstPoint = 0;
+  };
+  std::vector<Shot> shots{Shot{}};
+  // The framing points of shot i (and the same, root-relative).
+  std::span<const Eigen::Vector3d> shotPoints(std::size_t i) const { return shotSpan(framingPoints, i); }
+  std::span<const Eigen::Vector3d> shotRootRelativePoints(std::size_t i) const {
+    return shotSpan(rootRelativeFramingPoints, i);
+  }
   // The mesh files that hold features that are not drawn, once each.
   std::vector<Ignored> ignored;
+
+ private:
+  std::span<const Eigen::Vector3d> shotSpan(const std::vector<Eigen::Vector3d>& points, std::size_t i) const {
+    const std::size_t end = i + 1 < shots.size() ? shots[i + 1].firstPoint : points.size();
+    return std::span(points).subspan(shots[i].firstPoint, end - shots[i].firstPoint);
+  }
 };
 
 // The most frames of a clip that Stage::framingPoints samples.

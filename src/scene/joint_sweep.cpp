@@ -11,6 +11,7 @@ void setJointSweep(Scene& scene) {
   const kinematics::Figure& figure = scene.figure;
   std::vector<animation::Clip::Track> tracks;
   std::vector<AnimatedChannel> channels;
+  std::vector<double> shotStarts;
   double start = 0.0;
   for (const int j : figure.independentJoints()) {
     const int link = figure.linkOfJoint(j);
@@ -45,10 +46,12 @@ void setJointSweep(Scene& scene) {
     }
     tracks.push_back({scene.clipTarget(target), animation::Channel(std::move(spec))});
     channels.push_back({target, figure.jointName(j)});
+    if (start > 0) shotStarts.push_back(start);
     start += h;
   }
   scene.clip = animation::Clip(std::move(tracks));
   scene.channels = std::move(channels);
+  scene.shotStarts = std::move(shotStarts);
   scene.rootRotation.reset();
   scene.timing = animation::Timing{.fps = 30.0, .duration = start, .start = 0.0, .loop = true};
 }

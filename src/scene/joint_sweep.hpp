@@ -14,7 +14,8 @@ inline constexpr double kSweepSecondsPerJoint = 2.0;
 // lower -> rest (monotone cubic: smooth, never past a limit); a revolute joint without limits
 // turns once (rest to rest + 2 pi); a prismatic joint without limits does not sweep, nor does one
 // whose limits are a single value (it holds that value). Mimic joints follow their joint (Scene::sample). Joints hold
-// their rest value before their turn and their final value after it.
+// their rest value before their turn and their final value after it. Each joint's turn after the
+// first starts a shot (Scene::shotStarts): the automatic camera frames every turn on its own.
 void setJointSweep(Scene& scene);
 
 }  // namespace articula::scene

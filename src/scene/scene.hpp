@@ -144,6 +144,10 @@ struct Scene {
   std::vector<bool> continuousJoint;
 
   animation::Timing timing;
+  // The times at which the automatic camera cuts to a new framing, ascending, inside the clip: it
+  // frames each stretch between cuts (a shot) on its own, so a joint sweep shows each joint's turn
+  // as large as it can be. Empty: one shot, the whole clip (every scene file's clip).
+  std::vector<double> shotStarts;
   // The scalar channels. The clip's targets number joint variables first, then the root's six
   // coordinates (clipTarget()); channels[i] says what clip.tracks()[i] drives.
   animation::Clip clip;

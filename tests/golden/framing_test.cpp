@@ -2,13 +2,11 @@
 // vendored robots (their joint sweeps), drawn in-process as `articula render` does (loadScene,
 // buildStage, makeRenderer, CameraRig, poseAt) at 160x90 with a transparent background and no
 // ground, so that alpha is the figure's silhouette, on every fifth frame of the clip: on no frame
-// does it touch the border; over the clip (the union of the frames' silhouettes) it spans at least
-// 75% of the image in its tighter dimension; and for a figure that stays in place, so does the
-// frame where it is largest (the walker's first camera follows it, so it stays in place in the
-// picture). A figure that sweeps each joint through its whole range (the robots' sweeps: the
-// UR5's shoulder through +-360 degrees) covers much more over the clip than on any frame, and one
-// camera that keeps every frame in view cannot fill the image with one of them: those record their
-// largest frame's fill (the `fill` property) unchecked.
+// does it touch the border; and on the frame where it is largest it spans at least 75% of the
+// image in its tighter dimension (so does the union of the frames' silhouettes). The walker's first
+// camera follows it, so it stays in place in the picture; the robots' joint sweeps cut to a new
+// framing for each joint's turn (Scene::shotStarts), so that a turn of the UR5's shoulder through
+// +-360 degrees does not leave its wrist's turns small.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -39,7 +37,6 @@ struct Framed {
   const char* name;
   const char* file;  // under the source tree
   bool robot;        // a vendored URDF: packages under tests/data/robots, collision meshes
-  bool inPlace;      // the figure stays in place in the picture: its largest frame fills the image too
 };
 
 void PrintTo(const Framed& f, std::ostream* out) { *out << f.file; }
@@ -115,9 +112,7 @@ TEST_P(Framing, TheSilhouetteFillsTheImageAndNeverLeavesIt) {
   }
   const double overClip = spanned(clipLeft, clipRight, clipTop, clipBottom);
   EXPECT_GE(overClip, 0.75);
-  if (GetParam().inPlace) {
-    EXPECT_GE(largest, 0.75) << "largest on frame " << largestFrame;
-  }
+  EXPECT_GE(largest, 0.75) << "largest on frame " << largestFrame;
   RecordProperty("fill", std::to_string(largest));
   RecordProperty("clip_fill", std::to_string(overClip));
   std::printf("%s: over the clip %.3f, largest frame %.3f (frame %d)\n", GetParam().name, overClip, largest,
@@ -126,14 +121,14 @@ TEST_P(Framing, TheSilhouetteFillsTheImageAndNeverLeavesIt) {
 
 INSTANTIATE_TEST_SUITE_P(
     ScenesAndRobots, Framing,
-    testing::Values(Framed{"ur5", "scenes/ur5.yaml", false, true},
-                    Framed{"ur5recorded", "scenes/ur5_recorded.yaml", false, true},
-                    Framed{"puma560", "scenes/puma560.yaml", false, true},
-                    Framed{"stanfordarm", "scenes/stanford_arm.yaml", false, true},
-                    Framed{"walker", "scenes/walker.yaml", false, true},  // its first camera follows it
-                    Framed{"interpolation", "scenes/interpolation.yaml", false, true},
-                    Framed{"ur5urdf", "tests/data/robots/ur_description/urdf/ur5.urdf", true, false},
-                    Framed{"panda", "tests/data/robots/panda_description/urdf/panda.urdf", true, false}),
+    testing::Values(Framed{"ur5", "scenes/ur5.yaml", false},
+                    Framed{"ur5recorded", "scenes/ur5_recorded.yaml", false},
+                    Framed{"puma560", "scenes/puma560.yaml", false},
+                    Framed{"stanfordarm", "scenes/stanford_arm.yaml", false},
+                    Framed{"walker", "scenes/walker.yaml", false},  // its first camera follows it
+                    Framed{"interpolation", "scenes/interpolation.yaml", false},
+                    Framed{"ur5urdf", "tests/data/robots/ur_description/urdf/ur5.urdf", true},
+                    Framed{"panda", "tests/data/robots/panda_description/urdf/panda.urdf", true}),
     [](const testing::TestParamInfo<Framed>& p) { return std::string(p.param.name); });
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "common/fingerprint.hpp"
 #include "geometry/framing.hpp"
+#include "pipeline/cameras.hpp"
 #include "pipeline/readings.hpp"
 #include "pipeline/render_stamp.hpp"
 #include "support/paths.hpp"
@@ -81,6 +82,39 @@ TEST(Stage, FramingPointsAreTheSupportPointsPosedOverTheClip) {
     const Eigen::Vector3d& p = stage.framingPoints[i];  // posed mesh vertices, inside the posed boxes
     EXPECT_TRUE((p.array() >= stage.bounds.min.array() - 1e-9).all() && (p.array() <= stage.bounds.max.array() + 1e-9).all());
   }
+}
+
+// A joint sweep's shots (a turn each): each begins with every mesh framed at the turn's first
+// frame, whatever moved before; the automatic camera holds still within a shot and reframes at
+// the cut, while a fixed or orbiting camera keeps the clip's framing.
+TEST(Stage, AJointSweepIsFramedShotByShot) {
+  scene::LoadOptions options;
+  options.packagePaths = {test::sourcePath("tests/data/robots")};
+  options.geometry = scene::UrdfGeometry::Collision;
+  const scene::Scene scene = scene::loadScene(test::sourcePath("tests/data/robots/ur_description/urdf/ur5.urdf"), options);
+  const Stage stage = buildStage(scene);
+  ASSERT_EQ(stage.shots.size(), 6u);  // six joints, 2 s each
+  std::vector<double> q;
+  std::vector<Eigen::Isometry3d> X_WL;
+  const CameraRig rig(scene, stage, 160, 90);
+  for (std::size_t i = 0; i < stage.shots.size(); ++i) {
+    const double start = 2.0 * static_cast<double>(i);
+    EXPECT_EQ(stage.shots[i].start, start) << i;
+    poseAt(scene, start, q, X_WL);
+    const std::span<const Eigen::Vector3d> points = stage.shotPoints(i);
+    std::size_t k = 0;
+    for (const render::Instance& instance : stage.instances) {
+      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(instance.attachment.link)] * instance.attachment.X_LM;
+      for (const Eigen::Vector3d& p_M : geometry::supportPoints(stage.meshes[static_cast<std::size_t>(instance.mesh)])) {
+        ASSERT_LT(k, points.size()) << i;
+        EXPECT_TRUE(points[k++] == X_WM * p_M) << "shot " << i << ", point " << k - 1;
+      }
+    }
+    const geometry::Camera first = rig.at(0, start, X_WL), last = rig.at(0, start + 59.0 / 30.0, X_WL);
+    EXPECT_TRUE(first.position == last.position && first.target == last.target) << "shot " << i;
+  }
+  const geometry::Camera shoulder = rig.at(0, 0.0, X_WL), wrist = rig.at(0, 10.0, X_WL);
+  EXPECT_GT((shoulder.position - wrist.position).norm(), 0.1);  // the wrist's turn is seen closer
 }
 
 // A moving root: the root-relative points are the world ones less the root's position at their frame.

@@ -57,6 +57,8 @@ TEST(JointSweep, EachJointInTurnThroughItsRange) {
   EXPECT_EQ(scene.channels[3].name, "elbow");
   EXPECT_EQ(scene.timing.duration, 3 * kSweepSecondsPerJoint);
   EXPECT_EQ(scene.frameCount(), 180);  // 6 s at 30 fps, looping: the last frame is not the first
+  // A shot per turn (the elbow holds, it has no turn): the automatic camera frames each on its own.
+  EXPECT_EQ(scene.shotStarts, (std::vector<double>{kSweepSecondsPerJoint, 2 * kSweepSecondsPerJoint}));
 
   const double h = kSweepSecondsPerJoint;
   // The rest pose: every joint at 0 clamped into its limits; finger_b follows finger_a.
@@ -87,6 +89,7 @@ TEST(JointSweep, AFigureWithNothingToSweepIsOneStillFrame) {
   setJointSweep(scene);
   EXPECT_TRUE(scene.channels.empty());
   EXPECT_EQ(scene.frameCount(), 1);
+  EXPECT_TRUE(scene.shotStarts.empty());
 }
 
 }  // namespace
