@@ -2,10 +2,13 @@
 // Colour: lighting happens in linear RGB; the framebuffers hold sRGB-encoded RGBA8, written by the
 // shaders themselves (no GL_FRAMEBUFFER_SRGB), so what glReadPixels returns is what a PNG stores.
 
-// A soft shoulder above 0.8 instead of a hard clip, so that highlights do not flatten.
+// Linear light below 0.5 (the shaded and mid tones keep their values), and above it a Reinhard
+// shoulder with slope 1 at the knee that approaches 1 without reaching it: a white surface in the
+// key light (radiance about 1.9) comes out at 0.87 with its shading visible instead of clipped.
+// image::toneMap (C++) is the same curve, for colours computed on the CPU.
 vec3 toneMap(vec3 c) {
-  vec3 over = max(c - 0.8, 0.0);
-  return min(c, vec3(0.8)) + 0.2 * (1.0 - exp(-over / 0.2));
+  vec3 over = max(c - 0.5, 0.0);
+  return min(c, vec3(0.5)) + over / (1.0 + 2.0 * over);
 }
 
 // The exact sRGB transfer function (IEC 61966-2-1).

@@ -22,7 +22,9 @@ float linearToSrgb(float linear) {
 }
 
 float toneMap(float linear) {
-  return linear <= 0.8f ? linear : 0.8f + 0.2f * (1.0f - std::exp(-(linear - 0.8f) / 0.2f));
+  if (linear <= kToneKnee) return linear;
+  const float over = linear - kToneKnee;
+  return kToneKnee + over / (1.0f + over / (1.0f - kToneKnee));
 }
 
 Eigen::Vector3f linearFromSrgb8(int red, int green, int blue) {

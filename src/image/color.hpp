@@ -15,7 +15,8 @@ double srgbToLinear(double encoded);
 float linearToSrgb(float linear);
 
 // The renderer's tone curve on linear values (the same as shaders/common.glsl): the identity up
-// to 0.8, then a soft shoulder towards 1.
+// to kToneKnee, then a Reinhard shoulder (slope 1 at the knee) that approaches 1.
+inline constexpr float kToneKnee = 0.5f;
 float toneMap(float linear);
 
 // An 8-bit sRGB colour (each channel 0..255) as linear RGB in [0, 1].

@@ -12,6 +12,7 @@
 #include "render/gl_context.hpp"
 #include "render/gl_objects.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/look.hpp"
 #include "render/programs.hpp"
 #include "render/readback.hpp"
 #include "render/targets.hpp"
@@ -19,32 +20,16 @@
 namespace articula::render {
 
 using geometry::FrameSetup;
-using image::linearFromSrgb8;
 
 namespace {
 
-// The look, in one place. Radiances and albedos are linear RGB; background colours are sRGB.
-struct Look {
-  Eigen::Vector3f keyRadiance = 1.45f * Eigen::Vector3f(1.0f, 0.96f, 0.90f);
-  Eigen::Vector3f fillRadiance = 0.40f * Eigen::Vector3f(0.82f, 0.90f, 1.0f);
-  Eigen::Vector3f skyAmbient = 0.40f * Eigen::Vector3f(0.88f, 0.94f, 1.0f);
-  Eigen::Vector3f groundAmbient = 0.14f * Eigen::Vector3f(1.0f, 0.96f, 0.90f);
-  // The lit ground comes out close to the background's lower colour, so that it fades into it.
-  Eigen::Vector3f groundAlbedo = Eigen::Vector3f::Constant(0.45f);
-  Eigen::Vector3f backgroundTop = Eigen::Vector3f(0.945f, 0.948f, 0.952f);
-  Eigen::Vector3f backgroundBottom = Eigen::Vector3f(0.855f, 0.858f, 0.865f);
-  Eigen::Vector3f gridLineAlbedo = Eigen::Vector3f::Constant(0.30f);
-  std::array<Eigen::Vector3f, 3> axisColors = {
-      linearFromSrgb8(235, 45, 35), linearFromSrgb8(40, 190, 50), linearFromSrgb8(35, 90, 240)};
-  Eigen::Vector3f jointAxisColor = linearFromSrgb8(255, 200, 20);
+LightRadiances radiancesOf(const Look& look) {
+  return {look.keyRadiance, look.fillRadiance, look.skyAmbient, look.groundAmbient};
+}
 
-  LightRadiances radiances() const {
-    return {keyRadiance, fillRadiance, skyAmbient, groundAmbient};
-  }
-  geometry::GroundLighting groundLighting() const {
-    return {keyRadiance, fillRadiance, skyAmbient, groundAlbedo, gridLineAlbedo};
-  }
-};
+geometry::GroundLighting groundLightingOf(const Look& look) {
+  return {look.keyRadiance, look.fillRadiance, look.skyAmbient, look.groundAlbedo, look.gridLineAlbedo};
+}
 
 // The texture unit from which the lit programs sample the shadow map (not kSceneTextureUnit).
 constexpr int kShadowMapUnit = 1;
@@ -65,7 +50,7 @@ struct DrawItem {
   // Drawn with the material program, with this texture (0: the white texel) and surface.
   bool material = false;
   GLuint texture = 0;
-  float shininess = 48.0f, metallic = 0.0f;
+  float shininess = kShininess, metallic = 0.0f;
 };
 
 }  // namespace
@@ -146,10 +131,10 @@ struct Renderer::Impl {
     // so programs that this variant does not build are skipped).
     meshProgram.use();
     meshProgram.lighting().setShadowMapUnit(kShadowMapUnit);
-    meshProgram.lighting().setRadiances(look.radiances());
+    meshProgram.lighting().setRadiances(radiancesOf(look));
     if (axesProgram) {
       axesProgram.use();
-      axesProgram.lighting().setRadiances(look.radiances());
+      axesProgram.lighting().setRadiances(radiancesOf(look));
     }
     for (const GroundProgram* program : {&groundProgram, &groundShadowProgram}) {
       if (!*program) continue;
@@ -177,7 +162,7 @@ struct Renderer::Impl {
                                   /*material=*/true);
     materialProgram.use();
     materialProgram.lighting().setShadowMapUnit(kShadowMapUnit);
-    materialProgram.lighting().setRadiances(look.radiances());
+    materialProgram.lighting().setRadiances(radiancesOf(look));
     materialProgram.setBaseColorTextureUnit(kBaseColorUnit);
     image::Image white(1, 1);
     std::fill(white.rgba.begin(), white.rgba.end(), std::uint8_t{255});
@@ -202,10 +187,7 @@ struct Renderer::Impl {
         item.link = attachment.link;
         item.X_LM = attachment.X_LM.matrix();
         item.normal_LM = A.inverse().transpose();
-        item.color = attachment.color          ? *attachment.color
-                     : part.color              ? *part.color
-                     : attachment.defaultColor ? *attachment.defaultColor
-                                               : paletteColor(attachment.link);
+        item.color = drawnColor(attachment, part.color);
         item.mirrored = A.determinant() < 0;
         // A scene's colour wins over everything the file says: such a part is drawn plain.
         item.material = part.material && !attachment.color;
@@ -242,7 +224,7 @@ struct Renderer::Impl {
     options.aspect = static_cast<double>(settings.width) / settings.height;
     options.ground = settings.ground;
     options.shadowMapSize = shadowMap.size();
-    options.lighting = look.groundLighting();
+    options.lighting = groundLightingOf(look);
     return geometry::setUpFrame(stage ? *stage : posedBounds(X_WL), camera, options);
   }
 

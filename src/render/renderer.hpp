@@ -159,4 +159,14 @@ inline float shininessOf(float roughness) {
 // them.
 using image::paletteColor;
 
+// The base colour (linear RGB) a mesh part whose own colour is partColor (MeshPart::color) is
+// drawn with, in the order MeshAttachment states.
+inline Eigen::Vector3f drawnColor(const geometry::MeshAttachment& attachment,
+                                  const std::optional<Eigen::Vector3f>& partColor) {
+  return attachment.color          ? *attachment.color
+         : partColor               ? *partColor
+         : attachment.defaultColor ? *attachment.defaultColor
+                                   : paletteColor(attachment.link);
+}
+
 }  // namespace articula::render
