@@ -1,8 +1,5 @@
 #include "io/assimp_guard.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -22,24 +19,6 @@ namespace {
 
 [[noreturn]] void refuse(const std::filesystem::path& file, const std::string& reason) {
   fileError(file, reason + " (checked before assimp, which hangs or crashes on such files)");
-}
-
-// The whole file, or nothing if it cannot be read (loadMesh reports that itself).
-std::optional<std::string> readAll(const std::filesystem::path& file) {
-  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return std::nullopt;
-  std::string bytes;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ::close(fd);
-      if (n < 0) return std::nullopt;
-      return bytes;
-    }
-    bytes.append(buffer, static_cast<std::size_t>(n));
-  }
 }
 
 std::string lower(std::string s) {
@@ -124,7 +103,7 @@ struct PlyElement {
 
 enum class PlyFormat { Ascii, BinaryLittle, BinaryBig };
 
-void checkPly(const std::filesystem::path& file, const std::string& text) {
+void checkPly(const std::filesystem::path& file, std::string_view text) {
   // Header: lines up to the one that is exactly "end_header".
   std::size_t pos = 0;
   std::size_t lineNo = 0;
@@ -629,12 +608,9 @@ void checkFbxBinary(const std::filesystem::path& file, std::string_view t) {
 
 }  // namespace
 
-void refuseInputsThatBreakAssimp(const std::filesystem::path& file) {
-  const std::optional<std::string> text = readAll(file);
-  if (!text) return;
+void refuseInputsThatBreakAssimp(const std::filesystem::path& file, std::string_view t) {
   // By content, not extension: assimp falls back to guessing the format from the content.
-  const std::string_view t(*text);
-  if (lower(std::string(t.substr(0, 3))) == "ply") checkPly(file, *text);
+  if (lower(std::string(t.substr(0, 3))) == "ply") checkPly(file, t);
   if (t.substr(0, 4) == "glTF") checkGlb(file, t);
   if (t.find("<COLLADA") != std::string_view::npos) checkCollada(file, t);
   if (t.substr(0, 18) == "Kaydara FBX Binary")

@@ -19,11 +19,12 @@
 // when the extension's reader declines. Other bugs surely remain: a process sandbox around the
 // import would be the complete answer.
 #include <filesystem>
+#include <string_view>
 
 namespace articula::io {
 
-// Throws InputError("<file>: <reason> (checked before assimp, ...)") if file is one of the inputs
-// above. Anything else passes, including files it cannot read (loadMesh reports those).
-void refuseInputsThatBreakAssimp(const std::filesystem::path& file);
+// Throws InputError("<file>: <reason> (checked before assimp, ...)") if bytes, the content of
+// file (named in messages only), are one of the inputs above. Anything else passes.
+void refuseInputsThatBreakAssimp(const std::filesystem::path& file, std::string_view bytes);
 
 }  // namespace articula::io

@@ -7,8 +7,6 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/texture.h>
-#include <fcntl.h>
-#include <unistd.h>
 #include <assimp/Importer.hpp>
 
 #include <Eigen/Geometry>
@@ -20,7 +18,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -33,7 +30,7 @@
 #include "common/error.hpp"
 #include "image/color.hpp"
 #include "io/assimp_guard.hpp"
-#include "io/read_file.hpp"
+#include "io/mesh_files.hpp"
 #include "io/texture_image.hpp"
 
 namespace articula::io {
@@ -244,15 +241,6 @@ std::vector<std::string> ignoredFeatures(const aiScene& scene) {
 
 // ---- Textures ----------------------------------------------------------------------------------
 
-bool inside(const std::filesystem::path& p, const std::filesystem::path& folder) {
-  auto pi = p.begin();
-  for (auto fi = folder.begin(); fi != folder.end(); ++fi, ++pi) {
-    if (fi->empty()) continue;  // a trailing separator
-    if (pi == p.end() || *pi != *fi) return false;
-  }
-  return true;
-}
-
 // The base-colour texture of each material: an index into Mesh::textures, or -1 (none, or it
 // could not be loaded: then one phrase in `ignored` says why).
 struct MaterialTextures {
@@ -262,15 +250,9 @@ struct MaterialTextures {
 
 class TextureLoader {
  public:
-  TextureLoader(const aiScene& scene, const std::filesystem::path& file, const MeshOptions& options,
+  TextureLoader(const aiScene& scene, const std::filesystem::path& file, MeshFiles& files,
                 std::vector<image::Image>& textures, std::vector<std::string>& ignored)
-      : scene_(scene), file_(file), textures_(textures), ignored_(ignored) {
-    std::error_code ec;
-    const std::vector<std::filesystem::path> given =
-        options.textureFolders.empty() ? std::vector{file.parent_path()} : options.textureFolders;
-    for (const std::filesystem::path& folder : given)
-      folders_.push_back(std::filesystem::weakly_canonical(std::filesystem::absolute(folder, ec), ec));
-  }
+      : scene_(scene), file_(file), files_(files), textures_(textures), ignored_(ignored) {}
 
   MaterialTextures load(Format format) {
     MaterialTextures result;
@@ -340,23 +322,21 @@ class TextureLoader {
     std::string given = reference;
     std::replace(given.begin(), given.end(), '\\', '/');
     if (given.starts_with("file://")) given = given.substr(7);
-    std::error_code ec;
-    const std::filesystem::path resolved = std::filesystem::weakly_canonical(
-        std::filesystem::path(given).is_absolute() ? std::filesystem::path(given) : file_.parent_path() / given, ec);
-    if (ec) fileError(reference, "cannot resolve the path: " + ec.message());
-    if (std::none_of(folders_.begin(), folders_.end(),
-                     [&](const std::filesystem::path& folder) { return inside(resolved, folder); }))
-      fileError(reference, resolved.string() + " is outside the folders the scene may read; --allow-path " +
-                               resolved.parent_path().string() + " would allow it");
-    const std::vector<std::uint8_t> bytes = readFileBytes(resolved, resolved.string());
-    return decodeTextureImage(bytes, reference);
+    const std::filesystem::path path =
+        std::filesystem::path(given).is_absolute() ? std::filesystem::path(given) : file_.parent_path() / given;
+    // Through the same door as the mesh file: confined, a regular file, at most kMaxMeshFileBytes.
+    const MeshFileRead r = files_.read(path.string());
+    if (r.refused) fileError(reference, *r.refused);
+    if (r.bytes == nullptr)
+      fileError(reference, "cannot read " + std::filesystem::absolute(path).lexically_normal().string() + ": " + r.error);
+    return decodeTextureImage({reinterpret_cast<const std::uint8_t*>(r.bytes->data()), r.bytes->size()}, reference);
   }
 
   const aiScene& scene_;
   const std::filesystem::path& file_;
+  MeshFiles& files_;
   std::vector<image::Image>& textures_;
   std::vector<std::string>& ignored_;
-  std::vector<std::filesystem::path> folders_;  // canonical
   std::map<std::string, int> byReference_;
 };
 
@@ -659,20 +639,14 @@ struct StlSize {
   std::uint32_t triangles = 0;
   std::uint64_t expected = 0, actual = 0;
 };
-std::optional<StlSize> stlSize(const std::filesystem::path& file) {
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(file, ec);
-  unsigned char head[84] = {};
-  std::ifstream in(file, std::ios::binary);
-  in.read(reinterpret_cast<char*>(head), sizeof head);
-  if (ec || in.gcount() != static_cast<std::streamsize>(sizeof head)) return std::nullopt;
+std::optional<StlSize> stlSize(std::string_view bytes) {
+  if (bytes.size() < 84) return std::nullopt;
+  const auto head = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])); };
   StlSize s;
-  s.solid = std::memcmp(head, "solid", 5) == 0;
-  s.triangles = static_cast<std::uint32_t>(head[80]) | static_cast<std::uint32_t>(head[81]) << 8 |
-                static_cast<std::uint32_t>(head[82]) << 16 |
-                static_cast<std::uint32_t>(head[83]) << 24;
+  s.solid = bytes.substr(0, 5) == "solid";
+  s.triangles = head(80) | head(81) << 8 | head(82) << 16 | head(83) << 24;
   s.expected = 84 + 50 * std::uint64_t{s.triangles};
-  s.actual = size;
+  s.actual = bytes.size();
   return s;
 }
 
@@ -684,21 +658,21 @@ std::string binaryStlSays(const StlSize& s) {
 
 // Why the import failed, for the message. Some of assimp's reasons say little about the file;
 // for those, what is wrong with it.
-std::string importFailure(const std::filesystem::path& file, const std::string& reason) {
+std::string importFailure(const std::filesystem::path& file, std::string_view bytes, const std::string& reason) {
   // assimp reads an .stl file as binary STL when its size is 84 + 50 * (the header's triangle
   // count), else as ASCII STL when it starts with "solid" (binary headers often do too).
   const bool stl = lowerExtension(file) == ".stl";
   if (reason.rfind("Failed to determine STL storage representation", 0) == 0) {
-    const std::optional<StlSize> s = stlSize(file);
+    const std::optional<StlSize> s = stlSize(bytes);
     if (!s)
-      return "not an STL file: " + std::to_string(std::filesystem::file_size(file)) +
+      return "not an STL file: " + std::to_string(bytes.size()) +
              " bytes are too few for a binary STL (84 at least), and an ASCII STL starts with "
              "'solid'";
     return "not an STL file: as binary STL " + binaryStlSays(*s) +
            "; an ASCII STL starts with 'solid'";
   }
   if (stl && reason.find("contains no vertices") != std::string::npos) {
-    const std::optional<StlSize> s = stlSize(file);
+    const std::optional<StlSize> s = stlSize(bytes);
     if (s && s->solid)
       return "not a readable STL file: it starts with 'solid', so it was read as ASCII STL, and no "
              "facet was found; if it is a binary STL, " +
@@ -709,12 +683,19 @@ std::string importFailure(const std::filesystem::path& file, const std::string& 
   return "assimp cannot import it: " + reason;
 }
 
-void checkReadable(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) fileError(file, "cannot read mesh: is a directory");
-  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fileError(file, "cannot read mesh: " + std::system_category().message(errno));
-  ::close(fd);
+// The mesh file it refers to as `asked` (assimp's path: the mesh file's folder, then the reference),
+// as the file writes it: relative to that folder where it is.
+std::string asReferenced(const std::string& asked, const std::filesystem::path& file) {
+  const std::string folder = file.parent_path().string();
+  if (!folder.empty() && asked.size() > folder.size() + 1 && asked.starts_with(folder) && asked[folder.size()] == '/')
+    return asked.substr(folder.size() + 1);
+  return asked;
+}
+
+// A file the mesh refers to was refused: the load fails, whatever assimp made of its absence.
+void refuseRefusedReferences(const MeshFiles& files, const std::filesystem::path& file) {
+  if (const auto& refused = files.firstRefusal())
+    fileError(file, "cannot read '" + asReferenced(refused->first, file) + "', which it refers to: " + refused->second);
 }
 
 }  // namespace
@@ -736,13 +717,22 @@ std::string meshFormatList(std::string_view separator) {
 }
 
 Mesh loadMesh(const std::filesystem::path& file, const MeshOptions& options) {
-  checkReadable(file);
+  // Every file read for this mesh, this one first, goes through `files` (mesh_files.hpp); it
+  // outlives the importer, whose IOSystem reads from it.
+  MeshFiles files(options.folders);
+  files.afterOpenForTesting = options.afterOpenForTesting;
+  const MeshFileRead main = files.read(file.string());
+  if (main.refused && !main.notRegular.empty()) fileError(file, "cannot read mesh: is " + main.notRegular + ", not a regular file");
+  if (main.refused) fileError(file, "cannot read mesh: " + *main.refused);
+  if (main.bytes == nullptr) fileError(file, "cannot read mesh: " + main.error);
+  const std::string_view bytes = *main.bytes;
   // The formats whose conventions io knows and tests; assimp's other readers (about forty, some
   // barely maintained) stay out of reach of scene files.
   if (meshFormatOf(file) == nullptr)
     fileError(file, "unsupported mesh format '" + file.extension().string() +
                    "' (supported: " + meshFormatList(", ") + ")");
-  refuseInputsThatBreakAssimp(file);
+  // The very bytes assimp parses: it opens the mesh file through `files`, which hands them over.
+  refuseInputsThatBreakAssimp(file, bytes);
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -760,8 +750,10 @@ Mesh loadMesh(const std::filesystem::path& file, const MeshOptions& options) {
 
   // Two stages: the raw (validated) scene is checked for NaN/Inf first, because FindInvalidData
   // would otherwise drop such a mesh silently, then the post-processing runs.
+  importer.SetIOHandler(files.newIoSystem());
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
-  if (scene == nullptr) fileError(file, importFailure(file, importer.GetErrorString()));
+  refuseRefusedReferences(files, file);
+  if (scene == nullptr) fileError(file, importFailure(file, bytes, importer.GetErrorString()));
   checkFinite(*scene, file);
   std::vector<std::string> features = ignoredFeatures(*scene);
   // No aiProcess_GenSmoothNormals: assimp computes it per vertex index, which is wrong for indexed
@@ -770,13 +762,13 @@ Mesh loadMesh(const std::filesystem::path& file, const MeshOptions& options) {
                                        aiProcess_FindDegenerates | aiProcess_FindInvalidData |
                                        aiProcess_JoinIdenticalVertices |
                                        aiProcess_ValidateDataStructure);
-  if (scene == nullptr) fileError(file, importFailure(file, importer.GetErrorString()));
+  if (scene == nullptr) fileError(file, importFailure(file, bytes, importer.GetErrorString()));
   if (scene->mRootNode == nullptr) fileError(file, "no triangles (empty mesh)");
 
   const Format format = formatOf(*scene, file);
   std::vector<image::Image> images;
   std::vector<std::string> ignored;  // the textures that are not drawn first, then the features
-  TextureLoader loader(*scene, file, options, images, ignored);
+  TextureLoader loader(*scene, file, files, images, ignored);
   Converter converter{*scene, format, file, {}, loader.load(format), loader, {}};
   converter.walk(worldFromFile(*scene, format, file));
   converter.mesh.textures = std::move(images);

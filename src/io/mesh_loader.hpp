@@ -56,7 +56,7 @@
 //   the part gets MeshPart::uvs (texture-coordinate set 0) and MeshPart::texture. The image is
 //   embedded (assimp's aiTexture: a glTF data URI or GLB buffer, compressed or raw texels) or a
 //   file, relative to the mesh file's folder (backslashes read as slashes, file:// stripped), that
-//   must lie under one of MeshOptions::textureFolders; PNG or JPEG by content. Each texture file
+//   must lie under one of MeshOptions::folders; PNG or JPEG by content. Each texture file
 //   is read once per mesh file. glTF's metallicFactor and roughnessFactor become
 //   MeshPart::metallic and roughness (other formats and glTF placeholders keep the defaults).
 //
@@ -79,6 +79,7 @@
 // transform, or holds no triangle ("no triangles (empty mesh)").
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <string_view>
@@ -109,12 +110,14 @@ std::string meshFormatList(std::string_view separator);
 // larger than a 12-sided cylinder's 30 deg between sides, smaller than a 45 deg chamfer.
 inline constexpr double kCreaseAngleDegrees = 40.0;
 
-// Where a mesh file's textures may come from.
+// Where a mesh file and the files it refers to may come from.
 struct MeshOptions {
-  // Folders under which an external texture file may be read: those from which the scene may read
-  // mesh files (its folder, --allow-path, the packages, the asset library). Empty: the mesh file's
-  // own folder.
-  std::vector<std::filesystem::path> textureFolders;
+  // Folders under which the mesh file and every file it refers to (buffers, material libraries,
+  // textures) must lie, where they really are: those from which the scene may read mesh files (its
+  // folder, --allow-path, the packages, the asset library). Empty: the mesh file's own folder.
+  std::vector<std::filesystem::path> folders;
+  // Called with the path each time a file has been opened, before it is checked (mesh_files.hpp).
+  std::function<void(const std::string&)> afterOpenForTesting = {};
 };
 
 // Loads every triangle of the mesh file as described above, in metres, Z-up.

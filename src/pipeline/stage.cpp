@@ -38,7 +38,7 @@ std::string Ignored::what() const {
 
 Stage buildStage(const scene::Scene& scene) {
   Stage stage;
-  io::MeshCache cache(io::MeshOptions{.textureFolders = scene.readableFolders});
+  io::MeshCache cache(io::MeshOptions{.folders = scene.readableFolders});
   std::map<std::filesystem::path, int> fileMesh;
   for (const scene::MeshSpec& spec : scene.meshes) {
     int index = -1;

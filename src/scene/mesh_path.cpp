@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "common/path_inside.hpp"
 #include "scene/diagnostics.hpp"
 
 namespace articula::scene::detail {
@@ -25,15 +26,7 @@ std::optional<std::string> packageName(const fs::path& manifest) {
   return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
 }
 
-bool inside(const fs::path& p, const fs::path& root) {
-  const fs::path r = fs::weakly_canonical(root);
-  auto pi = p.begin();
-  for (auto ri = r.begin(); ri != r.end(); ++ri, ++pi) {
-    if (ri->empty()) continue;  // trailing separator
-    if (pi == p.end() || *pi != *ri) return false;
-  }
-  return true;
-}
+bool inside(const fs::path& p, const fs::path& root) { return isInsideFolder(p, fs::weakly_canonical(root)); }
 
 }  // namespace
 

@@ -447,7 +447,7 @@ TEST(LoadMesh, ATextureOutsideTheFoldersIsNotRead) {
   EXPECT_EQ(alone.ignored, (std::vector<std::string>{"texture '../checker_2x2.png' (" + root +
                                                       "/checker_2x2.png is outside the folders the scene may read; "
                                                       "--allow-path " + root + " would allow it)"}));
-  const Mesh allowed = loadMesh(file, {.textureFolders = {kMeshes}});
+  const Mesh allowed = loadMesh(file, {.folders = {kMeshes}});
   EXPECT_EQ(allowed.textures.size(), 1u);
   EXPECT_TRUE(allowed.ignored.empty());
 }
