@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/error.hpp"
 
 namespace articula::io {
@@ -251,6 +253,11 @@ void checkPly(const std::filesystem::path& file, std::string_view text) {
       }
 }
 
+std::size_t lineAt(std::string_view text, std::size_t at) {
+  return 1 + static_cast<std::size_t>(
+                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
 // ---- Graphs -------------------------------------------------------------------------------------
 
 // True if the directed graph (edges[from] = {to...}) has a cycle. Iterative: inputs may be deep.
@@ -278,6 +285,180 @@ bool hasCycle(const std::vector<std::vector<std::size_t>>& edges) {
     }
   }
   return false;
+}
+
+// How deep and how large the tree of a node graph (edges[parent] = {children...}, no cycle) is
+// once each node is instanced under each of its parents, as assimp builds it: its longest chain of
+// nodes, and its number of nodes from the roots (nodes without a parent). Both saturate past the
+// limits. Iterative: inputs may be deep.
+struct TreeSize {
+  std::uint64_t depth = 0, nodes = 0;
+};
+TreeSize expandedTree(const std::vector<std::vector<std::size_t>>& edges) {
+  constexpr std::uint64_t kCap = kMaxMeshNodes + 1;
+  const std::size_t n = edges.size();
+  std::vector<std::uint64_t> depth(n, 0), size(n, 0);
+  std::vector<bool> done(n, false), hasParent(n, false);
+  for (const auto& children : edges)
+    for (const std::size_t c : children) hasParent[c] = true;
+  std::vector<std::pair<std::size_t, std::size_t>> stack;  // (node, next child)
+  TreeSize tree;
+  for (std::size_t root = 0; root < n; ++root) {
+    if (done[root]) continue;
+    stack.push_back({root, 0});
+    while (!stack.empty()) {
+      auto& [v, next] = stack.back();
+      if (next < edges[v].size()) {
+        const std::size_t w = edges[v][next++];
+        if (!done[w]) stack.push_back({w, 0});
+        continue;
+      }
+      std::uint64_t d = 0, s = 1;
+      for (const std::size_t c : edges[v]) {
+        d = std::max(d, depth[c]);
+        s = std::min(kCap, s + size[c]);
+      }
+      depth[v] = std::min(kCap, d + 1);
+      size[v] = s;
+      done[v] = true;
+      tree.depth = std::max(tree.depth, depth[v]);
+      stack.pop_back();
+    }
+    if (!hasParent[root]) tree.nodes = std::min(kCap, tree.nodes + size[root]);
+  }
+  return tree;
+}
+
+// Refuses a node graph (no cycle) whose tree, as assimp builds it recursively, is too deep or
+// too large. what: "glTF nodes".
+void refuseHugeTree(const std::filesystem::path& file, const std::vector<std::vector<std::size_t>>& edges,
+                    const std::string& what) {
+  const TreeSize tree = expandedTree(edges);
+  if (tree.depth > kMaxMeshNodeDepth)
+    refuse(file, what + " nest deeper than " + std::to_string(kMaxMeshNodeDepth) + " levels");
+  if (tree.nodes > kMaxMeshNodes)
+    refuse(file, what + " make more than " + std::to_string(kMaxMeshNodes) +
+                     " nodes once each is placed under each of its parents");
+}
+
+// ---- Nesting of JSON, XML and ascii FBX ------------------------------------------------------------
+
+// JSON (a .gltf file, or a .glb's JSON chunk at `offset` in the file) nested deeper than
+// kMaxMeshNesting: assimp's parser recurses once per level.
+void checkJsonNesting(const std::filesystem::path& file, std::string_view text, std::size_t offset) {
+  std::size_t depth = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxMeshNesting)
+        refuse(file, "JSON nesting deeper than " + std::to_string(kMaxMeshNesting) + " levels, at byte " +
+                         std::to_string(offset + i));
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+// XML elements nested deeper than kMaxMeshNesting: assimp's XML readers (Collada, and those it
+// would guess from the content) recurse once per level.
+void checkXmlNesting(const std::filesystem::path& file, std::string_view text) {
+  std::size_t depth = 0;
+  for (std::size_t at = text.find('<'); at != std::string_view::npos; at = text.find('<', at + 1)) {
+    const std::string_view rest = text.substr(at);
+    std::string_view skipTo;
+    if (rest.starts_with("<!--"))
+      skipTo = "-->";
+    else if (rest.starts_with("<![CDATA["))
+      skipTo = "]]>";
+    else if (rest.starts_with("<?"))
+      skipTo = "?>";
+    if (!skipTo.empty()) {
+      at = text.find(skipTo, at);
+      if (at == std::string_view::npos) return;  // malformed XML: assimp says so
+      continue;
+    }
+    // The tag's end: the first '>' outside quotes.
+    std::size_t close = at + 1;
+    for (char quote = 0; close < text.size(); ++close) {
+      const char c = text[close];
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '>') {
+        break;
+      }
+    }
+    if (close >= text.size()) return;
+    if (rest.starts_with("</")) {
+      if (depth > 0) --depth;
+    } else if (!rest.starts_with("<!") && text[close - 1] != '/' && ++depth > kMaxMeshNesting) {
+      refuse(file, "line " + std::to_string(lineAt(text, at)) + ": XML nesting deeper than " +
+                       std::to_string(kMaxMeshNesting) + " levels");
+    }
+    at = close;
+  }
+}
+
+// Ascii FBX scopes ({ ... }) nested deeper than kMaxMeshNesting: assimp's parser recurses per scope.
+void checkFbxAsciiNesting(const std::filesystem::path& file, std::string_view text) {
+  std::size_t depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ';') {  // a comment, to the end of the line
+      i = std::min(text.find('\n', i), text.size());
+    } else if (c == '"') {
+      i = std::min(text.find('"', i + 1), text.size());
+    } else if (c == '{') {
+      if (++depth > kMaxMeshNesting)
+        refuse(file, "line " + std::to_string(lineAt(text, i)) + ": FBX scopes nested deeper than " +
+                         std::to_string(kMaxMeshNesting) + " levels");
+    } else if (c == '}' && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+// ---- glTF nodes ---------------------------------------------------------------------------------
+
+// The node tree of a glTF file's JSON: assimp builds it recursively from the children lists.
+void checkGltfNodes(const std::filesystem::path& file, std::string_view text) {
+  const nlohmann::json doc = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) return;  // assimp says what is wrong
+  const auto nodes = doc.find("nodes");
+  if (nodes == doc.end() || !(nodes->is_array() || nodes->is_object())) return;
+  if (nodes->size() > kMaxMeshNodes)
+    refuse(file, "glTF file has " + std::to_string(nodes->size()) + " nodes, more than " +
+                     std::to_string(kMaxMeshNodes));
+  // glTF 2.0: an array, children by index; glTF 1.0: an object, children by name.
+  std::unordered_map<std::string, std::size_t> byName;
+  std::size_t k = 0;
+  if (nodes->is_object())
+    for (auto it = nodes->begin(); it != nodes->end(); ++it) byName.emplace(it.key(), k++);
+  std::vector<std::vector<std::size_t>> edges(nodes->size());
+  k = 0;
+  for (auto it = nodes->begin(); it != nodes->end(); ++it, ++k) {
+    if (!it->is_object()) continue;
+    const auto children = it->find("children");
+    if (children == it->end() || !children->is_array()) continue;
+    for (const nlohmann::json& child : *children) {
+      if (child.is_number_unsigned() && child.get<std::uint64_t>() < edges.size())
+        edges[k].push_back(static_cast<std::size_t>(child.get<std::uint64_t>()));
+      else if (child.is_string())
+        if (const auto found = byName.find(child.get<std::string>()); found != byName.end())
+          edges[k].push_back(found->second);
+    }
+  }
+  if (hasCycle(edges)) refuse(file, "glTF nodes are their own ancestors (a cycle of children)");
+  refuseHugeTree(file, edges, "glTF nodes");
 }
 
 // ---- Collada
@@ -315,11 +496,6 @@ std::optional<std::uint64_t> countAttribute(std::string_view tag, std::string_vi
   while (value.size() > 1 && value.front() == '0') value.remove_prefix(1);
   if (value.size() > 19) return std::numeric_limits<std::uint64_t>::max();
   return parseCount(value);
-}
-
-std::size_t lineAt(std::string_view text, std::size_t at) {
-  return 1 + static_cast<std::size_t>(
-                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
 void checkCollada(const std::filesystem::path& file, std::string_view text) {
@@ -454,6 +630,13 @@ void checkCollada(const std::filesystem::path& file, std::string_view text) {
       for (const std::size_t v : it->second) edges[from].push_back(v);
   if (hasCycle(edges))
     refuse(file, "Collada nodes instance themselves (a cycle of <instance_node>)");
+  refuseHugeTree(file, edges, "Collada nodes (with their <instance_node>s)");
+}
+
+// A glTF file's JSON (at `offset` in the file): its nesting, then its node tree.
+void checkGltfJson(const std::filesystem::path& file, std::string_view json, std::size_t offset) {
+  checkJsonNesting(file, json, offset);
+  checkGltfNodes(file, json);
 }
 
 // ---- glTF binary
@@ -477,6 +660,7 @@ void checkGlb(const std::filesystem::path& file, std::string_view t) {
   if (version == 1) {
     if (20 + readLe(t, 12, 4) > length)
       refuse(file, "binary glTF 1.0 content length exceeds the file");
+    checkGltfJson(file, t.substr(20, static_cast<std::size_t>(readLe(t, 12, 4))), 20);
     return;
   }
   if (version != 2)
@@ -486,6 +670,8 @@ void checkGlb(const std::filesystem::path& file, std::string_view t) {
     const std::uint64_t chunk = readLe(t, static_cast<std::size_t>(at), 4);
     if (chunk > length - at - 8)
       refuse(file, "binary glTF chunk of " + std::to_string(chunk) + " bytes exceeds the file");
+    if (at == 12 && t.substr(16, 4) == "JSON")
+      checkGltfJson(file, t.substr(20, static_cast<std::size_t>(chunk)), 20);
     at += 8 + chunk;
   }
 }
@@ -514,6 +700,9 @@ void refuseConnectionCycle(const std::filesystem::path& file,
   for (const Connection& c : connections) edges[index(c.child)].push_back(index(c.parent));
   // assimp follows object-object connections recursively and overflows the stack on a cycle.
   if (hasCycle(edges)) refuse(file, "FBX object connections form a cycle");
+  std::vector<std::vector<std::size_t>> children(ids.size());
+  for (const Connection& c : connections) children[index(c.parent)].push_back(index(c.child));
+  refuseHugeTree(file, children, "FBX objects (by their connections)");
 }
 
 std::optional<std::int64_t> parseInt(std::string_view s) {
@@ -579,6 +768,30 @@ void checkFbxBinary(const std::filesystem::path& file, std::string_view t) {
     if (r.propertyBytes > r.end - r.properties) return std::nullopt;
     return r;
   };
+  // Records nest: a record's children follow its properties, up to its end, closed by an empty
+  // record. assimp reads them recursively.
+  std::vector<std::uint64_t> ends;  // of the records open around `at`
+  for (std::size_t at = 27;;) {
+    const auto r = record(at);
+    if (!r) break;  // malformed: assimp reports it
+    if (r->end == 0) {
+      if (ends.empty()) break;
+      at = static_cast<std::size_t>(ends.back());
+      ends.pop_back();
+      continue;
+    }
+    if (!ends.empty() && r->end > ends.back()) break;
+    const std::uint64_t children = r->properties + r->propertyBytes;
+    if (children < r->end) {
+      ends.push_back(r->end);
+      if (ends.size() > kMaxMeshNesting)
+        refuse(file, "FBX records nested deeper than " + std::to_string(kMaxMeshNesting) + " levels, at byte " +
+                         std::to_string(at));
+      at = static_cast<std::size_t>(children);
+    } else {
+      at = static_cast<std::size_t>(r->end);
+    }
+  }
   std::vector<Connection> connections;
   for (std::size_t at = 27;;) {
     const auto top = record(at);
@@ -610,13 +823,21 @@ void checkFbxBinary(const std::filesystem::path& file, std::string_view t) {
 
 void refuseInputsThatBreakAssimp(const std::filesystem::path& file, std::string_view t) {
   // By content, not extension: assimp falls back to guessing the format from the content.
+  std::string_view start = t.substr(t.starts_with("\xef\xbb\xbf") ? 3 : 0);
+  while (!start.empty() && isSpace(start.front())) start.remove_prefix(1);
   if (lower(std::string(t.substr(0, 3))) == "ply") checkPly(file, t);
   if (t.substr(0, 4) == "glTF") checkGlb(file, t);
+  if (start.starts_with('{') || start.starts_with('[')) checkGltfJson(file, t, 0);
+  if (start.starts_with('<')) checkXmlNesting(file, t);
   if (t.find("<COLLADA") != std::string_view::npos) checkCollada(file, t);
-  if (t.substr(0, 18) == "Kaydara FBX Binary")
+  // assimp takes a file for FBX if its first 200 bytes say "fbx" in any case.
+  const bool fbx = lower(std::string(t.substr(0, 200))).find("fbx") != std::string::npos;
+  if (t.substr(0, 18) == "Kaydara FBX Binary") {
     checkFbxBinary(file, t);
-  else if (t.find("Connections:") != std::string_view::npos)
-    checkFbxAscii(file, t);
+  } else {
+    if (fbx) checkFbxAsciiNesting(file, t);
+    if (t.find("Connections:") != std::string_view::npos) checkFbxAscii(file, t);
+  }
 }
 
 }  // namespace articula::io

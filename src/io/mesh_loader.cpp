@@ -632,6 +632,24 @@ void checkFinite(const aiScene& scene, const std::filesystem::path& file) {
   }
 }
 
+// The node tree as imported, within the guard's limits (assimp_guard.hpp) whatever the format, with
+// room for the two levels an importer may add above the file's own nodes (Collada's scene root):
+// the post-processing steps walk it recursively. Iterative.
+void checkNodeTree(const aiScene& scene, const std::filesystem::path& file) {
+  std::vector<std::pair<const aiNode*, std::uint64_t>> stack{{scene.mRootNode, 1}};
+  std::uint64_t count = 0;
+  while (!stack.empty()) {
+    const auto [node, depth] = stack.back();
+    stack.pop_back();
+    if (node == nullptr) continue;
+    if (depth > kMaxMeshNodeDepth + 2)
+      fileError(file, "its node tree is deeper than " + std::to_string(kMaxMeshNodeDepth + 2) + " levels");
+    if (++count > kMaxMeshNodes)
+      fileError(file, "its node tree has more than " + std::to_string(kMaxMeshNodes) + " nodes");
+    for (unsigned c = 0; c < node->mNumChildren; ++c) stack.emplace_back(node->mChildren[c], depth + 1);
+  }
+}
+
 // What the size of a binary STL says about the file: its header's triangle count against the
 // file's size. Empty if the file is too short to have a header (84 bytes).
 struct StlSize {
@@ -754,6 +772,7 @@ Mesh loadMesh(const std::filesystem::path& file, const MeshOptions& options) {
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
   refuseRefusedReferences(files, file);
   if (scene == nullptr) fileError(file, importFailure(file, bytes, importer.GetErrorString()));
+  checkNodeTree(*scene, file);
   checkFinite(*scene, file);
   std::vector<std::string> features = ignoredFeatures(*scene);
   // No aiProcess_GenSmoothNormals: assimp computes it per vertex index, which is wrong for indexed

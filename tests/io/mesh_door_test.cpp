@@ -437,5 +437,185 @@ TEST_F(MeshDoor, ABufferFolderSwappedAfterTheOpenDoesNotChangeWhatIsRead) {
   EXPECT_EQ(o.triangles, 1u);
 }
 
+// ---- Depth and size: what assimp reads recursively is bounded first (item 3) --------------------
+
+const std::string kGuard = " (checked before assimp, which hangs or crashes on such files)";
+
+std::string repeat(const std::string& s, std::size_t n) {
+  std::string out;
+  out.reserve(s.size() * n);
+  for (std::size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+// A glTF of the triangle (its buffer a data URI) whose nodes are `nodes` (a JSON array).
+std::string gltfWithNodes(const std::string& nodes) {
+  return replaceAll(gltfWithBuffer("data:application/octet-stream;base64," + kTriangleBase64),
+                    R"("nodes":[{"mesh":0}])", R"("nodes":)" + nodes);
+}
+
+// n glTF nodes, each the only child of the one before; the last holds the triangle.
+std::string gltfNodeChain(std::size_t n) {
+  std::string nodes = "[";
+  for (std::size_t i = 0; i + 1 < n; ++i) nodes += R"({"children":[)" + std::to_string(i + 1) + "]},";
+  return gltfWithNodes(nodes + R"({"mesh":0}])");
+}
+
+// A Collada file whose visual scene is `scene` and whose library of nodes is `library`.
+std::string collada(const std::string& scene, const std::string& library = "") {
+  return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+         "<library_nodes>" + library + "</library_nodes>\n"
+         "<library_visual_scenes><visual_scene id=\"s\">" + scene + "</visual_scene></library_visual_scenes>\n"
+         "<scene><instance_visual_scene url=\"#s\"/></scene>\n</COLLADA>\n";
+}
+
+TEST_F(MeshDoor, GltfJsonNested200000DeepIsRefused) {
+  const std::string prefix = R"({"asset":{"version":"2.0"},"extras":)";
+  writeText(scene_ / "deep.gltf", prefix + repeat("[", 200'000) + repeat("]", 200'000) + "}");
+  EXPECT_EQ(load(scene_ / "deep.gltf").error, "<root>/scene/deep.gltf: JSON nesting deeper than 256 levels, at byte " +
+                                                  std::to_string(prefix.size() + 255) + kGuard);
+}
+
+TEST_F(MeshDoor, BracketsInAJsonStringAreNotNesting) {
+  std::string text = gltfWithNodes(R"([{"mesh":0,"name":")" + repeat("[{", 1000) + R"("}])");
+  writeText(scene_ / "named.gltf", text);
+  EXPECT_EQ(load(scene_ / "named.gltf").triangles, 1u);
+}
+
+TEST_F(MeshDoor, GlbJsonChunkNestedDeepIsRefused) {
+  std::string json = R"({"asset":{"version":"2.0"},"extras":)" + repeat("{\"a\":", 300) + "0" + repeat("}", 300) + "}";
+  while (json.size() % 4 != 0) json += ' ';
+  const auto le = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  writeText(scene_ / "deep.glb", "glTF" + le(2) + le(static_cast<std::uint32_t>(20 + json.size())) +
+                                     le(static_cast<std::uint32_t>(json.size())) + "JSON" + json);
+  // The 256th "{" of the chain is level 257: 20 bytes of headers, then the prefix, 5 bytes a level.
+  EXPECT_EQ(load(scene_ / "deep.glb").error, "<root>/scene/deep.glb: JSON nesting deeper than 256 levels, at byte " +
+                                                 std::to_string(20 + 36 + 5 * 255) + kGuard);
+}
+
+TEST_F(MeshDoor, AChainOf100000GltfNodesIsRefused) {
+  writeText(scene_ / "chain.gltf", gltfNodeChain(100'000));
+  EXPECT_EQ(load(scene_ / "chain.gltf").error, "<root>/scene/chain.gltf: glTF nodes nest deeper than 256 levels" + kGuard);
+}
+
+TEST_F(MeshDoor, AChainOf256GltfNodesLoadsAnd257AreRefused) {
+  writeText(scene_ / "chain.gltf", gltfNodeChain(256));
+  const Outcome o = load(scene_ / "chain.gltf");
+  EXPECT_EQ(o.error, "");
+  EXPECT_EQ(o.triangles, 1u);
+  writeText(scene_ / "chain.gltf", gltfNodeChain(257));
+  EXPECT_EQ(load(scene_ / "chain.gltf").error, "<root>/scene/chain.gltf: glTF nodes nest deeper than 256 levels" + kGuard);
+}
+
+TEST_F(MeshDoor, GltfNodesSharedBetweenParentsThatGrowExponentiallyAreRefused) {
+  // 40 layers of two nodes, each a child of both nodes of the layer above: 2^40 nodes in the tree.
+  std::string nodes = "[";
+  for (int layer = 0; layer < 40; ++layer)
+    for (int k = 0; k < 2; ++k)
+      nodes += layer == 39 ? std::string(R"({"mesh":0},)")
+                           : R"({"children":[)" + std::to_string(2 * layer + 2) + "," + std::to_string(2 * layer + 3) + "]},";
+  nodes.back() = ']';
+  writeText(scene_ / "shared.gltf", gltfWithNodes(nodes));
+  EXPECT_EQ(load(scene_ / "shared.gltf").error,
+            "<root>/scene/shared.gltf: glTF nodes make more than 1000000 nodes once each is placed under each of its "
+            "parents" + kGuard);
+}
+
+TEST_F(MeshDoor, GltfNodesThatAreTheirOwnAncestorsAreRefused) {
+  writeText(scene_ / "cycle.gltf", gltfWithNodes(R"([{"children":[1]},{"children":[0],"mesh":0}])"));
+  EXPECT_EQ(load(scene_ / "cycle.gltf").error,
+            "<root>/scene/cycle.gltf: glTF nodes are their own ancestors (a cycle of children)" + kGuard);
+}
+
+TEST_F(MeshDoor, A100000DeepColladaNodeIsRefused) {
+  writeText(scene_ / "deep.dae", collada(repeat("<node>", 100'000) + repeat("</node>", 100'000)));
+  // Line 4: COLLADA, library_visual_scenes and visual_scene are three levels, so the 254th <node>.
+  EXPECT_EQ(load(scene_ / "deep.dae").error, "<root>/scene/deep.dae: line 4: XML nesting deeper than 256 levels" + kGuard);
+}
+
+TEST_F(MeshDoor, AChainOf100000ColladaInstanceNodesIsRefused) {
+  std::string library;
+  for (int i = 0; i < 100'000; ++i)
+    library += "<node id=\"n" + std::to_string(i) + "\"><instance_node url=\"#n" + std::to_string(i + 1) + "\"/></node>";
+  writeText(scene_ / "chain.dae", collada("<node><instance_node url=\"#n0\"/></node>", library));
+  EXPECT_EQ(load(scene_ / "chain.dae").error,
+            "<root>/scene/chain.dae: Collada nodes (with their <instance_node>s) nest deeper than 256 levels" + kGuard);
+}
+
+TEST_F(MeshDoor, DeepXmlOutsideTheNodesIsRefused) {
+  writeText(scene_ / "extra.dae", collada("<node><extra>" + repeat("<a>", 1000) + repeat("</a>", 1000) + "</extra></node>"));
+  EXPECT_EQ(load(scene_ / "extra.dae").error, "<root>/scene/extra.dae: line 4: XML nesting deeper than 256 levels" + kGuard);
+}
+
+TEST_F(MeshDoor, DeepXmlThatIsNotColladaIsRefusedToo) {
+  // assimp guesses another XML reader from the content when the Collada reader declines.
+  writeText(scene_ / "other.dae", "<?xml version=\"1.0\"?>\n<X3D>" + repeat("<Group>", 100'000) + repeat("</Group>", 100'000) + "</X3D>\n");
+  EXPECT_EQ(load(scene_ / "other.dae").error, "<root>/scene/other.dae: line 2: XML nesting deeper than 256 levels" + kGuard);
+}
+
+TEST_F(MeshDoor, AsciiFbxScopesNested100000DeepAreRefused) {
+  writeText(scene_ / "deep.fbx", "; FBX 7.4.0 project file\nObjects:  {\n" + repeat("A: {\n", 100'000) + repeat("}\n", 100'001));
+  EXPECT_EQ(load(scene_ / "deep.fbx").error, "<root>/scene/deep.fbx: line 258: FBX scopes nested deeper than 256 levels" + kGuard);
+}
+
+TEST_F(MeshDoor, BinaryFbxRecordsNestedDeepAreRefused) {
+  // FBX 7.4: records of a 13-byte header (end offset, property count, property bytes, name
+  // length), a one-letter name, no properties, then their children and a 13-byte empty record.
+  const std::size_t levels = 300, start = 27;
+  const auto le = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  std::string records;
+  for (std::size_t i = 0; i < levels; ++i) {
+    const std::size_t at = start + i * 14;
+    const std::size_t end = at + (levels - i) * 27;
+    records += le(static_cast<std::uint32_t>(end)) + le(0) + le(0) + std::string(1, '\1') + "A";
+  }
+  for (std::size_t i = 0; i < levels; ++i) records += std::string(13, '\0');
+  writeText(scene_ / "deep.fbx", std::string("Kaydara FBX Binary  \0\x1a\0", 23) + le(7400) + records + std::string(13, '\0'));
+  EXPECT_EQ(load(scene_ / "deep.fbx").error, "<root>/scene/deep.fbx: FBX records nested deeper than 256 levels, at byte " +
+                                                 std::to_string(start + 256 * 14) + kGuard);
+}
+
+TEST_F(MeshDoor, AChainOf100000FbxConnectionsIsRefused) {
+  std::string connections = "Connections:  {\n";
+  for (int i = 1; i <= 100'000; ++i) connections += "\tC: \"OO\"," + std::to_string(i) + "," + std::to_string(i - 1) + "\n";
+  writeText(scene_ / "chain.fbx", "; FBX 7.4.0 project file\n" + connections + "}\n");
+  EXPECT_EQ(load(scene_ / "chain.fbx").error,
+            "<root>/scene/chain.fbx: FBX objects (by their connections) nest deeper than 256 levels" + kGuard);
+}
+
+// ---- Small triangles in a file in metres (item 4) ---------------------------------------------
+
+// 200 x 200 squares of 1 mm, two triangles each: every triangle 0.5 mm^2, under the 1e-6 square
+// units below which assimp's FindDegenerates would drop it. All 80 000 must be drawn.
+TEST_F(MeshDoor, EveryTriangleOfAFineMetrePlateIsKept) {
+  const int n = 200;
+  std::string positions, indices;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const float p[3] = {0.001f * static_cast<float>(i), 0.0f, 0.001f * static_cast<float>(j)};
+      positions.append(reinterpret_cast<const char*>(p), sizeof p);
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto v = [&](int a, int b) { return static_cast<std::uint32_t>(b * (n + 1) + a); };
+      const std::uint32_t t[6] = {v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j), v(i + 1, j + 1), v(i, j + 1)};
+      indices.append(reinterpret_cast<const char*>(t), sizeof t);
+    }
+  writeText(scene_ / "plate.bin", positions + indices);
+  const std::string vertices = std::to_string((n + 1) * (n + 1)), corners = std::to_string(6 * n * n);
+  writeText(scene_ / "plate.gltf",
+            R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+            R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],"accessors":[)"
+            R"({"bufferView":0,"componentType":5126,"count":)" + vertices + R"(,"type":"VEC3","min":[0,0,0],"max":[0.2,0,0.2]},)"
+            R"({"bufferView":1,"componentType":5125,"count":)" + corners + R"(,"type":"SCALAR"}],"bufferViews":[)"
+            R"({"buffer":0,"byteLength":)" + std::to_string(positions.size()) + R"(},)"
+            R"({"buffer":0,"byteOffset":)" + std::to_string(positions.size()) + R"(,"byteLength":)" +
+            std::to_string(indices.size()) + R"(}],"buffers":[{"byteLength":)" +
+            std::to_string(positions.size() + indices.size()) + R"(,"uri":"plate.bin"}]})");
+  const Outcome o = load(scene_ / "plate.gltf");
+  EXPECT_EQ(o.error, "");
+  EXPECT_EQ(o.triangles, 80'000u);
+}
+
 }  // namespace
 }  // namespace articula::io
