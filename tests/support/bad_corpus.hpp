@@ -73,7 +73,8 @@ inline bool updating() {
 // scene test checks that their text loads.
 inline const std::set<std::string> kFoundWhenMeshesLoad = {
     "mesh_empty_file",    "mesh_garbage_glb",    "mesh_nan_vertex", "mesh_no_triangles",
-    "mesh_truncated_stl", "mesh_zero_triangles", "mesh_collada_array_without_count"};
+    "mesh_truncated_stl", "mesh_zero_triangles", "mesh_collada_array_without_count",
+    "mesh_gltf_buffer_outside", "mesh_obj_mtllib_outside", "mesh_gltf_nested_too_deep"};
 // The same in the URDF corpus.
 inline const std::set<std::string> kUrdfFoundWhenMeshesLoad = {"mesh_cannot_be_loaded"};
 
