@@ -55,15 +55,16 @@
 //   OBJ map_Kd, Collada <diffuse><texture>, FBX DiffuseColor) becomes one of Mesh::textures, and
 //   the part gets MeshPart::uvs (texture-coordinate set 0) and MeshPart::texture. The image is
 //   embedded (assimp's aiTexture: a glTF data URI or GLB buffer, compressed or raw texels) or a
-//   file, relative to the mesh file's folder (backslashes read as slashes, file:// stripped), that
-//   must lie under one of MeshOptions::folders; PNG or JPEG by content. Each texture file
+//   file, relative to the mesh file's folder (backslashes read as slashes, file:// stripped), read
+//   like every file of the mesh (below); PNG or JPEG by content. Each texture file
 //   is read once per mesh file. glTF's metallicFactor and roughnessFactor become
 //   MeshPart::metallic and roughness (other formats and glTF placeholders keep the defaults).
 //
 // * Not drawn, and listed in Mesh::ignored (one phrase each): a base-colour texture that cannot be
-//   drawn, one phrase per texture, "texture 'REFERENCE' (REASON)", REASON being that it is outside
-//   the folders ("/abs/path is outside the folders the scene may read; --allow-path /abs would
-//   allow it"), cannot be read ("cannot read /abs/path: No such file or directory"), is corrupt
+//   drawn, one phrase per texture, "texture 'REFERENCE' (REASON)", REASON being that it is refused
+//   (MeshFileRead::refused in mesh_files.hpp: "/abs/path is outside the folders the scene may read;
+//   --allow-path /abs would allow it", "/abs/path is a FIFO, not a regular file", ...), cannot be
+//   read ("cannot read /abs/path: No such file or directory"), is corrupt
 //   ("not a valid PNG: ...", "not a valid JPEG: ...") or neither PNG nor JPEG ("not a PNG or JPEG
 //   image"), is on a texture-coordinate set other than the first, or that its meshes have no
 //   texture coordinates (the material's colour factor is drawn instead); then textures of other
@@ -71,10 +72,20 @@
 //   first set, lines and points, skinning (drawn in the bind pose), morph targets (the base shape
 //   is drawn), embedded cameras, lights and animations.
 //
+// * Files: every file read for the mesh, the mesh file and each file it refers to (glTF buffers,
+//   an OBJ's material library, textures), goes through io::MeshFiles (mesh_files.hpp): a regular
+//   file, opened once without blocking, under one of MeshOptions::folders where it really is, at
+//   most kMaxMeshFileBytes, read from the descriptor checked. assimp parses those very bytes.
+//
 // Errors: loadMesh throws articula::InputError, whose message is "<path>: <reason>", when the file
-// is missing or unreadable ("cannot read mesh: No such file or directory"), has an unsupported
-// extension, is one of the damaged inputs on which assimp 5.2.5 hangs or crashes (refused before
-// assimp sees it: see assimp_guard.hpp), cannot be imported ("assimp cannot import it: " followed
+// is missing or unreadable ("cannot read mesh: No such file or directory"), refused ("cannot read
+// mesh: is a FIFO, not a regular file", "cannot read mesh: /abs/real is outside the folders ..."),
+// refers to a file that is refused ("cannot read '../outside/x.bin', which it refers to:
+// /abs/outside/x.bin is outside the folders the scene may read; --allow-path /abs/outside would
+// allow it"; one that is missing is assimp's to report), has an unsupported
+// extension, is one of the damaged inputs on which assimp 5.2.5 hangs or crashes, or nests or
+// chains nodes past the limits (refused before assimp sees it: see assimp_guard.hpp), has an
+// imported node tree past those limits, cannot be imported ("assimp cannot import it: " followed
 // by assimp's own Importer::GetErrorString()), has a NaN or infinite vertex coordinate or node
 // transform, or holds no triangle ("no triangles (empty mesh)").
 #include <cstddef>
