@@ -25,7 +25,8 @@ class IOSystem;
 namespace articula::io {
 
 // The most bytes read from any one file for a mesh (the mesh file or a file it refers to): 1 GiB,
-// ten times the largest mesh of a real robot description seen (a 100 MB STL).
+// 500 times the largest mesh of the UR and Panda descriptions (2 MB). The whole file is held in
+// memory while assimp imports it.
 inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t{1} << 30;
 
 // What MeshFiles::read found.
