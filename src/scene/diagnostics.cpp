@@ -46,19 +46,33 @@ std::string printable(std::string_view text, bool keepTabs) {
   return out;
 }
 
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+// The edit distance of a and b when it is at most bound, else bound + 1, for lengths that differ
+// by at most bound: only the diagonal band |i - j| <= bound can hold a distance that small, and
+// the rows stop once every entry in the band is over the bound. `cells` counts the entries
+// computed.
+std::size_t editDistanceAtMost(std::string_view a, std::string_view b, std::size_t bound,
+                               std::size_t& cells) {
+  const std::size_t over = bound + 1;
+  std::vector<std::size_t> row(b.size() + 1, over);
+  for (std::size_t j = 0; j <= std::min(b.size(), bound); ++j) row[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
+    const std::size_t from = i > bound ? i - bound : 1;
+    const std::size_t to = std::min(b.size(), i + bound);
+    std::size_t diagonal = row[from - 1];
+    row[from - 1] = from == 1 && i <= bound ? i : over;
+    std::size_t rowMin = row[from - 1];
+    for (std::size_t j = from; j <= to; ++j) {
       const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      row[j] = std::min({std::min(above, over) + 1, row[j - 1] + 1,
+                         diagonal + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      row[j] = std::min(row[j], over);
       diagonal = above;
+      rowMin = std::min(rowMin, row[j]);
     }
+    cells += to - from + 1;
+    if (rowMin > bound) return over;
   }
-  return row[b.size()];
+  return std::min(row[b.size()], over);
 }
 
 // The text of a file named by a diagnostic, nullopt when it cannot be read.
@@ -137,18 +151,29 @@ std::string formatDiagnostics(const std::vector<Diagnostic>& diagnostics,
 }
 
 std::string closestMatch(std::string_view word, std::span<const std::string_view> candidates) {
-  std::string best;
-  std::size_t bestDistance = std::string::npos;
-  for (const std::string_view c : candidates) {
-    const std::size_t d = editDistance(word, c);
-    if (d < bestDistance) {
-      bestDistance = d;
-      best = std::string(c);
-    }
-  }
   // A typo changes a few letters; beyond a third of the word it is another word.
   const std::size_t limit = std::max<std::size_t>(1, (word.size() + 2) / 3);
-  return bestDistance <= limit ? best : std::string{};
+  // Only a candidate nearer than the best so far can replace it (the first of equals wins), so
+  // each distance is computed only up to that bound. The work of one suggestion is capped: a
+  // comparison that could take more cells than remain in kSuggestionCells is not started.
+  std::string_view best;
+  std::size_t bestDistance = limit + 1;
+  std::size_t cells = 0;
+  for (const std::string_view c : candidates) {
+    const std::size_t bound = bestDistance - 1;
+    const std::size_t lengthGap =
+        word.size() > c.size() ? word.size() - c.size() : c.size() - word.size();
+    if (lengthGap > bound) continue;
+    const std::size_t mostCells = (word.size() + 1) * (2 * bound + 1);
+    if (cells + mostCells > kSuggestionCells) break;
+    const std::size_t d = editDistanceAtMost(word, c, bound, cells);
+    if (d <= bound) {
+      bestDistance = d;
+      best = c;
+      if (d == 0) break;
+    }
+  }
+  return std::string(best);
 }
 
 std::string didYouMean(std::string_view word, std::span<const std::string_view> candidates) {

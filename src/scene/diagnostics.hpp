@@ -58,8 +58,12 @@ class SceneError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
-// The candidate closest to word by edit distance, when it is close enough to be a likely typo;
-// empty otherwise.
+// The candidate closest to word by edit distance (the first of equals), when it is close enough
+// to be a likely typo (at most a third of word's letters changed); empty otherwise. The work is
+// bounded whatever the input: distances are computed in a band up to the best so far, and once
+// kSuggestionCells entries have been computed, the remaining candidates are not compared (a
+// scene of some hundred thousand long names may then get no suggestion; docs/RELIABILITY.md).
+inline constexpr std::size_t kSuggestionCells = std::size_t{1} << 24;
 std::string closestMatch(std::string_view word, std::span<const std::string_view> candidates);
 
 // " (did you mean 'candidate'?)" for the closestMatch, empty when there is none: the one wording
