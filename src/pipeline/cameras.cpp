@@ -34,16 +34,17 @@ void applyRoll(geometry::Camera& camera, double roll) {
 CameraRig::CameraRig(const scene::Scene& scene, const Stage& stage, int width, int height, CameraOverrides overrides)
     : cameras_(scene.cameras), overrides_(std::move(overrides)) {
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
-  // A follow camera is carried at the root's mean height over the clip, so a walker's bob stays
-  // in the picture instead of shaking the ground.
+  // A follow camera is carried at the root's mean height over the clip (over the frames
+  // Stage::bounds samples), so a walker's bob stays in the picture instead of shaking the ground.
   double rootHeight = 0;
   if (std::any_of(cameras_.begin(), cameras_.end(), [](const CameraSpec& c) { return c.follow; })) {
     std::vector<double> q(static_cast<std::size_t>(scene.figure.dof()));
     Eigen::Isometry3d X_WR;
     const int frames = scene.frameCount();
-    for (int f = 0; f < frames; ++f) {
-      scene.sample(scene.frameTime(f), q, X_WR);
-      rootHeight += X_WR.translation().z() / frames;
+    const int sampled = std::min(frames, kBoundsFrames);  // every frame of a clip that short
+    for (int i = 0; i < sampled; ++i) {
+      scene.sample(scene.frameTime(spreadFrame(i, sampled, frames)), q, X_WR);
+      rootHeight += X_WR.translation().z() / sampled;
     }
   }
   for (const CameraSpec& c : cameras_) {

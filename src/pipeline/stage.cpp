@@ -30,6 +30,11 @@ void poseWithJoints(const scene::Scene& scene, double t, std::span<const double>
   kinematics::forwardKinematics(scene.figure, X_WR, given, X_WL);
 }
 
+int spreadFrame(int i, int count, int frames) {
+  if (count <= 1) return 0;
+  return static_cast<int>(std::lround(static_cast<double>(i) * (frames - 1) / (count - 1)));
+}
+
 std::string Ignored::what() const {
   std::string text = "not drawn: ";
   for (std::size_t i = 0; i < features.size(); ++i) text += (i > 0 ? ", " : "") + features[i];
@@ -83,7 +88,9 @@ Stage buildStage(const scene::Scene& scene) {
   std::vector<Eigen::Isometry3d> X_WL;
   const int frames = scene.frameCount();
   const int framed = std::min(frames, kFramingFrames);
-  int nextFramed = 0;  // the index among the framed frames of the next one to reach
+  const int bounded = std::min(frames, kBoundsFrames);
+  int nextFramed = 0;   // the index among the framed frames of the next one to reach
+  int nextBounded = 0;  // the same among the bounded frames
   std::size_t perFrame = stage.instances.empty() ? static_cast<std::size_t>(scene.figure.linkCount()) : 0;
   for (const render::Instance& instance : stage.instances) perFrame += support[static_cast<std::size_t>(instance.mesh)].size();
   stage.framingPoints.reserve(perFrame * static_cast<std::size_t>(framed));
@@ -92,14 +99,17 @@ Stage buildStage(const scene::Scene& scene) {
   std::vector<Eigen::Matrix4d> lastFramed(std::max(stage.instances.size(), static_cast<std::size_t>(scene.figure.linkCount())),
                                           Eigen::Matrix4d::Zero());
   Eigen::Vector3d lastRoot = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  for (int f = 0; f < frames; ++f) {
-    poseAt(scene, scene.frameTime(f), q, X_WL);
-    // Frame round(i (frames - 1) / (framed - 1)) is the i-th framed one; with framed == frames, all.
-    const bool framing = nextFramed < framed &&
-                         (framed == 1 ? f == 0
-                                      : f == static_cast<int>(std::lround(static_cast<double>(nextFramed) * (frames - 1) /
-                                                                          (framed - 1))));
+  constexpr int kNone = std::numeric_limits<int>::max();
+  while (nextBounded < bounded || nextFramed < framed) {
+    // The next frame that is bounded or framed, in frame order (every frame of a clip up to
+    // kBoundsFrames long).
+    const int boundedFrame = nextBounded < bounded ? spreadFrame(nextBounded, bounded, frames) : kNone;
+    const int framedFrame = nextFramed < framed ? spreadFrame(nextFramed, framed, frames) : kNone;
+    const int f = std::min(boundedFrame, framedFrame);
+    if (boundedFrame == f) ++nextBounded;
+    const bool framing = framedFrame == f;
     if (framing) ++nextFramed;
+    poseAt(scene, scene.frameTime(f), q, X_WL);
     const Eigen::Vector3d p_WR = X_WL.front().translation();
     const bool rootMoved = p_WR != lastRoot;
     // Whether the i-th instance or link, now at X_WM, is framed on this frame.

@@ -25,7 +25,9 @@ struct Ignored {
 struct Stage {
   std::vector<geometry::Mesh> meshes;
   std::vector<render::Instance> instances;
-  geometry::Bounds bounds;  // world, over every frame of the clip (the ground, shadow and lights)
+  // World, over every frame of the clip (the ground, shadow and lights), or over kBoundsFrames
+  // frames evenly spread over a longer clip, both ends included, and the framing frames.
+  geometry::Bounds bounds;
   // What the automatic camera frames (world, metres): each instance's geometry::supportPoints
   // posed at every frame of the clip, or at kFramingFrames frames evenly spread over a longer
   // one, both ends included; the link origins instead for a figure without meshes. An instance
@@ -41,6 +43,15 @@ struct Stage {
 
 // The most frames of a clip that Stage::framingPoints samples.
 inline constexpr int kFramingFrames = 300;
+// The most frames of a clip that Stage::bounds (and a follow camera's mean root height) sample:
+// every frame of a clip up to 55 minutes at 30 fps, so that the bounds of a long clip (up to the
+// loader's 10 million frames) cost at most this many poses. A pose reached only between two of
+// these frames (at most frames / kBoundsFrames apart) may reach outside the bounds.
+inline constexpr int kBoundsFrames = 100000;
+
+// The i-th (0 to count - 1) of count frames spread evenly over frames 0 to frames - 1, both ends
+// included: round(i (frames - 1) / (count - 1)), 0 when count is 1; i itself when count == frames.
+int spreadFrame(int i, int count, int frames);
 
 // Throws scene::SceneError, located at the mesh entry, when a mesh file fails to load.
 Stage buildStage(const scene::Scene& scene);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -38,6 +39,50 @@ TEST(Stage, BoundsCoverEveryPosedMeshOfTheClip) {
           << "frame " << f << ": " << p_W.transpose();
     }
   }
+}
+
+TEST(Stage, SpreadFramesAreEveryFrameUpToTheCountAndIncludeBothEnds) {
+  for (int i = 0; i < 1000; ++i) EXPECT_EQ(spreadFrame(i, 1000, 1000), i);
+  EXPECT_EQ(spreadFrame(0, 1, 5), 0);
+  EXPECT_EQ(spreadFrame(0, kBoundsFrames, 9999999), 0);
+  EXPECT_EQ(spreadFrame(kBoundsFrames - 1, kBoundsFrames, 9999999), 9999998);
+  int previous = -1;
+  for (int i = 0; i < kBoundsFrames; ++i) {
+    const int f = spreadFrame(i, kBoundsFrames, 9999999);
+    ASSERT_GT(f, previous);
+    ASSERT_LE(f - previous, 9999999 / (kBoundsFrames - 1) + 1);
+    previous = f;
+  }
+}
+
+// A clip of almost 10 million frames (issue 19: bounding every frame for the automatic camera
+// took 71 s): its bounds are taken at kBoundsFrames frames, both ends among them. An arm swept
+// from +x (frame 0) to +y (the last frame) reaches both.
+TEST(Stage, ALongClipIsBoundedAtEvenlySpreadFramesWithBothEnds) {
+  const scene::Scene scene = scene::parseScene(R"(articula: 1
+units: {length: m, angle: deg}
+figure:
+  links:
+    - name: base
+    - name: arm
+      joint: {type: revolute, axis: [0, 0, 1]}
+      meshes: [{shape: box, size: [1, 0.1, 0.1], origin: [0.5, 0, 0]}]
+animation:
+  fps: 30
+  duration: 333333
+  channels:
+    - {joint: arm, interpolation: linear, keys: [[0, 0], [333333, 90]]}
+)",
+                                               "long_clip.yaml");
+  ASSERT_EQ(scene.frameCount(), 9999991);
+  const Stage stage = buildStage(scene);
+  // The far corner, (1, 0.05) from the joint, reaches sqrt(1 + 0.05^2) in x at 2.9 degrees and in
+  // y at 87.1: between two sampled frames 0.0009 degrees apart, so within 1e-9.
+  const double reach = std::sqrt(1.0 + 0.05 * 0.05);
+  EXPECT_NEAR(stage.bounds.max.x(), reach, 1e-9);
+  EXPECT_NEAR(stage.bounds.max.y(), reach, 1e-9);
+  EXPECT_NEAR(stage.bounds.min.y(), -0.05, 1e-9);  // frame 0
+  EXPECT_NEAR(stage.bounds.min.x(), -0.05, 1e-9);  // the last frame, at 90 degrees
 }
 
 // The framing points: each instance's support points posed, frame after frame; a clip longer than
