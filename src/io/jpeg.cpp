@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "io/image_limits.hpp"
 
 namespace articula::io {
 namespace {
@@ -29,12 +30,8 @@ image::Image decodeJpeg(std::span<const std::uint8_t> bytes, const std::filesyst
   if (tjDecompressHeader3(d.handle, bytes.data(), static_cast<unsigned long>(bytes.size()), &width, &height,
                           &subsampling, &colorspace) != 0)
     fileError(name, std::string("not a valid JPEG: ") + tjGetErrorStr2(d.handle));
-  constexpr int kMaxSide = 32768;
-  constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
-  if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide ||
-      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > kMaxPixels)
-    fileError(name, "JPEG is too large (" + std::to_string(width) + "x" + std::to_string(height) +
-                        "; at most 32768x32768 and 2^28 pixels)");
+  if (width <= 0 || height <= 0) fileError(name, "not a valid JPEG: no pixels");
+  checkImageSize(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height), name, "JPEG");
   image::Image result(width, height);
   // TJFLAG_STOPONWARNING: a truncated file is an error, not a half-grey image.
   if (tjDecompress2(d.handle, bytes.data(), static_cast<unsigned long>(bytes.size()), result.rgba.data(), width,

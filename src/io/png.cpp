@@ -23,6 +23,7 @@
 
 #include "common/error.hpp"
 #include "io/output_file.hpp"
+#include "io/image_limits.hpp"
 #include "io/read_file.hpp"
 
 namespace articula::io {
@@ -286,12 +287,7 @@ image::Image16 decodePng16(std::span<const std::uint8_t> bytes, const std::files
   png_set_read_fn(guard.png, &state, onPngRead);
   Header16 header;
   if (!readHeader(guard.png, guard.info, &header)) fileError(name, std::string("not a valid PNG: ") + state.message);
-  constexpr png_uint_32 kMaxSide = 32768;
-  constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
-  if (header.width > kMaxSide || header.height > kMaxSide ||
-      std::uint64_t{header.width} * std::uint64_t{header.height} > kMaxPixels)
-    fileError(name, "PNG is too large (" + std::to_string(header.width) + "x" + std::to_string(header.height) +
-                        "; at most 32768x32768 and 2^28 pixels)");
+  checkImageSize(header.width, header.height, name, "PNG");
   if (header.bitDepth != 16 || (header.colorType != PNG_COLOR_TYPE_GRAY && header.colorType != PNG_COLOR_TYPE_RGB))
     fileError(name, "not a 16-bit grey or RGB PNG (bit depth " + std::to_string(header.bitDepth) + ", colour type " +
                         std::to_string(header.colorType) + ")");
@@ -316,12 +312,7 @@ image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesyste
   PngImageGuard guard{png};
   if (png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()) == 0)
     fileError(name, std::string("not a valid PNG: ") + png.message);
-  constexpr png_uint_32 kMaxSide = 32768;
-  constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
-  if (png.width > kMaxSide || png.height > kMaxSide ||
-      std::uint64_t{png.width} * std::uint64_t{png.height} > kMaxPixels)
-    fileError(name, "PNG is too large (" + std::to_string(png.width) + "x" +
-                             std::to_string(png.height) + "; at most 32768x32768 and 2^28 pixels)");
+  checkImageSize(png.width, png.height, name, "PNG");
   png.format = PNG_FORMAT_RGBA;
   image::Image result(static_cast<int>(png.width), static_cast<int>(png.height));
   if (png_image_finish_read(&png, nullptr, result.rgba.data(), 0, nullptr) == 0)

@@ -76,8 +76,8 @@ image::Image16 readPng16(const std::filesystem::path& path);
 // Decodes any PNG (grey, palette, RGB, with or without alpha, 8 or 16 bits, interlaced) into
 // 8-bit sRGB RGBA, rows top-down, alpha not premultiplied; a file without alpha gives 255.
 // name is used in error messages only.
-// Throws InputError("<name>: not a valid PNG: <libpng's reason>") on corrupt or truncated data and
-// on images larger than 32768x32768 or 2^28 pixels.
+// Throws InputError("<name>: not a valid PNG: <libpng's reason>") on corrupt or truncated data, and
+// ("<name>: PNG is too large ...") before allocating an image over io/image_limits.hpp's limit.
 image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesystem::path& name);
 
 // The text of the first tEXt chunk called keyword among the chunks before the image data of the

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/environment_limit.hpp"
 #include "common/fingerprint.hpp"
 #include "scene/read_urdf.hpp"
 #include "scene/reader_context.hpp"
@@ -71,11 +72,34 @@ void readSections(ReaderContext& context, std::string_view text) {
   stopIfFailed(context, text);
 }
 
+// yaml-cpp's node tree takes 120 to 170 times the text's size (a 4.8 MB scene of keys took 746 MB),
+// so the text is limited before it is parsed: 4 MiB by default (about 600 MB of nodes), up to
+// 1 GiB with ARTICULA_MAX_SCENE_BYTES. Recorded motion belongs in a trajectory file, read without
+// a node tree.
+constexpr std::uint64_t kDefaultMaxSceneBytes = std::uint64_t{4} << 20;
+constexpr std::uint64_t kMostSceneBytes = std::uint64_t{1} << 30;
+constexpr const char* kMaxSceneBytesVariable = "ARTICULA_MAX_SCENE_BYTES";
+
+void checkSceneSize(std::string_view text, const std::filesystem::path& fileName) {
+  const std::uint64_t limit =
+      limitFromEnvironment(kMaxSceneBytesVariable, kDefaultMaxSceneBytes, kMostSceneBytes, "bytes");
+  if (text.size() <= limit) return;
+  Diagnostic tooLarge;
+  tooLarge.where.file = fileName.string();
+  tooLarge.message = "the scene file is " + std::to_string(text.size()) + " bytes, over the limit of " +
+                     std::to_string(limit) + " (" + kMaxSceneBytesVariable + " raises it, up to " +
+                     std::to_string(kMostSceneBytes) + ")";
+  tooLarge.notes = {"a scene's YAML takes over 100 times its size in memory to parse; a recorded motion "
+                    "belongs in a trajectory file ('animation.trajectory', CSV or JSON)"};
+  throw SceneError({std::move(tooLarge)});
+}
+
 }  // namespace
 
 Scene parseScene(std::string_view text, const std::filesystem::path& fileName, const LoadOptions& options) {
   // A UTF-8 byte order mark is not part of the text: yaml-cpp skips it, so do the messages.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  checkSceneSize(text, fileName);
   ReaderContext context(fileName, options);
   try {
     readSections(context, text);

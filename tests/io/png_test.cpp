@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -10,9 +11,11 @@
 #include <iterator>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/error.hpp"
+#include "support/paths.hpp"
 
 namespace articula::io {
 namespace {
@@ -311,6 +314,71 @@ TEST_F(PngFiles, ReadingAMissingFileIsInputErrorNamingTheFile) {
 
 TEST_F(PngFiles, ReadingAFolderIsInputError) {
   EXPECT_THROW(readPng(dir_), InputError);
+}
+
+// The image limit (io/image_limits.hpp) is checked from the header, before any allocation: a
+// 69-byte file declaring 10000x10000 pixels (400 MB as RGBA) is refused by its size alone, and
+// so is one wider than 32768 (tests/data/images/README.md says how they were made).
+TEST(PngLimits, AHeaderOverTheLimitIsRefusedBeforeThePixels) {
+  for (const auto& [file, expected] :
+       {std::pair{"declares_10000x10000.png", "PNG is too large (10000x10000, 100000000 pixels): the limit is 67108864 "
+                                              "pixels and 32768 on a side (ARTICULA_MAX_IMAGE_PIXELS raises the first, "
+                                              "up to 1073741824)"},
+        std::pair{"declares_40000x16.png", "PNG is too large (40000x16, 640000 pixels): the limit is 67108864 pixels "
+                                           "and 32768 on a side (ARTICULA_MAX_IMAGE_PIXELS raises the first, up to "
+                                           "1073741824)"}}) {
+    const std::filesystem::path path = test::sourcePath("tests/data/images") / file;
+    try {
+      readPng(path);
+      FAIL() << "no FileError for " << file;
+    } catch (const FileError& e) {
+      EXPECT_EQ(e.path(), path);
+      EXPECT_EQ(e.reason(), expected);
+    }
+  }
+}
+
+// Sets an environment variable for one scope.
+class ScopedVariable {
+ public:
+  ScopedVariable(const char* name, const char* value) : name_(name) { ::setenv(name, value, 1); }
+  ~ScopedVariable() { ::unsetenv(name_); }
+  ScopedVariable(const ScopedVariable&) = delete;
+  ScopedVariable& operator=(const ScopedVariable&) = delete;
+
+ private:
+  const char* name_;
+};
+
+TEST(PngLimits, TheVariableSetsTheLimitAndABadValueIsAnInputError) {
+  const std::vector<std::uint8_t> png = encodePng(testImage(16, 16, true));
+  {
+    const ScopedVariable limit("ARTICULA_MAX_IMAGE_PIXELS", "255");
+    try {
+      decodePng(png, "small.png");
+      FAIL() << "no FileError";
+    } catch (const FileError& e) {
+      EXPECT_EQ(e.reason(), "PNG is too large (16x16, 256 pixels): the limit is 255 pixels and 32768 on a side "
+                            "(ARTICULA_MAX_IMAGE_PIXELS raises the first, up to 1073741824)");
+    }
+    EXPECT_THROW(decodePng16(encodePng16(image::Image16(16, 16, 1)), "small16.png"), FileError);
+  }
+  {
+    const ScopedVariable limit("ARTICULA_MAX_IMAGE_PIXELS", "256");
+    EXPECT_EQ(decodePng(png, "small.png").width, 16);
+  }
+  for (const char* bad : {"", "0", "-5", "1e6", "12 ", "1073741825", "99999999999999999999999"}) {
+    const ScopedVariable limit("ARTICULA_MAX_IMAGE_PIXELS", bad);
+    try {
+      decodePng(png, "small.png");
+      FAIL() << "no InputError for '" << bad << "'";
+    } catch (const FileError&) {
+      FAIL() << "a FileError for '" << bad << "': the variable is not the file's fault";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "ARTICULA_MAX_IMAGE_PIXELS='" + std::string(bad) +
+                                           "' is not a number of pixels from 1 to 1073741824");
+    }
+  }
 }
 
 }  // namespace

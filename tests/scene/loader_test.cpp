@@ -2,8 +2,13 @@
 // animation part, and located errors checked in full.
 #include <gtest/gtest.h>
 
-#include <numbers>
+#include <stdlib.h>
 
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "common/error.hpp"
 #include "kinematics/figure.hpp"
 #include "kinematics/state_vector.hpp"
 #include "scene/scene.hpp"
@@ -51,6 +56,64 @@ std::vector<Eigen::Isometry3d> poses(const Scene& s, std::vector<double> q) {
   X_WR.linear() = kinematics::rpyRotation(s.rootRpy[0], s.rootRpy[1], s.rootRpy[2]);
   kinematics::forwardKinematics(s.figure, X_WR, q, X);
   return X;
+}
+
+// A scene's text is limited before yaml-cpp builds its node tree, which takes over 100 times the
+// text (issue 19 item 12: a 4.8 MB scene took 746 MB): 4 MiB, or ARTICULA_MAX_SCENE_BYTES.
+TEST(SceneLoader, ASceneOverTheSizeLimitIsRefusedBeforeItIsParsed) {
+  const std::string scene = "articula: 1\nfigure:\n  links: [{name: base}]\n";  // 44 bytes
+  const std::string padded = scene + "#" + std::string((std::size_t{4} << 20) - scene.size() - 1, 'x');
+  EXPECT_NO_THROW(parseScene(padded, "four_mib.yaml"));
+  try {
+    parseScene(padded + "x", "over.yaml");
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "over.yaml: error: the scene file is 4194305 bytes, over the limit of 4194304 (ARTICULA_MAX_SCENE_BYTES "
+              "raises it, up to 1073741824)\n"
+              "over.yaml: note: a scene's YAML takes over 100 times its size in memory to parse; a recorded motion "
+              "belongs in a trajectory file ('animation.trajectory', CSV or JSON)\n");
+  }
+  ::setenv("ARTICULA_MAX_SCENE_BYTES", "44", 1);
+  EXPECT_NO_THROW(parseScene(scene, "small.yaml"));
+  EXPECT_THROW(parseScene(scene + "\n", "small.yaml"), SceneError);
+  ::setenv("ARTICULA_MAX_SCENE_BYTES", "4MiB", 1);
+  try {
+    parseScene(scene, "small.yaml");
+    FAIL() << "no InputError";
+  } catch (const SceneError&) {
+    FAIL() << "the variable is not the scene's error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "ARTICULA_MAX_SCENE_BYTES='4MiB' is not a number of bytes from 1 to 1073741824");
+  }
+  ::unsetenv("ARTICULA_MAX_SCENE_BYTES");
+}
+
+// Keys closer than 1e-9 s are refused (the bad corpus), but a Bezier handle may be as short as
+// it likes: its curve stays finite.
+TEST(SceneLoader, ABezierHandleOf1e300SecondsLoadsAndSamplesFinite) {
+  const Scene scene = parseScene(R"(articula: 1
+units: {angle: deg}
+figure:
+  links:
+    - name: base
+    - name: arm
+      joint: {type: revolute, axis: [0, 0, 1]}
+animation:
+  channels:
+    - joint: arm
+      interpolation: bezier
+      keys:
+        - {t: 0, v: 0, out: [1e-300, 1e9]}
+        - {t: 1, v: 10}
+)",
+                                 "short_handle.yaml");
+  std::vector<double> q(1);
+  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
+  for (const double t : {0.0, 1e-300, 1e-9, 0.5, 1.0}) {
+    scene.sample(t, q, X_WR);
+    EXPECT_TRUE(std::isfinite(q[0])) << "t = " << t;
+  }
 }
 
 TEST(SceneLoader, LoadsTheContractExample) {
