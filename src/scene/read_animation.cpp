@@ -517,7 +517,11 @@ bool AnimationReader::foldRootRotation() {
       key.interpolation = angles[0]->spec.keys[k].interpolation;
       keys.push_back(key);
     }
-    scene_.rootRotation.emplace(std::move(keys), angles[0]->spec.interpolation, angles[0]->spec.extrapolation);
+    try {
+      scene_.rootRotation.emplace(std::move(keys), angles[0]->spec.interpolation, angles[0]->spec.extrapolation);
+    } catch (const std::invalid_argument& e) {
+      yaml_.error(angles[0]->where, "the root's rotation: " + animationCoreReason(e));
+    }
   }
   return asRotation;
 }
@@ -527,8 +531,16 @@ void AnimationReader::buildClip(bool rootAnglesFolded) {
   for (RawChannel& rc : raw_) {
     if (rootAnglesFolded && rc.target.kind == ChannelTarget::Kind::RootAngle) continue;
     scene_.channels.push_back({rc.target, rc.name});
-    tracks.push_back({scene_.clipTarget(rc.target), animation::Channel(std::move(rc.spec))});
+    const YAML::Node where = rc.where;
+    try {
+      tracks.push_back({scene_.clipTarget(rc.target), animation::Channel(std::move(rc.spec))});
+    } catch (const std::invalid_argument& e) {
+      // The checks above are meant to leave nothing for the animation core to refuse; should
+      // they miss a case, it is still this channel's error, not an internal one.
+      yaml_.error(where, "channel of " + rc.name + ": " + animationCoreReason(e));
+    }
   }
+  if (yaml_.failed()) return;
   scene_.clip = animation::Clip(std::move(tracks));
 }
 
@@ -537,11 +549,9 @@ void AnimationReader::finishChannels() {
     auto& keys = rc.spec.keys;
     if (keys.size() != rc.keyNodes.size()) continue;  // a key failed to parse: already reported
     for (std::size_t k = 1; k < keys.size(); ++k) {
-      if (!(keys[k].t > keys[k - 1].t)) {
-        std::ostringstream m;
-        m << "key times of " << rc.name << " must increase: t = " << keys[k].t
-          << (keys[k].t == keys[k - 1].t ? " repeats" : " comes after") << " t = " << keys[k - 1].t;
-        yaml_.error(rc.keyNodes[k], m.str(), {"the previous key is at line " + std::to_string(yaml_.at(rc.keyNodes[k - 1]).line)});
+      if (const std::string problem = keyOrderProblem(keys[k - 1].t, keys[k].t); !problem.empty()) {
+        yaml_.error(rc.keyNodes[k], "key times of " + rc.name + " " + problem,
+                    {"the previous key is at line " + std::to_string(yaml_.at(rc.keyNodes[k - 1]).line)});
         break;
       }
     }
@@ -567,6 +577,21 @@ void AnimationReader::finishChannels() {
 
 void readAnimation(ReaderContext& context, const YAML::Node& animation) {
   AnimationReader(context).readAnimation(animation);
+}
+
+std::string keyOrderProblem(double previous, double t) {
+  std::ostringstream m;  // numbers as the other key messages print them
+  if (!(t > previous))
+    m << "must increase: t = " << t << (t == previous ? " repeats" : " comes after") << " t = " << previous;
+  else if (t - previous < kMinKeySpacing)
+    m << "are closer than " << kMinKeySpacing << " s: t = " << t << " comes " << t - previous << " s after t = " << previous;
+  return m.str();
+}
+
+std::string animationCoreReason(const std::invalid_argument& e) {
+  const std::string_view what = e.what();
+  const std::size_t colon = what.find(": ");
+  return std::string(colon == std::string_view::npos ? what : what.substr(colon + 2));
 }
 
 }  // namespace articula::scene::detail

@@ -220,8 +220,13 @@ std::optional<CameraSpec> CameraReader::readCamera(const YAML::Node& node, const
   if (keys) readKeys(*keys, label + ".keys", spec, channels);
   if (yaml_.diagnostics().size() != errors) return std::nullopt;
   std::vector<animation::Clip::Track> tracks;
-  for (std::size_t v = 0; v < channels.size(); ++v)
-    if (!channels[v].keys.empty()) tracks.push_back({static_cast<int>(v), animation::Channel(std::move(channels[v]))});
+  try {
+    for (std::size_t v = 0; v < channels.size(); ++v)
+      if (!channels[v].keys.empty()) tracks.push_back({static_cast<int>(v), animation::Channel(std::move(channels[v]))});
+  } catch (const std::invalid_argument& e) {  // after the checks above, not expected: still located
+    yaml_.error(keys ? *keys : node, label + "': " + animationCoreReason(e));
+    return std::nullopt;
+  }
   spec.keys = animation::Clip(std::move(tracks));
 
   if (spec.kind == CameraSpec::Kind::Fixed && !spec.keyed(CameraValue::PositionX) && !spec.keyed(CameraValue::TargetX)) {
@@ -368,11 +373,8 @@ void CameraReader::readKeys(const YAML::Node& node, const std::string& label, Ca
   for (std::size_t v = 0; v < channels.size(); ++v) {
     const auto& keys = channels[v].keys;
     for (std::size_t k = 1; k < keys.size() && !ranged[v]; ++k) {
-      if (!(keys[k].t > keys[k - 1].t)) {
-        std::ostringstream m;
-        m << "key times of " << whole << " must increase: t = " << keys[k].t
-          << (keys[k].t == keys[k - 1].t ? " repeats" : " comes after") << " t = " << keys[k - 1].t;
-        yaml_.error(keyNodes[v][k], m.str());
+      if (const std::string problem = keyOrderProblem(keys[k - 1].t, keys[k].t); !problem.empty()) {
+        yaml_.error(keyNodes[v][k], "key times of " + whole + " " + problem);
         return;
       }
     }

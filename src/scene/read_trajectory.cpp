@@ -276,11 +276,17 @@ std::optional<Trajectory> readTrajectoryFile(const std::filesystem::path& path, 
     return std::nullopt;
   }
   for (std::size_t k = 1; k < t.times.size(); ++k) {
-    if (!(t.times[k] > t.times[k - 1])) {
+    const double previous = t.times[k - 1], now = t.times[k];
+    std::string why;
+    if (!(now > previous))
+      why = numberText(now) + (now == previous ? " repeats" : " comes after") + " time " + numberText(previous) +
+            ": a trajectory's times must increase";
+    else if (now - previous < kMinKeySpacing)
+      why = numberText(now) + " comes " + numberText(now - previous) + " s after time " + numberText(previous) +
+            ": a trajectory's times must be at least 1e-09 s apart";
+    if (!why.empty()) {
       const std::string at = t.csv ? "" : "points[" + std::to_string(k) + "]: ";
-      errors.error(SourceLocation{t.file, t.csv ? t.sampleLine[k] : 0, t.csv ? 1 : 0},
-                   at + "time " + numberText(t.times[k]) + (t.times[k] == t.times[k - 1] ? " repeats" : " comes after") +
-                       " time " + numberText(t.times[k - 1]) + ": a trajectory's times must increase");
+      errors.error(SourceLocation{t.file, t.csv ? t.sampleLine[k] : 0, t.csv ? 1 : 0}, at + "time " + why);
       return std::nullopt;
     }
   }

@@ -17,6 +17,7 @@
 #include "kinematics/state_vector.hpp"
 #include "scene/joint_sweep.hpp"
 #include "scene/link_tree.hpp"
+#include "scene/yaml_reader.hpp"
 
 namespace articula::scene::detail {
 namespace {
@@ -183,6 +184,12 @@ class UrdfReader {
       const auto v = parseNumber(w);
       if (!v) {
         error(at(element, attribute), what + " " + attribute + ": " + quote(w) + " is not a finite number");
+        return std::nullopt;
+      }
+      // As in a scene: limits of 1e308 made the joint sweep's curve infinite (exit 3).
+      if (std::abs(*v) > kMaxMagnitude) {
+        error(at(element, attribute), what + " " + attribute + ": " + quote(w) + " must lie between -1e9 and 1e9",
+              {"larger numbers make poses and curves overflow to infinity"});
         return std::nullopt;
       }
       result.push_back(*v);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,19 @@ std::optional<Eigen::Isometry3d> readFrame(ReaderContext& context, const YAML::N
 
 // read_animation.cpp (absent: a null node)
 void readAnimation(ReaderContext& context, const YAML::Node& animation);
+
+// Successive key times must differ by at least this (seconds): closer keys (1e-300 s apart) make
+// a spline's slopes overflow to infinity, and no clip has frames that close.
+inline constexpr double kMinKeySpacing = 1e-9;
+
+// Why a key at time t cannot follow one at `previous` ("must increase: t = 1 repeats t = 1", "are
+// closer than 1e-9 s: t = 1e-300 comes 1e-300 s after t = 0"), to follow "key times of NAME ";
+// empty when it can.
+std::string keyOrderProblem(double previous, double t);
+
+// The reason in an animation core's std::invalid_argument, without its "animation::Channel: "
+// prefix: for the located error of a channel the core refuses after the reader's checks passed.
+std::string animationCoreReason(const std::invalid_argument& e);
 
 // read_urdf_figure.cpp: a figure that has a 'urdf' key.
 void readUrdfFigureSection(ReaderContext& context, const YAML::Node& figure);
