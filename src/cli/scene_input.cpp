@@ -3,6 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <string>
 #include <string_view>
+#include <utility>
+
+#include "common/error.hpp"
 
 namespace articula::cli {
 namespace {
@@ -34,6 +37,12 @@ std::filesystem::path assetLibrary() {
 }
 
 scene::LoadOptions loadOptions(const SceneInput& input, const Environment& environment) {
+  // An empty name is no folder (and no folder is "allow everything"); in the variables, empty
+  // entries are skipped as in PATH.
+  for (const auto& [option, folders] : {std::pair{"--allow-path", &input.allowedPaths},
+                                        std::pair{"--package-path", &input.packagePaths}})
+    for (const std::filesystem::path& folder : *folders)
+      if (folder.empty()) throw InputError(std::string(option) + " '': an empty folder name (give a folder, such as " + option + " .)");
   scene::LoadOptions options;
   options.allowedPaths = input.allowedPaths;
   appendFolders(options.allowedPaths, environment("ARTICULA_ALLOW_PATH"));

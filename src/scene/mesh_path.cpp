@@ -112,10 +112,18 @@ std::variant<fs::path, PathProblem> resolveFileReference(const std::string& refe
   } else if (reference.starts_with(kFile)) {
     given = reference.substr(kFile.size());
   }
-  const fs::path resolved = fs::weakly_canonical(given.is_absolute() ? given : rules.folder / given);
-  bool allowed = inside(resolved, rules.folder);
-  for (const fs::path& extra : rules.allowedPaths) allowed = allowed || inside(resolved, fs::absolute(extra));
-  for (const fs::path& root : rules.packages.roots()) allowed = allowed || inside(resolved, fs::absolute(root));
+  // A path through a loop of symbolic links (or one of the allowed folders through one) cannot be
+  // resolved: that is this reference's error, not an internal one.
+  fs::path resolved;
+  bool allowed = false;
+  try {
+    resolved = fs::weakly_canonical(given.is_absolute() ? given : rules.folder / given);
+    allowed = inside(resolved, rules.folder);
+    for (const fs::path& extra : rules.allowedPaths) allowed = allowed || inside(resolved, fs::absolute(extra));
+    for (const fs::path& root : rules.packages.roots()) allowed = allowed || inside(resolved, fs::absolute(root));
+  } catch (const fs::filesystem_error& e) {
+    return PathProblem{named + " cannot be resolved: " + e.path1().string() + ": " + e.code().message(), {}};
+  }
   if (!allowed)
     return PathProblem{named + " is outside " + std::string(rules.folderName) + " " + quote(rules.folder.string()),
                        {std::string(rules.rule) + "; to allow another, pass --allow-path " +

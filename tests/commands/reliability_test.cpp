@@ -284,6 +284,47 @@ TEST_F(MeshPaths, ArticulaAllowPathIsAColonSeparatedAllowPath) {
   EXPECT_EQ(o.exitCode, 0) << o.err;
 }
 
+// A loop of symbolic links gave exit 3, "internal error: filesystem error: status: Too many levels
+// of symbolic links" with no file or line (issue 19 item 12): it is the mesh entry's error, located.
+TEST_F(MeshPaths, ALoopOfSymlinksIsTheMeshEntrysError) {
+  fs::create_symlink("loop_b", scenes_ / "loop_a");
+  fs::create_symlink("loop_a", scenes_ / "loop_b");
+  for (const std::string file : {"loop_a", "loop_a/box.stl"}) {
+    const Outcome o = pose(file);
+    EXPECT_EQ(o.exitCode, kBadInput);
+    EXPECT_EQ(o.err, "<root>/scenes/scene.yaml:5:23: error: mesh file '" + file + "' cannot be resolved: <root>/scenes/" +
+                         file + ": Too many levels of symbolic links\n"
+                         " 5 |       meshes: [{file: " + file + "}]\n"
+                         "   |                       ^\n");
+  }
+}
+
+// An allowed folder through a loop is only consulted for a file outside the scene's folder, and
+// then it is that file's error; a file inside loads as before.
+TEST_F(MeshPaths, AnAllowedFolderThroughALoopIsAnErrorOfTheFileItWouldAllow) {
+  fs::create_symlink("loop_b", root_ / "loop_a");
+  fs::create_symlink("loop_a", root_ / "loop_b");
+  const std::string loop = (root_ / "loop_a").string();
+  EXPECT_EQ(pose("parts/box.stl", {"--allow-path", loop}).exitCode, 0);
+  const Outcome o = pose("../outside/box.stl", {"--allow-path", loop});
+  EXPECT_EQ(o.exitCode, kBadInput);
+  EXPECT_EQ(o.err, "<root>/scenes/scene.yaml:5:23: error: mesh file '../outside/box.stl' cannot be resolved: "
+                   "<root>/loop_a: Too many levels of symbolic links\n"
+                   " 5 |       meshes: [{file: ../outside/box.stl}]\n"
+                   "   |                       ^\n");
+}
+
+// `--allow-path ''` gave exit 3, "internal error: filesystem error: cannot make absolute path:
+// Invalid argument"; an empty name is no folder.
+TEST_F(MeshPaths, AnEmptyAllowPathOrPackagePathIsABadArgument) {
+  for (const std::string option : {"--allow-path", "--package-path"}) {
+    const Outcome o = pose("parts/box.stl", {option, ""});
+    EXPECT_EQ(o.exitCode, kBadInput);
+    EXPECT_EQ(o.err, "articula: error: " + option + " '': an empty folder name (give a folder, such as " + option +
+                         " .)\n");
+  }
+}
+
 // ---- No GL context: exit 3, nothing written
 // -----------------------------------------------
 

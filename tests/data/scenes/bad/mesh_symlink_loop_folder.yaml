@@ -1,0 +1,5 @@
+articula: 1
+figure:
+  links:
+    - name: base
+      meshes: [{file: meshes/loop_a/box.stl}]
