@@ -38,6 +38,11 @@ void poseWithJoints(const scene::Scene& scene, double t, std::span<const double>
   kinematics::forwardKinematics(scene.figure, X_WR, given, X_WL);
 }
 
+int spreadFrame(int i, int count, int frames) {
+  if (count <= 1) return 0;
+  return static_cast<int>(std::lround(static_cast<double>(i) * (frames - 1) / (count - 1)));
+}
+
 std::string Ignored::what() const {
   std::string text = "not drawn: ";
   for (std::size_t i = 0; i < features.size(); ++i) text += (i > 0 ? ", " : "") + features[i];
@@ -91,7 +96,9 @@ Stage buildStage(const scene::Scene& scene) {
   std::vector<Eigen::Isometry3d> X_WL;
   const int frames = scene.frameCount();
   const int framed = std::min(frames, kFramingFrames);
-  int nextFramed = 0;  // the index among the framed frames of the next one to reach
+  const int bounded = std::min(frames, kBoundsFrames);
+  int nextFramed = 0;   // the index among the framed frames of the next one to reach
+  int nextBounded = 0;  // the same among the bounded frames
   std::size_t perFrame = stage.instances.empty() ? static_cast<std::size_t>(scene.figure.linkCount()) : 0;
   for (const render::Instance& instance : stage.instances) perFrame += support[static_cast<std::size_t>(instance.mesh)].size();
   stage.framingPoints.reserve(perFrame * static_cast<std::size_t>(framed));
@@ -102,16 +109,19 @@ Stage buildStage(const scene::Scene& scene) {
   Eigen::Vector3d lastRoot = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::size_t nextShot = 0;  // the index in scene.shotStarts of the next cut
   stage.shots = {Stage::Shot{scene.timing.start, 0}};
-  for (int f = 0; f < frames; ++f) {
+  constexpr int kNone = std::numeric_limits<int>::max();
+  while (nextBounded < bounded || nextFramed < framed) {
+    // The next frame that is bounded or framed, in frame order (every frame of a clip up to
+    // kBoundsFrames long).
+    const int boundedFrame = nextBounded < bounded ? spreadFrame(nextBounded, bounded, frames) : kNone;
+    const int framedFrame = nextFramed < framed ? spreadFrame(nextFramed, framed, frames) : kNone;
+    const int f = std::min(boundedFrame, framedFrame);
+    if (boundedFrame == f) ++nextBounded;
+    bool framing = framedFrame == f;
+    if (framing) ++nextFramed;
     const double t = scene.frameTime(f);
     poseAt(scene, t, q, X_WL);
-    // Frame round(i (frames - 1) / (framed - 1)) is the i-th framed one; with framed == frames, all.
-    bool framing = nextFramed < framed &&
-                   (framed == 1 ? f == 0
-                                : f == static_cast<int>(std::lround(static_cast<double>(nextFramed) * (frames - 1) /
-                                                                    (framed - 1))));
-    if (framing) ++nextFramed;
-    bool cut = false;  // this frame is the first of a new shot: framed whole
+    bool cut = false;  // this is the first frame of a new shot that is reached: framed whole
     while (nextShot < scene.shotStarts.size() && t >= scene.shotStarts[nextShot] - kShotTimeTolerance) {
       if (!cut) stage.shots.push_back({scene.shotStarts[nextShot], stage.framingPoints.size()});
       cut = true;
