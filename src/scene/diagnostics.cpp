@@ -1,5 +1,7 @@
 #include "scene/diagnostics.hpp"
 
+#include "scene/input_text.hpp"
+
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -63,12 +65,10 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 
 // The text of a file named by a diagnostic, nullopt when it cannot be read.
 std::optional<std::string> readSource(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  std::string result = text.str();
+  std::string reason;
+  std::optional<std::string> read = detail::readInputText(file, "the source", reason);
+  if (!read) return std::nullopt;
+  std::string result = std::move(*read);
   // The loader skips a UTF-8 byte order mark, so its columns count from after it.
   if (result.compare(0, 3, "\xEF\xBB\xBF") == 0) result.erase(0, 3);
   return result;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/fingerprint.hpp"
+#include "scene/input_text.hpp"
 #include "scene/read_urdf.hpp"
 #include "scene/reader_context.hpp"
 #include "scene/scene.hpp"
@@ -97,18 +98,7 @@ Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
                     detail::xacroAdvice(file);
     throw SceneError({std::move(xacro)});
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    const bool exists = std::filesystem::exists(file, ec);
-    Diagnostic missing;
-    missing.where.file = file.string();
-    missing.message = exists ? "cannot read the scene file" : "no such scene file";
-    throw SceneError({std::move(missing)});
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScene(text.str(), file, options);
+  return parseScene(detail::readSceneInput(file, "the scene file", "no such scene file"), file, options);
 }
 
 }  // namespace articula::scene

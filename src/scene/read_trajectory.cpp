@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "scene/input_text.hpp"
 #include "scene/reader_context.hpp"
 
 namespace articula::scene::detail {
@@ -258,10 +259,13 @@ std::optional<Trajectory> readTrajectoryFile(const std::filesystem::path& path, 
     return std::nullopt;
   }
   t.csv = extension == ".csv";
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string content = text.str();
+  std::string reason;
+  const std::optional<std::string> read = detail::readInputText(path, "the trajectory file", reason);
+  if (!read) {
+    errors.error(0, 0, reason);
+    return std::nullopt;
+  }
+  const std::string& content = *read;
   if (trim(content).find_first_not_of("\n\r \t") == std::string_view::npos) {
     errors.error(0, 0, "the trajectory file is empty",
                  {t.csv ? "a CSV trajectory has a header time,<joint names...> and one row per sample"

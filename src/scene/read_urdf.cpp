@@ -1,5 +1,6 @@
 // The URDF reader: XML (tinyxml2) -> the scene's figure and meshes, every error located at its
 // element or attribute. The link tree goes through the same LinkTreeBuilder as a YAML figure's.
+#include "scene/input_text.hpp"
 #include "scene/read_urdf.hpp"
 
 #include <tinyxml2.h>
@@ -765,17 +766,8 @@ std::string xacroAdvice(const fs::path& file) {
 }
 
 Scene loadUrdf(const fs::path& file, const LoadOptions& options) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    Diagnostic missing;
-    missing.where.file = file.string();
-    missing.message = fs::exists(file, ec) ? "cannot read the URDF file" : "no such URDF file";
-    throw SceneError({std::move(missing)});
-  }
-  std::ostringstream read;
-  read << in.rdbuf();
-  std::string_view text = read.view();
+  const std::string read = readSceneInput(file, "the URDF file", "no such URDF file");
+  std::string_view text = read;
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
 
   Scene scene;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "kinematics/state_vector.hpp"
+#include "scene/input_text.hpp"
 #include "scene/read_urdf.hpp"
 #include "scene/reader_context.hpp"
 
@@ -27,14 +28,13 @@ void readUrdfFigureSection(ReaderContext& context, const YAML::Node& figure) {
   // Messages name the URDF as the scene does, relative to where the scene was named from.
   const bool plainPath = value->find("://") == std::string::npos && !fs::path(*value).is_absolute();
   const fs::path shown = plainPath ? (context.file.parent_path() / *value).lexically_normal() : *resolved;
-  std::ifstream in(*resolved, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) {
-    yaml.error(urdf, "cannot read the URDF file " + quote(resolved->string()));
+  std::string reason;
+  const std::optional<std::string> text = readInputText(*resolved, "the URDF file " + quote(resolved->string()), reason);
+  if (!text) {
+    yaml.error(urdf, reason);
     return;
   }
-  std::string_view view = text.view();
+  std::string_view view = *text;
   if (view.substr(0, 3) == "\xEF\xBB\xBF") view.remove_prefix(3);
   std::vector<Diagnostic> found;
   const bool read = readUrdfFigure(shown, view, context.options, context.packages, scene, found);
