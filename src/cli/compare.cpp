@@ -12,6 +12,7 @@
 #include "cli/run.hpp"
 #include "common/error.hpp"
 #include "image/compare.hpp"
+#include "io/output_file.hpp"
 #include "io/png.hpp"
 #include "pipeline/reference.hpp"
 
@@ -77,6 +78,15 @@ int compareFolders(const CompareOptions& options, const image::MetricOptions& me
                    std::ostream& err) {
   const std::set<std::string> references = referenceFrames(options.reference);
   const std::set<std::string> actuals = pngFiles(options.actual);
+  // The diffs go into a folder of their own: in an input folder they would be frames the next
+  // comparison reads. The report replaces no input image.
+  io::InputFiles folders, images;
+  folders.add(options.reference);
+  folders.add(options.actual);
+  if (options.diff) folders.refuse(*options.diff, "--diff");
+  for (const std::string& name : pngFiles(options.reference)) images.add(options.reference / name);
+  for (const std::string& name : actuals) images.add(options.actual / name);
+  if (options.metric.report) images.refuse(*options.metric.report, "--report");
   std::set<std::string> names = references;
   names.insert(actuals.begin(), actuals.end());
   std::vector<pipeline::FrameCheck> checks;
@@ -126,6 +136,14 @@ int compareCommand(const CompareOptions& options, std::ostream& out, std::ostrea
 
   // Two files; the reference's alternatives (REF.alt1.png ...) count too.
   std::vector<fs::path> references = pipeline::referencesOf(options.reference.parent_path(), options.reference.filename());
+  io::InputFiles inputs;
+  for (const fs::path& file : references) inputs.add(file);
+  inputs.add(options.reference);
+  inputs.add(options.actual);
+  if (options.diff) inputs.refuse(*options.diff, "--diff");
+  if (options.metric.report) inputs.refuse(*options.metric.report, "--report");
+  if (options.diff && options.metric.report && *options.diff == *options.metric.report)
+    throw InputError("--diff and --report both name '" + options.diff->string() + "' (name two files)");
   if (references.empty() || references.front() != options.reference) (void)io::readPng(options.reference);  // its error
   const image::Image actual = io::readPng(options.actual);
   pipeline::FrameCheck c = pipeline::checkImage(options.actual.filename().string(), actual, references, metric);

@@ -7,6 +7,7 @@
 #include "canvas/chart.hpp"
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
+#include "io/output_file.hpp"
 #include "io/png.hpp"
 #include "pipeline/readings.hpp"
 #include "scene/scene.hpp"
@@ -16,6 +17,9 @@ namespace articula::cli {
 int curvesCommand(const CurvesOptions& options, std::ostream& out, std::ostream& err) {
   (void)err;
   const scene::Scene s = scene::loadScene(options.scene, loadOptions(options.input));
+  io::InputFiles inputs;
+  inputs.add(options.scene);
+  inputs.refuse(options.output, "-o");
   const scene::Scene::FileUnit angle = s.unitOf({.kind = scene::ChannelTarget::Kind::RootAngle});
   const double t0 = 0.0;
   const double t1 = std::max(s.timing.duration, 1.0 / s.timing.fps);

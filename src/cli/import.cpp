@@ -22,6 +22,9 @@ int importCommand(const ImportOptions& options, std::ostream& out) {
     out << scene::sceneYaml(s, fs::current_path() / "-");
     return kOk;
   }
+  io::InputFiles inputs;
+  inputs.add(options.robot);
+  inputs.refuse(*options.output, "-o");
   const std::string yaml = scene::sceneYaml(s, *options.output);
   io::writeOutputFile(*options.output, std::as_bytes(std::span(yaml)));
   out << "wrote " << options.output->string() << ": " << s.figure.linkCount() << " links, " << s.figure.dof()

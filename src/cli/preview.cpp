@@ -15,7 +15,9 @@
 #include "canvas/font.hpp"
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
+#include "common/input_file.hpp"
 #include "common/error.hpp"
+#include "io/output_file.hpp"
 #include "io/mesh_loader.hpp"
 #include "io/png.hpp"
 #include "pipeline/stage.hpp"
@@ -165,6 +167,18 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
     }
   }
 
+  // A file named on the command line is refused before assimp opens it if it is a FIFO (the open
+  // would block), a device or a socket; and no output replaces an input.
+  io::InputFiles inputs;
+  for (const fs::path& given : options.assets) {
+    inputs.add(given);
+    struct stat status {};
+    if (::stat(given.c_str(), &status) == 0 && !S_ISREG(status.st_mode) && !S_ISDIR(status.st_mode))
+      fileError(given, "cannot read the mesh file: it is " + fileKindOf(status.st_mode) + ", not a regular file");
+  }
+  for (const Asset& asset : assets) inputs.add(asset.file);
+  if (!options.turntable) inputs.refuse(options.output, "-o");
+
   render::Settings settings;
   settings.width = settings.height = options.cellSize;
   settings.backFaceCulling = false;  // arbitrary files: open or inconsistently wound meshes too
@@ -214,6 +228,7 @@ int previewCommand(const PreviewOptions& options, std::ostream& out, std::ostrea
         pipeline::drawTurntableView(renderer, asset.mesh, asset.turntable, f, options.frames, frame);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", f);
+        inputs.refuse(folder / name, "--turntable");
         io::writePng(frame, folder / name);
       }
       out << "preview: " << asset.file.string() << " -> " << folder.string() << " (" << options.frames << " frames)\n";

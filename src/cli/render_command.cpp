@@ -14,7 +14,9 @@
 #include <deque>
 #include <filesystem>
 #include <iomanip>
+#include <map>
 #include <memory>
+#include <set>
 #include <mutex>
 #include <numbers>
 #include <ostream>
@@ -609,6 +611,29 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
     }
     todo.push_back(f);
   }
+  // Nothing this render writes replaces what it reads (a JSON scene as --report or a sidecar, a
+  // texture as a frame, a reference as a frame that differs from it), and what a killed run
+  // left under temporary names for these frames is removed.
+  io::InputFiles inputs;
+  inputs.add(scene.file);
+  for (const scene::MeshSpec& mesh : scene.meshes)
+    if (mesh.kind == scene::MeshSpec::Kind::File) inputs.add(mesh.file);
+  if (reference) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(reference->folder(), ec)) inputs.add(entry.path());
+  }
+  if (options.metric.report) inputs.refuse(*options.metric.report, "--report");
+  if (output.kind == pipeline::OutputKind::Video) inputs.refuse(output.file, "-o");
+  std::map<std::filesystem::path, std::set<std::string>> written;  // folder -> the names of its files
+  for (const pipeline::FrameOutputs& files : frameFiles)
+    for (const int f : todo)
+      for (const pipeline::FrameFile& file : files.files(f)) {
+        inputs.refuse(file.path, file.kind == pipeline::FileKind::Color ? "-o" : "--pass-output");
+        const std::filesystem::path path = std::filesystem::absolute(file.path);
+        written[path.parent_path()].insert(path.filename().string());
+      }
+  if (!reference)
+    for (const auto& [where, names] : written) io::removeStaleTemporaries(where, names);
 
   if (!options.quiet) noteSkippedGlBackends(renderer.skippedGlBackends(), err);
   Progress progress(err, options.quiet, ::isatty(STDERR_FILENO) != 0, todo.size() * views.size());

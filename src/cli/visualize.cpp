@@ -9,6 +9,7 @@
 #include "common/error.hpp"
 #include "image/passes.hpp"
 #include "io/exr.hpp"
+#include "io/output_file.hpp"
 #include "io/png.hpp"
 #include "pipeline/frame_writer.hpp"
 
@@ -51,9 +52,12 @@ int visualizeCommand(const VisualizeOptions& options, std::ostream& out) {
   if (options.output && options.files.size() != 1)
     throw InputError("visualize: -o names the picture of one file, but " + std::to_string(options.files.size()) +
                      " were given (leave out -o to write each beside its file)");
+  io::InputFiles inputs;
+  for (const fs::path& file : options.files) inputs.add(file);
   for (const fs::path& file : options.files) {
-    const image::Image image = picture(file);
     const fs::path target = options.output ? *options.output : fs::path(file).replace_extension(".vis.png");
+    inputs.refuse(target, "-o");
+    const image::Image image = picture(file);
     io::writePng(image, target);
     out << file.string() << " -> " << target.string() << '\n';
   }

@@ -1,11 +1,14 @@
 #include "io/output_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <set>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -25,9 +28,17 @@ std::string errnoText(int error) {
 // descriptor and removes the temporary, so no failure path can leave either behind.
 class TemporaryFile {
  public:
-  explicit TemporaryFile(fs::path name) : name_(std::move(name)) {
-    fd_ = ::open(name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd_ < 0) error_ = errno;
+  // Opens the first of name(0), name(1), ... that does not exist: a temporary of that name is
+  // another process's, or one that an earlier process with this one's PID left (PID 1 in every
+  // container), never one of this process's.
+  template <typename Name>
+  explicit TemporaryFile(Name name) {
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      name_ = name();
+      fd_ = ::open(name_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      error_ = fd_ < 0 ? errno : 0;
+      if (error_ != EEXIST) break;
+    }
   }
   TemporaryFile(const TemporaryFile&) = delete;
   TemporaryFile& operator=(const TemporaryFile&) = delete;
@@ -37,6 +48,7 @@ class TemporaryFile {
   }
 
   int openError() const { return error_; }
+  const fs::path& name() const { return name_; }
   // Returns 0 or an errno value.
   int write(const std::byte* data, std::size_t size, std::optional<std::size_t> failAfter) {
     std::size_t written = 0;
@@ -73,6 +85,20 @@ class TemporaryFile {
 };
 
 std::atomic<unsigned> temporaryCounter{0};
+
+// The PID of a temporary named ".<file>.tmp-<pid>-<n>" for a file in `files`, or nothing.
+std::optional<long> temporaryOwner(const std::string& name, const std::set<std::string>& files) {
+  const std::size_t at = name.rfind(".tmp-");
+  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at < 2 || !files.contains(name.substr(1, at - 1)))
+    return std::nullopt;
+  const std::size_t dash = name.find('-', at + 5);
+  const std::string pid = name.substr(at + 5, dash == std::string::npos ? std::string::npos : dash - at - 5);
+  if (dash == std::string::npos || pid.empty() || pid.size() > 9 || dash + 1 == name.size() ||
+      pid.find_first_not_of("0123456789") != std::string::npos ||
+      name.find_first_not_of("0123456789", dash + 1) != std::string::npos)
+    return std::nullopt;
+  return std::stol(pid);
+}
 
 // ".tmp-<pid>-": what every temporary of this process has after its file's name.
 std::string temporaryMark() {
@@ -116,8 +142,8 @@ void writeOutputFile(const fs::path& path, std::span<const std::byte> bytes, con
                      ", not a file articula writes: refusing to replace it (name a new or a regular file)");
   }
   createFolderFor(path);
-  const fs::path temporary = temporaryName(path);
-  TemporaryFile file(temporary);
+  TemporaryFile file([&] { return temporaryName(path); });
+  const fs::path& temporary = file.name();
   if (file.openError() != 0) fail(errnoText(file.openError()));
   if (const int e = file.write(bytes.data(), bytes.size(), options.failAfterBytesForTesting)) fail(errnoText(e));
   if (options.sync) {
@@ -129,6 +155,32 @@ void writeOutputFile(const fs::path& path, std::span<const std::byte> bytes, con
   fs::rename(temporary, path, ec);
   if (ec) fail(ec.message());
   file.release();
+}
+
+void InputFiles::add(const fs::path& file) {
+  struct stat status {};
+  if (::stat(file.c_str(), &status) == 0) files_.push_back({status.st_dev, status.st_ino, file});
+}
+
+void InputFiles::refuse(const fs::path& output, std::string_view option) const {
+  struct stat status {};
+  if (files_.empty() || ::stat(output.c_str(), &status) != 0) return;
+  for (const Entry& input : files_)
+    if (input.device == status.st_dev && input.inode == status.st_ino)
+      throw InputError(std::string(option) + " '" + output.string() + "' is the input '" + input.file.string() +
+                       "': articula does not write over what it reads (name another file)");
+}
+
+std::size_t removeStaleTemporaries(const fs::path& folder, const std::set<std::string>& files) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::optional<long> pid = temporaryOwner(entry.path().filename().string(), files);
+    // kill(pid, 0) fails with ESRCH for a process that does not exist (EPERM: it does).
+    if (!pid || (*pid != ::getpid() && !(::kill(static_cast<pid_t>(*pid), 0) != 0 && errno == ESRCH))) continue;
+    if (::unlink(entry.path().c_str()) == 0) ++removed;
+  }
+  return removed;
 }
 
 bool isOwnTemporary(const fs::path& file) {

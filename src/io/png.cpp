@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <png.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <bit>
@@ -22,6 +23,7 @@
 #include <string_view>
 
 #include "common/error.hpp"
+#include "common/input_file.hpp"
 #include "io/output_file.hpp"
 #include "io/read_file.hpp"
 
@@ -329,24 +331,73 @@ image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesyste
   return result;
 }
 
+namespace {
+
+// Reads exactly n bytes from fd (false at the end of the file or on an error).
+bool readExactly(int fd, char* to, std::size_t n) {
+  while (n > 0) {
+    const ssize_t got = ::read(fd, to, n);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    to += got;
+    n -= static_cast<std::size_t>(got);
+  }
+  return true;
+}
+
+std::uint32_t bigEndian(const unsigned char* bytes) {
+  return std::uint32_t{bytes[0]} << 24 | std::uint32_t{bytes[1]} << 16 | std::uint32_t{bytes[2]} << 8 |
+         std::uint32_t{bytes[3]};
+}
+
+constexpr std::string_view kPngSignature("\x89PNG\r\n\x1a\n", 8);
+
+}  // namespace
+
+bool isWholePng(const std::filesystem::path& path) {
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = InputFile(path, "PNG").readAll<std::vector<std::uint8_t>>();
+  } catch (const InputError&) {
+    return false;
+  }
+  const std::size_t size = bytes.size();
+  if (size < kPngSignature.size() || std::memcmp(bytes.data(), kPngSignature.data(), kPngSignature.size()) != 0)
+    return false;
+  // Chunks: a 4-byte big-endian length, a 4-byte type, the data, a 4-byte CRC of type and data.
+  for (std::size_t at = kPngSignature.size(); size - at >= 12;) {
+    const std::uint64_t length = bigEndian(&bytes[at]);
+    if (length > size - at - 12) return false;
+    const std::size_t end = at + 8 + static_cast<std::size_t>(length);
+    const uLong crc = ::crc32(::crc32(0L, Z_NULL, 0), &bytes[at + 4], static_cast<uInt>(length + 4));
+    if (crc != bigEndian(&bytes[end])) return false;
+    if (std::memcmp(&bytes[at + 4], "IEND", 4) == 0) return end + 4 == size;
+    at = end + 4;
+  }
+  return false;  // cut short before IEND
+}
+
 std::optional<std::string> readPngText(const std::filesystem::path& path, std::string_view keyword) {
-  std::ifstream in(path, std::ios::binary);
-  const auto read = [&](char* to, std::size_t n) {
-    return static_cast<bool>(in.read(to, static_cast<std::streamsize>(n)));
-  };
+  std::optional<InputFile> in;
+  try {
+    in.emplace(path, "PNG");  // never blocks on a FIFO, never reads a device
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  const auto read = [&](char* to, std::size_t n) { return readExactly(in->descriptor(), to, n); };
   char signature[8];
-  if (!read(signature, sizeof signature) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0)
+  if (!read(signature, sizeof signature) || std::memcmp(signature, kPngSignature.data(), 8) != 0)
     return std::nullopt;
   // Chunks: a 4-byte big-endian length, a 4-byte type, the data, a 4-byte CRC.
   for (int chunk = 0; chunk < 64; ++chunk) {
     unsigned char head[8];
     if (!read(reinterpret_cast<char*>(head), sizeof head)) return std::nullopt;
-    const std::uint32_t length = std::uint32_t{head[0]} << 24 | std::uint32_t{head[1]} << 16 |
-                                 std::uint32_t{head[2]} << 8 | std::uint32_t{head[3]};
+    const std::uint32_t length = bigEndian(head);
     const std::string_view type(reinterpret_cast<const char*>(head + 4), 4);
     if (type == "IDAT" || type == "IEND" || length > (1U << 20)) return std::nullopt;
     std::string data(length, '\0');
-    if (!read(data.data(), length) || !in.ignore(4)) return std::nullopt;
+    char crc[4];
+    if (!read(data.data(), length) || !read(crc, sizeof crc)) return std::nullopt;
     if (type != "tEXt") continue;
     const std::size_t nul = data.find('\0');
     if (nul != std::string::npos && std::string_view(data).substr(0, nul) == keyword)

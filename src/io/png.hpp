@@ -81,9 +81,16 @@ image::Image16 readPng16(const std::filesystem::path& path);
 image::Image decodePng(std::span<const std::uint8_t> bytes, const std::filesystem::path& name);
 
 // The text of the first tEXt chunk called keyword among the chunks before the image data of the
-// PNG file at path; nothing if the file is missing, unreadable, not a PNG or has no such chunk.
+// PNG file at path; nothing if the file is missing, unreadable, not a regular file (a FIFO is
+// never opened for blocking), not a PNG or has no such chunk.
 // Reads only those first chunks, never the image.
 std::optional<std::string> readPngText(const std::filesystem::path& path, std::string_view keyword);
+
+// Whether the file at path is a whole PNG: the signature, then chunks whose CRCs are right, up to
+// an IEND chunk that ends the file. Checks the bytes without decoding the image (a frame cut short
+// by a killed process or a full disk fails it); false for a missing file, or one that is not a
+// regular file (never blocks on a FIFO).
+bool isWholePng(const std::filesystem::path& path);
 
 // Reads and decodes the PNG file at path as decodePng does.
 // Throws InputError("<path>: ...") if the file is missing or unreadable, or as decodePng.

@@ -43,7 +43,9 @@ std::string renderStamp(const scene::Scene& scene, const Stage& stage, const ren
 }
 
 bool isCurrentFrame(const std::filesystem::path& path, const std::string& stamp) {
-  return io::readPngText(path, kStampKeyword) == stamp;
+  // The stamp comes before the image data: a frame cut short keeps it, so the whole file is
+  // checked too (every chunk's CRC and the closing IEND chunk; no decoding).
+  return io::readPngText(path, kStampKeyword) == stamp && io::isWholePng(path);
 }
 
 bool isCurrentFrame(const FrameOutputs& outputs, int frame, const std::string& stamp) {

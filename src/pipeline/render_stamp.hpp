@@ -27,8 +27,8 @@ std::string renderStamp(const scene::Scene& scene, const Stage& stage, const ren
                         const io::PngOptions& png, const OutputSettings& outputs = {},
                         const std::string& view = {});
 
-// Whether the PNG at path carries this stamp, i.e. is a frame this run would write as it is.
-// False for a missing, unreadable or unstamped file.
+// Whether the PNG at path carries this stamp and is whole (io::isWholePng), i.e. is a frame this
+// run would write as it is. False for a missing, unreadable, unstamped or truncated file.
 bool isCurrentFrame(const std::filesystem::path& path, const std::string& stamp);
 
 // Whether every file of frame f is in place and made by the render of this stamp: all exist and
