@@ -1,14 +1,24 @@
 #include "cli/run.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <csignal>
+#include <cstdint>
 #include <exception>
+#include <iostream>
+#include <new>
 #include <ostream>
+#include <streambuf>
+#include <system_error>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "common/error.hpp"
 #include "io/mesh_loader.hpp"
+#include "io/subprocess.hpp"
 #include "pipeline/frames.hpp"
 #include "scene/diagnostics.hpp"
 
@@ -16,6 +26,49 @@ namespace articula::cli {
 namespace {
 
 constexpr const char* kUsage = "usage: articula COMMAND [OPTIONS] ARGS (articula --help lists the commands)\n";
+
+// What an allocation that failed says: out of memory, and the address-space limit when there is
+// one (ulimit -v), since that, not the machine, is the usual cause.
+std::string outOfMemory() {
+  std::string text = "memory: an allocation failed (out of memory";
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+    text += "; the address space is limited to " + std::to_string(limit.rlim_cur >> 20) + " MiB (ulimit -v)";
+  return text + ")";
+}
+
+// stdout for the commands' results: buffered, written with write(2) (io::writeAll, so that a
+// closed pipe is EPIPE and never a signal), remembering the first write error, which stdio would
+// lose once its buffer is dropped.
+class StdoutBuffer : public std::streambuf {
+ public:
+  StdoutBuffer() { setp(buffer_, buffer_ + sizeof buffer_); }
+  // 0, or the errno of the first write that failed.
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (drain() != 0) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() == 0 ? 0 : -1; }
+
+ private:
+  int drain() {
+    const std::size_t size = static_cast<std::size_t>(pptr() - pbase());
+    if (error_ == 0 && size > 0)
+      error_ = io::writeAll(STDOUT_FILENO, reinterpret_cast<const std::uint8_t*>(pbase()), size);
+    setp(buffer_, buffer_ + sizeof buffer_);
+    return error_;
+  }
+
+  char buffer_[1 << 16];
+  int error_ = 0;
+};
 
 }  // namespace
 
@@ -218,10 +271,35 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   } catch (const EnvironmentError& e) {
     err << "articula: error: " << e.what() << '\n';
     return kEnvironment;
+  } catch (const std::bad_alloc&) {
+    err << "articula: error: " << outOfMemory() << '\n';
+    return kEnvironment;
   } catch (const std::exception& e) {
     err << "articula: internal error: " << e.what() << '\n';
     return kEnvironment;
+  } catch (...) {
+    err << "articula: internal error: an unknown exception\n";
+    return kEnvironment;
   }
+}
+
+int runProcess(std::span<const std::string> args) {
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  ::sigaction(SIGPIPE, &ignore, nullptr);
+  ::sigaction(SIGXFSZ, &ignore, nullptr);
+  StdoutBuffer buffer;
+  std::ostream out(&buffer);
+  const int code = run(args, out, std::cerr);
+  // The results are delivered only once stdout has taken them: a full disk or a closed pipe
+  // shows at this flush if not before.
+  out.flush();
+  const int error = buffer.error();
+  if (error == 0 || (code != kOk && code != kNegative)) return code;
+  if (error == EPIPE) return kInterrupted + SIGPIPE;
+  std::cerr << "articula: error: stdout: " << std::system_category().message(error) << '\n';
+  return kEnvironment;
 }
 
 }  // namespace articula::cli

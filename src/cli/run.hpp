@@ -15,4 +15,13 @@ enum ExitCode : int { kOk = 0, kNegative = 1, kBadInput = 2, kEnvironment = 3, k
 // and messages to err. Never throws.
 int run(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
+// What `main` does: run() on std::cout and std::cerr in a process that ignores SIGPIPE and
+// SIGXFSZ (a closed pipe or a file-size limit is then a write error, EPIPE or EFBIG, handled where
+// it happens, instead of a signal that kills the process and leaves temporaries), then checks
+// stdout: a result that did not reach it (a full disk, /dev/full) is "articula: error: stdout:
+// <reason>" and kEnvironment; a reader that went away (EPIPE) ends the run with kInterrupted +
+// SIGPIPE (141, what the shell reports for a process SIGPIPE killed) and no message. A write
+// error on stderr changes nothing: messages are best effort.
+int runProcess(std::span<const std::string> args);
+
 }  // namespace articula::cli

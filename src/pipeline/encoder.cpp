@@ -6,21 +6,39 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <system_error>
+
+#include "common/error.hpp"
 
 namespace articula::pipeline {
 
 Encoder::Encoder(int threads, std::size_t capacity, WriteFrame write, std::function<void(int)> onWritten)
     : write_(std::move(write)), onWritten_(std::move(onWritten)), capacity_(capacity) {
-  for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  workers_.reserve(static_cast<std::size_t>(std::max(threads, 0)));
+  try {
+    for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  } catch (const std::system_error& e) {
+    // A thread that cannot start (no memory for its stack under ulimit -v, a limit on threads)
+    // is the environment's failure; the threads already started are joined first, since the
+    // destructor does not run for a constructor that throws and a joinable std::thread's
+    // destructor calls std::terminate.
+    stop();
+    throw EnvironmentError(std::string("encoder: cannot start a thread: ") + e.code().message());
+  }
 }
 
 Encoder::~Encoder() {
+  stop();
+}
+
+void Encoder::stop() noexcept {
   {
     std::lock_guard lock(mutex_);
     closing_ = true;
   }
   changed_.notify_all();
-  for (std::thread& t : workers_) t.join();
+  for (std::thread& t : workers_)
+    if (t.joinable()) t.join();
 }
 
 void Encoder::rethrow() {

@@ -24,7 +24,8 @@ using WriteFrame = std::function<void(const RenderedFrame&)>;
 class Encoder {
  public:
   // write(frame) encodes and writes a frame's files; onWritten(frame number) runs on the same
-  // worker thread after it returns.
+  // worker thread after it returns. Throws EnvironmentError("encoder: cannot start a thread:
+  // <reason>") when a worker thread cannot be started, after joining those that did.
   Encoder(int threads, std::size_t capacity, WriteFrame write, std::function<void(int)> onWritten);
   ~Encoder();  // finishes the queued frames
   Encoder(const Encoder&) = delete;
@@ -42,6 +43,7 @@ class Encoder {
  private:
   void work();
   void rethrow();
+  void stop() noexcept;  // lets the workers finish the queue, and joins them
 
   WriteFrame write_;
   std::function<void(int)> onWritten_;

@@ -95,7 +95,12 @@ class GlContext {
 // names one), then egl-surfaceless, then osmesa, and keeps going past one that fails; `skipped`
 // (if given) receives one line per back end it passed over, e.g. "egl-device: no hardware EGL
 // device (1 software device)". Throws EnvironmentError if all fail (naming every reason), or if a
-// back end asked for by name fails or is not in this build (naming it and why).
+// back end asked for by name fails or is not in this build (naming it and why); and, before
+// trying any, under an address-space limit (ulimit -v) below 1 GiB, under which Mesa crashes
+// rather than fails. Mesa overrides that crash it (MESA_GLSL_VERSION_OVERRIDE below 330,
+// MESA_EXTENSION_OVERRIDE turning off an extension OpenGL 3.3 includes) fail each back end
+// before Mesa is asked; a context without GLSL 3.30 or one of the entry points the renderer calls
+// fails its back end.
 std::unique_ptr<GlContext> createGlContext(const GlRequest& request = {},
                                            std::vector<std::string>* skipped = nullptr);
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -127,6 +128,31 @@ TEST_F(EncoderTest, WorkersRunTenNiceLevelsBelowTheCaller) {
     encoder.finish();
   }
   EXPECT_EQ(worker.load(), std::min(caller + 10, 19));
+}
+
+// Under an address-space cap a thread cannot get its stack: the constructor used to leave the
+// threads it had started joinable, and unwinding called std::terminate (#19 item 7). In a child
+// process with a real RLIMIT_AS, an encoder of more threads than the cap holds stacks for throws
+// the environment's error after joining the others.
+TEST(EncoderUnderLimits, AThreadThatCannotStartIsAnEnvironmentErrorNotTerminate) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const rlimit cap{256u << 20, 256u << 20};  // 8 MiB stacks: a few dozen threads at most
+    if (::setrlimit(RLIMIT_AS, &cap) != 0) ::_exit(10);
+    try {
+      Encoder encoder(1000, 3, [](const RenderedFrame&) {}, nullptr);
+      ::_exit(11);  // every thread started: the cap did not hold
+    } catch (const EnvironmentError& e) {
+      ::_exit(std::string(e.what()) == "encoder: cannot start a thread: Resource temporarily unavailable" ? 0 : 12);
+    } catch (...) {
+      ::_exit(13);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << " (6: std::terminate)";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: no cap, 11: no failure, 12: another message, 13: another exception";
 }
 
 }  // namespace
