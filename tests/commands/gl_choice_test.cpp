@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/gl_context.hpp"
@@ -151,6 +152,37 @@ TEST(GlChoice, OsmesaInABuildWithoutItExitsThreeSayingSo) {
             "articula: error: OSMesa: this build of articula has no OSMesa back end (libOSMesa was "
             "not found when it was built, or ARTICULA_WITH_OSMESA was OFF); use egl-surfaceless or "
             "egl-device\n");
+}
+
+// Mesa 22.3 dies of SIGSEGV creating a context under these two overrides (#19 item 7): each back
+// end refuses them before asking Mesa, named or under auto, which then gives every reason.
+TEST(GlChoice, MesaOverridesThatCrashMesaAreRefusedByEveryBackEnd) {
+  const std::vector<std::pair<std::string, std::string>> overrides = {
+      {"MESA_GLSL_VERSION_OVERRIDE=110",
+       "MESA_GLSL_VERSION_OVERRIDE=110 is below GLSL 3.30, which articula's shaders are written in (Mesa 22.3 "
+       "crashes creating a context with it); unset it or set 330 or more"},
+      {"MESA_EXTENSION_OVERRIDE=-GL_ARB_framebuffer_object",
+       "MESA_EXTENSION_OVERRIDE=-GL_ARB_framebuffer_object turns off GL_ARB_framebuffer_object, which OpenGL 3.3 "
+       "includes and articula needs (Mesa 22.3 crashes creating a context without it); unset "
+       "MESA_EXTENSION_OVERRIDE or take -GL_ARB_framebuffer_object out of it"}};
+  const std::vector<std::pair<render::GlBackend, std::string>> backends = {
+      {render::GlBackend::EglDevice, "EGL device"},
+      {render::GlBackend::EglSurfaceless, "EGL surfaceless"},
+      {render::GlBackend::Osmesa, "OSMesa"}};
+  for (const auto& [variable, why] : overrides) {
+    std::string reasons;
+    for (const auto& [backend, prefix] : backends) {
+      if (!built(backend)) continue;
+      const std::string name(render::name(backend));
+      reasons += (reasons.empty() ? "" : "; ") + name + ": " + why;
+      const Outcome o = renderWith("override_" + name, "--gl " + name, variable);
+      EXPECT_EQ(o.exitCode, 3) << variable << " " << name;
+      EXPECT_EQ(o.err, "articula: error: " + prefix + ": " + why + "\n") << name;
+    }
+    const Outcome o = renderWith("override_auto", "--gl auto", variable);
+    EXPECT_EQ(o.exitCode, 3) << variable;
+    EXPECT_EQ(o.err, "articula: error: GL: no OpenGL back end works here: " + reasons + "\n");
+  }
 }
 
 TEST(GlChoice, GlInfoWithNoBackEndWorkingExitsThreeAndSaysWhyForEach) {

@@ -9,6 +9,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -81,9 +83,16 @@ inline Outcome runExecutable(const std::string& args, const std::string& env = "
   return o;
 }
 
+// Every byte of a file, as a string; empty if it cannot be read.
+inline std::string fileBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 // Starts the real executable with `args` (the words after its name) as a child process, without
-// a shell, so that the test can signal it; returns its pid, for kill() and waitpid().
-inline pid_t startExecutable(const std::vector<std::string>& args) {
+// a shell, so that the test can signal it; returns its pid, for kill() and waitpid(). stdoutFd
+// and stderrFd, when not -1, become its stdout and stderr.
+inline pid_t startExecutable(const std::vector<std::string>& args, int stdoutFd = -1, int stderrFd = -1) {
   // Everything the child needs is made before the fork: a forked child of a threaded process may
   // only exec.
   std::vector<std::string> words{articulaExe()};
@@ -93,6 +102,8 @@ inline pid_t startExecutable(const std::vector<std::string>& args) {
   argv.push_back(nullptr);
   const pid_t child = ::fork();
   if (child == 0) {
+    if (stdoutFd >= 0) ::dup2(stdoutFd, STDOUT_FILENO);
+    if (stderrFd >= 0) ::dup2(stderrFd, STDERR_FILENO);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
