@@ -39,33 +39,43 @@ std::string outOfMemory() {
 
 // stdout for the commands' results: buffered, written with write(2) (io::writeAll, so that a
 // closed pipe is EPIPE and never a signal), remembering the first write error, which stdio would
-// lose once its buffer is dropped.
+// lose once its buffer is dropped. On a terminal nothing is kept back, so that results and the
+// messages on stderr keep their order there.
 class StdoutBuffer : public std::streambuf {
  public:
-  StdoutBuffer() { setp(buffer_, buffer_ + sizeof buffer_); }
+  StdoutBuffer() : terminal_(::isatty(STDOUT_FILENO) == 1) { reset(); }
   // 0, or the errno of the first write that failed.
   int error() const { return error_; }
 
  protected:
   int_type overflow(int_type c) override {
     if (drain() != 0) return traits_type::eof();
-    if (!traits_type::eq_int_type(c, traits_type::eof())) {
-      *pptr() = traits_type::to_char_type(c);
-      pbump(1);
-    }
-    return traits_type::not_eof(c);
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    const char ch = traits_type::to_char_type(c);
+    if (terminal_) return put(&ch, 1) == 0 ? c : traits_type::eof();
+    *pptr() = ch;
+    pbump(1);
+    return c;
+  }
+  std::streamsize xsputn(const char* text, std::streamsize n) override {
+    if (!terminal_) return std::streambuf::xsputn(text, n);
+    return put(text, static_cast<std::size_t>(n)) == 0 ? n : 0;
   }
   int sync() override { return drain() == 0 ? 0 : -1; }
 
  private:
-  int drain() {
-    const std::size_t size = static_cast<std::size_t>(pptr() - pbase());
-    if (error_ == 0 && size > 0)
-      error_ = io::writeAll(STDOUT_FILENO, reinterpret_cast<const std::uint8_t*>(pbase()), size);
-    setp(buffer_, buffer_ + sizeof buffer_);
+  int put(const char* data, std::size_t size) {
+    if (error_ == 0 && size > 0) error_ = io::writeAll(STDOUT_FILENO, reinterpret_cast<const std::uint8_t*>(data), size);
     return error_;
   }
+  int drain() {
+    put(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+    reset();
+    return error_;
+  }
+  void reset() { setp(buffer_, terminal_ ? buffer_ : buffer_ + sizeof buffer_); }
 
+  bool terminal_;
   char buffer_[1 << 16];
   int error_ = 0;
 };

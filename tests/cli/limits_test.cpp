@@ -45,6 +45,9 @@ void expectCleanEnvironmentError(const Outcome& o) {
 // 550 MiB) and the encoder's constructor called std::terminate (500 MiB). Below 1 GiB no context
 // is asked for: exit 3 with one line saying so, and nothing written; 1.5 GiB renders.
 TEST(Limits, AnAddressSpaceCapIsExitThreeWithAMessageNeverACrash) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: it cannot start under a cap";
+#endif
   for (const int mib : {256, 400, 500, 550, 900}) {
     const fs::path dir = fresh("address_space_" + std::to_string(mib));
     const Outcome o = runExecutable(renderArgs(dir / "out" / "f_####.png", "0-2"), "prlimit --as=" + std::to_string(mib << 20));

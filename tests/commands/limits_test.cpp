@@ -91,6 +91,17 @@ TEST(OutputOntoInput, CurvesImportAndVisualizeDoNotWriteOverTheirInput) {
   EXPECT_EQ(fileBytes(dir / "legged.urdf"), urdf);
 }
 
+// Refused before a GL context is made.
+TEST(OutputOntoInput, PreviewDoesNotWriteItsSheetOverAMesh) {
+  const fs::path dir = fresh("preview");
+  fs::copy_file(sourcePath("tests/data/meshes/box_ascii.stl"), dir / "box.stl");
+  const std::string mesh = fileBytes(dir / "box.stl");
+  const Outcome o = runExecutable("preview " + (dir / "box.stl").string() + " -o " + (dir / "box.stl").string());
+  EXPECT_EQ(o.exitCode, 2);
+  EXPECT_EQ(o.err, refusal("-o", dir / "box.stl", dir / "box.stl"));
+  EXPECT_EQ(fileBytes(dir / "box.stl"), mesh);
+}
+
 // ---- item 11: inputs that are not regular files ----
 
 std::string notAFile(const fs::path& path, const std::string& what, const std::string& kind) {

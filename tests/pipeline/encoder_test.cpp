@@ -135,6 +135,9 @@ TEST_F(EncoderTest, WorkersRunTenNiceLevelsBelowTheCaller) {
 // process with a real RLIMIT_AS, an encoder of more threads than the cap holds stacks for throws
 // the environment's error after joining the others.
 TEST(EncoderUnderLimits, AThreadThatCannotStartIsAnEnvironmentErrorNotTerminate) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer's allocator does not survive an address-space cap";
+#endif
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
