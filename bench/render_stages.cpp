@@ -29,6 +29,10 @@
 //     ffmpeg writing ALLOW_DIR/bench-video/clip.FORMAT (mp4 by default, at its default quality),
 //     timed until ffmpeg has finished and the file is in place. Prints one line "key=value ...":
 //     medians, the ratio to video / render only of each pair (median, min, max), the file's size.
+//   bench_render_stages profile SCENE WxH AA FRAMES REPEATS [ALLOW_DIR]
+//     where a frame's time goes (docs/PERFORMANCE.md, "Against MuJoCo (issue 20)"): renderers that
+//     each leave a part out (shadows, ground, figure, anti-aliasing), render only as in `stages`,
+//     REPEATS rounds in rotated order. Prints Markdown rows: variant, AA, median ms per frame, range.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -68,8 +72,13 @@ struct Setup {
   geometry::Camera camera;  // the rig's first camera at t = 0, for the stages that draw one view
 };
 
+// What a variant of the profile leaves out (`profile`).
+struct Without {
+  bool shadows = false, ground = false, figure = false;
+};
+
 Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, const std::string& allow,
-                render::PassSet passes = {render::Pass::Color}) {
+                render::PassSet passes = {render::Pass::Color}, Without without = {}) {
   scene::LoadOptions load;
   if (!allow.empty()) load.allowedPaths.push_back(allow);
   scene::Scene sc = scene::loadScene(file, load);
@@ -79,7 +88,10 @@ Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, 
   settings.height = h;
   settings.aa = aa;
   settings.passes = passes;
+  settings.shadows = !without.shadows;
+  settings.ground = !without.ground;
   render::Renderer renderer = pipeline::makeRenderer(sc, stage, settings);
+  if (without.figure) renderer.setInstances({});
   pipeline::CameraRig rig(sc, stage, w, h);
   const geometry::Camera camera = rig.at(0, 0.0, {});
   return Setup{std::move(sc), std::move(stage), std::move(renderer), std::move(rig), camera};
@@ -381,6 +393,54 @@ int pngTable(int argc, char** argv) {
 
 }  // namespace
 
+// Where a frame's time goes: renderers that each leave one part out, rendered in turn (each FRAMES
+// frames of the clip, REPEATS rounds, the order rotated from round to round), after one untimed
+// frame each. Prints Markdown rows: the median ms per frame of each and what the difference to
+// the whole frame says.
+int profile(int argc, char** argv) {
+  RunArgs args;
+  if (!parseRunArgs(argc, argv, args)) return 2;
+  const render::AntiAliasing aa = parseAa(argv[4]);
+  struct Variant {
+    const char* name;
+    render::AntiAliasing aa;
+    Without without;
+  };
+  const std::vector<Variant> variants = {
+      {"whole frame", aa, {}},
+      {"no shadows (no shadow pass, no shadow lookups)", aa, {.shadows = true}},
+      {"no ground", aa, {.ground = true}},
+      {"no figure (shadow pass and ground still drawn)", aa, {.figure = true}},
+      {"nothing but background, resolve, read-back", aa, {true, true, true}},
+      {"whole frame, no anti-aliasing", render::AntiAliasing::None, {}},
+      {"whole frame, FXAA", render::AntiAliasing::Fxaa, {}},
+      {"nothing but background and read-back, no anti-aliasing", render::AntiAliasing::None, {true, true, true}},
+  };
+  std::vector<Setup> setups;
+  pipeline::RenderedFrame frame;
+  for (const Variant& v : variants) {
+    setups.push_back(makeSetup(argv[2], args.w, args.h, v.aa, args.allow, {render::Pass::Color}, v.without));
+    pipeline::poseAt(setups.back().scene, 0.0, frame.q, frame.X_WL);
+    setups.back().renderer.draw(frame.X_WL, setups.back().camera, frame.images);
+  }
+  std::vector<int> sequence;
+  for (int i = 0; i < args.frames; ++i) sequence.push_back(i % setups[0].scene.frameCount());
+  std::vector<std::vector<double>> ms(variants.size());
+  for (int r = 0; r < args.repeats; ++r)
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      const std::size_t i = (k + static_cast<std::size_t>(r)) % variants.size();
+      ms[i].push_back(1000.0 * renderOnly(setups[i], sequence, frame, [](const auto&, int) {}) / args.frames);
+    }
+  std::vector<double> m;
+  for (const auto& v : ms) m.push_back(median(v));
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    std::printf("| %s | %s | %.1f | %.1f-%.1f |\n", variants[i].name, variants[i].aa == render::AntiAliasing::None ? "none"
+                                                                : variants[i].aa == render::AntiAliasing::Msaa ? "msaa"
+                                                                                                               : "fxaa",
+                m[i], *std::min_element(ms[i].begin(), ms[i].end()), *std::max_element(ms[i].begin(), ms[i].end()));
+  return 0;
+}
+
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   int rc = 2;
@@ -388,10 +448,12 @@ int main(int argc, char** argv) {
   if (mode == "png") rc = pngTable(argc, argv);
   if (mode == "passes") rc = passes(argc, argv);
   if (mode == "video") rc = video(argc, argv);
+  if (mode == "profile") rc = profile(argc, argv);
   if (rc == 2)
     std::fprintf(stderr, "usage: bench_render_stages stages SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [PNG_LEVEL]\n"
                          "       bench_render_stages png SCENE WxH [ALLOW_DIR] [passes]\n"
                          "       bench_render_stages passes SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [PASSES]\n"
-                         "       bench_render_stages video SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [mp4|webm|gif|apng]\n");
+                         "       bench_render_stages video SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR] [mp4|webm|gif|apng]\n"
+                         "       bench_render_stages profile SCENE WxH none|msaa|fxaa FRAMES REPEATS [ALLOW_DIR]\n");
   return rc;
 }
