@@ -215,6 +215,13 @@ void BackgroundProgram::setColors(const Eigen::Vector3f& bottom, const Eigen::Ve
   setVec3(top_, top);
 }
 
+CompositeProgram::CompositeProgram(std::string_view name)
+    : ShaderProgram(name, "fullscreen.vert", "composite.frag", false, ""), figure_(location("uFigure")) {}
+
+void CompositeProgram::setFigureUnit(int textureUnit) const {
+  glUniform1i(figure_, textureUnit);
+}
+
 FxaaProgram::FxaaProgram(std::string_view name)
     : ShaderProgram(name, "fullscreen.vert", "fxaa.frag", false, ""),
       scene_(location("uScene")),

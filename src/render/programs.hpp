@@ -143,6 +143,19 @@ class BackgroundProgram : public ShaderProgram {
   GLint bottom_ = -1, top_ = -1;
 };
 
+// fullscreen.vert + composite.frag: the resolved figure layer of 4x MSAA, premultiplied, over the
+// ground and background (the caller sets the blend and the scissor).
+class CompositeProgram : public ShaderProgram {
+ public:
+  CompositeProgram() = default;
+  explicit CompositeProgram(std::string_view name);
+
+  void setFigureUnit(int textureUnit) const;
+
+ private:
+  GLint figure_ = -1;
+};
+
 // fullscreen.vert + fxaa.frag: fast approximate anti-aliasing of a single-sample scene texture.
 class FxaaProgram : public ShaderProgram {
  public:

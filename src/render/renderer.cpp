@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -84,6 +85,7 @@ struct Renderer::Impl {
   GroundProgram groundProgram, groundShadowProgram;
   BackgroundProgram backgroundProgram;
   FxaaProgram fxaaProgram;
+  CompositeProgram compositeProgram;
   PassesProgram passesProgram;
 
   std::vector<GpuMesh> meshes;
@@ -140,6 +142,7 @@ struct Renderer::Impl {
     }
     if (!settings.transparentBackground) backgroundProgram = BackgroundProgram("background");
     if (settings.aa == AntiAliasing::Fxaa) fxaaProgram = FxaaProgram("fxaa");
+    if (settings.aa == AntiAliasing::Msaa) compositeProgram = CompositeProgram("composite");
     if (settings.passes.anyBesidesColor()) passesProgram = PassesProgram("passes");
 
     // Constant uniforms: texture units and the look (glUniform on program 0 is a harmless error,
@@ -165,6 +168,10 @@ struct Renderer::Impl {
     if (fxaaProgram) {
       fxaaProgram.use();
       fxaaProgram.setScene(kSceneTextureUnit, settings.width, settings.height);
+    }
+    if (compositeProgram) {
+      compositeProgram.use();
+      compositeProgram.setFigureUnit(kSceneTextureUnit);
     }
     glUseProgram(0);
   }
@@ -375,18 +382,33 @@ struct Renderer::Impl {
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
 
-  void mainPass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
-    glBindFramebuffer(GL_FRAMEBUFFER, targets.scene());
-    glViewport(0, 0, settings.width, settings.height);
-    glClearColor(0, 0, 0, 0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kShadowMapUnit));
-    glBindTexture(GL_TEXTURE_2D, shadowMap.texture());
+  // Where the figure can be on the image, in GL's pixels (from the bottom left), padded by two
+  // pixels: the projected corners of its posed boxes. The whole image when a corner is behind the
+  // camera, or with frame triads (they reach past the figure); empty when it has no meshes.
+  PixelRect figureRect(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) const {
+    const PixelRect whole{0, 0, settings.width, settings.height};
+    if (settings.showFrames) return whole;
+    const geometry::Bounds b = posedBounds(X_WL);
+    if (b.empty()) return {};
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d c((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
+                              (i & 4) ? b.max.z() : b.min.z());
+      const Eigen::Vector4d p = f.viewProjection * c.homogeneous();
+      if (!(p.w() > 1e-9)) return whole;
+      const Eigen::Vector2d pixel((0.5 * p.x() / p.w() + 0.5) * settings.width,
+                                  (0.5 * p.y() / p.w() + 0.5) * settings.height);
+      lo = lo.cwiseMin(pixel);
+      hi = hi.cwiseMax(pixel);
+    }
+    const auto clampTo = [](double v, int n) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n))); };
+    const int x0 = clampTo(std::floor(lo.x()) - 2, settings.width), x1 = clampTo(std::ceil(hi.x()) + 2, settings.width);
+    const int y0 = clampTo(std::floor(lo.y()) - 2, settings.height), y1 = clampTo(std::ceil(hi.y()) + 2, settings.height);
+    return {x0, y0, x1 - x0, y1 - y0};
+  }
 
+  void figurePass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
     if (settings.backFaceCulling) glEnable(GL_CULL_FACE);  // a third less time with 4x MSAA
-    // The figure first, so that early depth tests spare the ground's and background's shading.
     meshProgram.use();
     meshProgram.setViewProjection(f.viewProjection);
     meshProgram.lighting().setFrame(f, shadowMap.size());
@@ -420,10 +442,11 @@ struct Renderer::Impl {
     }
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);
+  }
 
+  void groundAndBackgroundPass(const FrameSetup& f) {
     if (settings.ground) {
       glBindVertexArray(emptyVao.id());
-      boundVao = emptyVao.id();
       if (settings.transparentBackground) {  // premultiplied alpha over the cleared (0, 0, 0, 0)
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -446,15 +469,68 @@ struct Renderer::Impl {
     if (!settings.transparentBackground) {  // wherever nothing was drawn (depth still 1)
       backgroundProgram.use();
       glBindVertexArray(emptyVao.id());
-      boundVao = emptyVao.id();
       glDepthFunc(GL_LEQUAL);
       glDepthMask(GL_FALSE);
       glDrawArrays(GL_TRIANGLES, 0, 3);
       glDepthMask(GL_TRUE);
       glDepthFunc(GL_LESS);
     }
+  }
 
-    if (settings.showFrames) framesPass(X_WL, f);
+  // The resolved figure layer over the ground and background, within `rect`.
+  void compositePass(const PixelRect& rect) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect.x, rect.y, rect.width, rect.height);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    compositeProgram.use();
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kSceneTextureUnit));
+    glBindTexture(GL_TEXTURE_2D, targets.figureTexture());
+    glBindVertexArray(emptyVao.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+  }
+
+  void mainPass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kShadowMapUnit));
+    glBindTexture(GL_TEXTURE_2D, shadowMap.texture());
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.scene());
+    glViewport(0, 0, settings.width, settings.height);
+    glClearColor(0, 0, 0, 0);
+    // An opaque background is drawn wherever nothing else is, so every sample's colour is written
+    // this frame: only depth needs clearing (a full-size memset fewer).
+    const GLbitfield clear =
+        settings.transparentBackground ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT;
+    PixelRect rect{0, 0, settings.width, settings.height};
+    if (targets.layered()) {  // MSAA: the figure alone, multisampled, within its rectangle
+      rect = figureRect(X_WL, f);
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(rect.x, rect.y, rect.width, rect.height);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // the layer is transparent around it
+    } else {
+      glClear(clear);
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    // The figure first, so that early depth tests spare the ground's and background's shading.
+    if (!rect.empty()) figurePass(X_WL, f);
+    if (targets.layered()) {
+      if (settings.showFrames) framesPass(X_WL, f);
+      glDisable(GL_SCISSOR_TEST);
+      if (!rect.empty()) targets.resolveFigure(rect);
+      glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
+      glClear(clear);
+      glEnable(GL_DEPTH_TEST);
+    }
+    groundAndBackgroundPass(f);
+    if (targets.layered()) {
+      if (!rect.empty()) compositePass(rect);
+    } else if (settings.showFrames) {
+      framesPass(X_WL, f);
+    }
     glBindVertexArray(0);
     glDisable(GL_DEPTH_TEST);
   }

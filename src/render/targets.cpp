@@ -22,6 +22,19 @@ Renderbuffer makeRenderbuffer(GLenum format, int width, int height, int samples)
   return rb;
 }
 
+// A single-sample RGBA8 texture, bilinear, clamped to its edges.
+Texture makeColorTexture(int width, int height) {
+  Texture texture = Texture::create();
+  glBindTexture(GL_TEXTURE_2D, texture.id());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return texture;
+}
+
 }  // namespace
 
 int ShadowMap::sizeFor(const Settings& settings) {
@@ -74,7 +87,14 @@ RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
       checkFramebuffer(GL_FRAMEBUFFER, "output");
       break;
     case AntiAliasing::Msaa: {
+      outputDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, outputDepth_.id());
       checkFramebuffer(GL_FRAMEBUFFER, "output");
+      figureColor_ = makeColorTexture(w, h);
+      figureFbo_ = Framebuffer::create();
+      glBindFramebuffer(GL_FRAMEBUFFER, figureFbo_.id());
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, figureColor_.id(), 0);
+      checkFramebuffer(GL_FRAMEBUFFER, "figure layer");
       GLint maxSamples = 0;
       glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
       const int samples = std::min(kMsaaSamples, static_cast<int>(maxSamples));
@@ -91,14 +111,7 @@ RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
     }
     case AntiAliasing::Fxaa:
       checkFramebuffer(GL_FRAMEBUFFER, "output");
-      sceneColor_ = Texture::create();
-      glBindTexture(GL_TEXTURE_2D, sceneColor_.id());
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      glBindTexture(GL_TEXTURE_2D, 0);
+      sceneColor_ = makeColorTexture(w, h);
       sceneDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
       sceneFbo_ = Framebuffer::create();
       glBindFramebuffer(GL_FRAMEBUFFER, sceneFbo_.id());
@@ -128,11 +141,7 @@ void RenderTargets::resolve(const FxaaProgram& fxaa, GLuint emptyVao) const {
   switch (antiAliasing_) {
     case AntiAliasing::None:
       break;
-    case AntiAliasing::Msaa:
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, outputFbo_.id());
-      glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                        GL_NEAREST);
+    case AntiAliasing::Msaa:  // composited by the renderer (resolveFigure)
       break;
     case AntiAliasing::Fxaa:
       glBindFramebuffer(GL_FRAMEBUFFER, outputFbo_.id());
@@ -145,6 +154,13 @@ void RenderTargets::resolve(const FxaaProgram& fxaa, GLuint emptyVao) const {
       glBindVertexArray(0);
       break;
   }
+}
+
+void RenderTargets::resolveFigure(const PixelRect& r) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, figureFbo_.id());
+  const int x1 = r.x + r.width, y1 = r.y + r.height;
+  glBlitFramebuffer(r.x, r.y, x1, y1, r.x, r.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 PassTargets::PassTargets(int width, int height, PassSet passes) : width_(width), height_(height) {

@@ -1,8 +1,8 @@
 #pragma once
 // Where the passes draw: the key light's shadow map, the scene target for the chosen
-// anti-aliasing (4x multisampled renderbuffers, a texture for FXAA, or the output itself), the
-// single-sample output that is read back, the resolve from the one into the other, and the
-// single-sample targets of depth, ids and normals.
+// anti-aliasing (4x multisampled renderbuffers for the figure alone, a texture for FXAA, or the
+// output itself), the single-sample output that is read back, the resolve from the one into the
+// other, and the single-sample targets of depth, ids and normals.
 #include "render/gl.hpp"
 #include "render/gl_objects.hpp"
 #include "render/passes.hpp"
@@ -11,8 +11,15 @@
 
 namespace articula::render {
 
-// The texture unit from which the FXAA resolve samples the scene.
+// The texture unit from which the FXAA resolve samples the scene, and the MSAA composite the
+// figure layer.
 constexpr int kSceneTextureUnit = 0;
+
+// A rectangle of pixels, GL's way: x, y from the bottom-left corner.
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+};
 
 // A square depth texture sampled with depth comparison (outside it: lit), and its framebuffer.
 class ShadowMap {
@@ -44,10 +51,21 @@ class RenderTargets {
   // "GL: framebuffer '...' is incomplete ...").
   RenderTargets(int width, int height, AntiAliasing antiAliasing);
 
-  // The framebuffer the scene is drawn into (with depth).
+  // The framebuffer the figure is drawn into (with depth): with MSAA the multisampled figure
+  // layer, otherwise the one the whole scene is drawn into.
   GLuint scene() const;
-  // Makes the output hold the final image: a multisample blit, or the FXAA pass drawn with
-  // `fxaa` over `emptyVao` (the full-screen triangle makes its vertices from gl_VertexID).
+  // With MSAA only the figure is multisampled: the ground and the background need no more than
+  // one sample (their edges are the figure's, the grid is anti-aliased in its shader), so they
+  // are drawn into the single-sample output (with a depth buffer of its own), and the resolved
+  // figure layer is composited over them.
+  bool layered() const { return antiAliasing_ == AntiAliasing::Msaa; }
+  // The framebuffer the ground and background are drawn into (with depth).
+  GLuint ground() const { return layered() ? outputFbo_.id() : scene(); }
+  // With MSAA: resolves `rect` of the figure layer into figureTexture() (premultiplied RGBA8).
+  void resolveFigure(const PixelRect& rect) const;
+  GLuint figureTexture() const { return figureColor_.id(); }
+  // Makes the output hold the final image: the FXAA pass drawn with `fxaa` over `emptyVao` (the
+  // full-screen triangle makes its vertices from gl_VertexID); nothing otherwise.
   void resolve(const FxaaProgram& fxaa, GLuint emptyVao) const;
   // The single-sample RGBA8 framebuffer that holds the final image.
   GLuint output() const { return outputFbo_.id(); }
@@ -56,8 +74,8 @@ class RenderTargets {
   int width_ = 0, height_ = 0;
   AntiAliasing antiAliasing_ = AntiAliasing::None;
   Renderbuffer msaaColor_, msaaDepth_, outputColor_, outputDepth_, sceneDepth_;
-  Texture sceneColor_;
-  Framebuffer msaaFbo_, sceneFbo_, outputFbo_;
+  Texture sceneColor_, figureColor_;
+  Framebuffer msaaFbo_, sceneFbo_, outputFbo_, figureFbo_;
 };
 
 // The targets of the depth, ids and normals pass: single-sample renderbuffers, one colour
