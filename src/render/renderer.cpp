@@ -102,6 +102,10 @@ struct Renderer::Impl {
   std::optional<geometry::Bounds> stage;
   std::vector<JointAxis> jointAxes;
   std::vector<double> frameLengths;  // by link; 0 or missing: the default
+  // What the shadow map was last drawn from (shadowMapHolds); cleared by setInstances.
+  bool shadowValid = false;
+  std::vector<Eigen::Isometry3d> shadowPoses;
+  Eigen::Matrix4d shadowClip = Eigen::Matrix4d::Zero();
 
   explicit Impl(const Settings& s) : context(createGlContext(s.gl, &skippedGlBackends)), settings(s) {
     if (s.width <= 0 || s.height <= 0)
@@ -260,6 +264,23 @@ struct Renderer::Impl {
     }
     glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(offsetBytes));
+  }
+
+  // Whether the shadow map already holds this frame's: the same link poses and light frustum as
+  // the frame that drew it (a held pose under a still camera; the key light follows the camera),
+  // and the same instances. Remembers them otherwise, for the next frame.
+  bool shadowMapHolds(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
+    const auto samePoses = [&] {
+      if (shadowPoses.size() != X_WL.size()) return false;
+      for (std::size_t i = 0; i < X_WL.size(); ++i)
+        if (!(shadowPoses[i].matrix().array() == X_WL[i].matrix().array()).all()) return false;
+      return true;
+    };
+    if (shadowValid && shadowClip == f.shadowClip && samePoses()) return true;
+    shadowPoses.assign(X_WL.begin(), X_WL.end());
+    shadowClip = f.shadowClip;
+    shadowValid = true;
+    return false;
   }
 
   void shadowPass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
@@ -592,7 +613,7 @@ struct Renderer::Impl {
   }
 
   void drawColorPasses(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
-    if (settings.shadows) shadowPass(X_WL, f);
+    if (settings.shadows && !shadowMapHolds(X_WL, f)) shadowPass(X_WL, f);
     mainPass(X_WL, f);
     targets.resolve(fxaaProgram, emptyVao.id());
   }
@@ -670,6 +691,7 @@ void Renderer::setInstances(std::vector<Instance> instances) {
   }
   impl_->instances = std::move(instances);
   impl_->rebuildItems();
+  impl_->shadowValid = false;
 }
 
 void Renderer::setStageBounds(const geometry::Bounds& world) {
