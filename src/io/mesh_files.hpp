@@ -18,16 +18,18 @@
 #include <string_view>
 #include <vector>
 
+#include "common/input_file.hpp"
+
 namespace Assimp {
 class IOSystem;
 }
 
 namespace articula::io {
 
-// The most bytes read from any one file for a mesh (the mesh file or a file it refers to): 1 GiB,
-// 500 times the largest mesh of the UR and Panda descriptions (2 MB). The whole file is held in
-// memory while assimp imports it.
-inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t{1} << 30;
+// The most bytes read from any one file for a mesh (the mesh file or a file it refers to): the
+// limit on every file articula reads whole (common/input_file.hpp), 500 times the largest mesh
+// of the UR and Panda descriptions (2 MB). The whole file is held in memory while assimp imports it.
+inline constexpr std::uint64_t kMaxMeshFileBytes = kMaxInputFileBytes;
 
 // What MeshFiles::read found.
 struct MeshFileRead {
