@@ -56,6 +56,7 @@ struct RenderOptions {
   std::optional<std::string> frames;  // "A-B", "A-BxS", lists; default the whole clip
   int width = 1280, height = 720;
   std::string aa = "msaa";            // none | msaa | fxaa
+  std::optional<double> lod;          // --lod: render::Settings::lodPixels; default 0 (off)
   int pngLevel = -1;                  // -1: the measured default
   std::string background = "default"; // default | transparent
   std::optional<std::string> showFrames;  // --show-frames: "" every link, else "LINK,..."

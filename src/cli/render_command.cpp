@@ -532,6 +532,7 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   settings.width = options.width;
   settings.height = options.height;
   settings.aa = parseAa(options.aa);
+  if (options.lod) settings.lodPixels = *options.lod;
   settings.transparentBackground = options.background == "transparent";
   settings.showFrames = options.showFrames.has_value();
   settings.frameLinks = shownFrames;

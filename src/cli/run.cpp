@@ -1,10 +1,12 @@
 #include "cli/run.hpp"
 
+#include <cmath>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <exception>
@@ -102,6 +104,17 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   renderCmd->add_option("--frames", render.frames, "frames to render: A-B, A-BxS, N, or a comma list [all]");
   renderCmd->add_option("--size", size, "image size WxH [1280x720]");
   renderCmd->add_option("--aa", render.aa, "anti-aliasing [msaa]")->check(CLI::IsMember({"none", "msaa", "fxaa"}));
+  renderCmd->add_option("--lod", render.lod,
+                        "levels of detail: draw each mesh part simplified as far as its shape stays within PIXELS "
+                        "of the image; 0 draws every triangle [0]")
+      ->type_name("PIXELS")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            return end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= 0 && v <= 16 ? std::string() : "must be a number of pixels from 0 to 16";
+          },
+          "0-16"));
   renderCmd->add_option("--png-level", render.pngLevel, "zlib level 0-9 [measured default]")->check(CLI::Range(0, 9));
   renderCmd->add_option("--background", render.background, "background [default]")
       ->check(CLI::IsMember({"default", "transparent"}));

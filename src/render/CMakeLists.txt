@@ -1,5 +1,5 @@
 articula_module(render PUBLIC_DEPS articula::geometry articula::image articula::common Eigen3::Eigen
-  PRIVATE_DEPS OpenGL::EGL)
+  PRIVATE_DEPS OpenGL::EGL meshoptimizer::meshoptimizer)
 
 # The GL entry points come from a glad loader generated into the build tree (never committed):
 # each back end fills its pointers through its own get-proc-address, so nothing links libGL,

@@ -95,6 +95,20 @@ GpuMesh uploadMesh(const geometry::Mesh& mesh) {
                                     std::to_string(part.positions.size()) + " vertices");
       indices.push_back(base + part.indices[i]);
     }
+    const auto first = static_cast<std::uint32_t>(range.offsetBytes / sizeof(std::uint32_t));
+    const auto count = static_cast<std::uint32_t>(range.count);
+    const bool smearable = part.texture >= 0 || !part.colors.empty();
+    range.lods = smearable ? std::vector<LodLevel>{{first, count, 0.0f, 0.0f}}
+                           : buildLods(part.positions, part.normals, base, indices, first, count);
+    if (!part.positions.empty()) {
+      Eigen::Vector3f lo = part.positions.front(), hi = lo;
+      for (const Eigen::Vector3f& p : part.positions) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      range.center = 0.5f * (lo + hi);
+      for (const Eigen::Vector3f& p : part.positions) range.radius = std::max(range.radius, (p - range.center).norm());
+    }
     gpu.parts.push_back(range);
   }
   for (const image::Image& image : mesh.textures) gpu.textures.push_back(uploadTexture(image));

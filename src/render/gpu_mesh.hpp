@@ -9,6 +9,7 @@
 #include "geometry/mesh.hpp"
 #include "render/gl.hpp"
 #include "render/gl_objects.hpp"
+#include "render/lod.hpp"
 
 namespace articula::render {
 
@@ -23,6 +24,12 @@ struct GpuMesh {
     bool material = false;
     int texture = -1;  // index into GpuMesh::textures, or -1 (the renderer's white texel)
     float metallic = geometry::kDefaultMetallic, roughness = geometry::kDefaultRoughness;
+    // Levels of detail (render/lod.hpp), lods[0] being count and offsetBytes above; one level only
+    // for a part with a texture or vertex colours, whose simplification would smear them.
+    std::vector<LodLevel> lods;
+    // A sphere around the part's vertices, model frame: where the levels' errors are measured from.
+    Eigen::Vector3f center = Eigen::Vector3f::Zero();
+    float radius = 0;
   };
   // Attribute 0: position, 1: normal (vec3 each, model frame); with a material part also
   // 2: texture coordinates (vec2, t = 0 at the image's top row, as uploaded) and 3: vertex colour
@@ -35,7 +42,8 @@ struct GpuMesh {
   geometry::Bounds bounds;        // of the CPU mesh, model frame
 };
 
-// Uploads the mesh into the current context (a part without normals gets +z). Triangles only: a
+// Uploads the mesh into the current context (a part without normals gets +z), with each part's
+// levels of detail. Triangles only: a
 // part's trailing indices that make no whole triangle are dropped. A mesh whose parts are all
 // plain keeps the position-and-normal layout, so drawing it costs what it did before textures.
 // Throws std::invalid_argument ("render: mesh index ... out of range ...") for an index past its

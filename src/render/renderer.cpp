@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+#include <Eigen/SVD>
 #include <stdexcept>
 
 #include "geometry/frame_setup.hpp"
@@ -13,6 +15,7 @@
 #include "render/gl_context.hpp"
 #include "render/gl_objects.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/lod.hpp"
 #include "render/look.hpp"
 #include "render/programs.hpp"
 #include "render/readback.hpp"
@@ -40,8 +43,6 @@ constexpr int kBaseColorUnit = 2;
 // One glDrawElements: a mesh part on a link, everything but the link pose resolved in advance.
 struct DrawItem {
   GLuint vao = 0;
-  GLsizei count = 0;
-  std::size_t offsetBytes = 0;
   int link = 0;
   Eigen::Matrix4d X_LM = Eigen::Matrix4d::Identity();
   Eigen::Matrix3d normal_LM =
@@ -52,6 +53,17 @@ struct DrawItem {
   bool material = false;
   GLuint texture = 0;
   float shininess = kShininess, metallic = 0.0f;
+  // Levels of detail (lods[0] is the part itself), the part's sphere in the mesh frame and
+  // the largest stretch of X_LM: a level's error in metres is at most error * scale.
+  std::vector<LodLevel> lods;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0, scale = 1;
+  // This frame's levels: for the camera (colour and the other passes alike, so that ids and depth
+  // outline what the colour shows) and for the shadow map.
+  std::size_t viewLod = 0, shadowLod = 0;
+
+  GLsizei countOf(std::size_t lod) const { return static_cast<GLsizei>(lods[lod].indexCount); }
+  std::size_t offsetOf(std::size_t lod) const { return lods[lod].firstIndex * sizeof(std::uint32_t); }
 };
 
 }  // namespace
@@ -83,6 +95,7 @@ struct Renderer::Impl {
 
   std::vector<Instance> instances;
   std::vector<DrawItem> items;
+  std::size_t drawnTriangles = 0;  // the last frame's, through the camera (chooseLods)
   int maxLink = -1;
   std::optional<geometry::Bounds> stage;
   std::vector<JointAxis> jointAxes;
@@ -193,8 +206,10 @@ struct Renderer::Impl {
         if (part.count == 0) continue;
         DrawItem item;
         item.vao = mesh.vao.id();
-        item.count = part.count;
-        item.offsetBytes = part.offsetBytes;
+        item.lods = part.lods;
+        item.center = (attachment.X_LM * part.center.cast<double>());
+        item.scale = Eigen::JacobiSVD<Eigen::Matrix3d>(A).singularValues()(0);
+        item.radius = static_cast<double>(part.radius) * item.scale;
         item.link = attachment.link;
         item.X_LM = attachment.X_LM.matrix();
         item.normal_LM = A.inverse().transpose();
@@ -285,7 +300,7 @@ struct Renderer::Impl {
       glFrontFace(item.mirrored ? GL_CW : GL_CCW);
       shadowProgram.setLightModelViewProjection(
           f.shadowClip * X_WL[static_cast<std::size_t>(item.link)].matrix() * item.X_LM);
-      drawElements(boundVao, item.vao, item.count, item.offsetBytes);
+      drawElements(boundVao, item.vao, item.countOf(item.shadowLod), item.offsetOf(item.shadowLod));
     }
     glFrontFace(GL_CCW);
     glCullFace(GL_BACK);
@@ -437,7 +452,7 @@ struct Renderer::Impl {
       }
       drawMeshItem(item.material ? materialProgram : meshProgram, boundVao, X_WL_i.matrix() * item.X_LM,
                    X_WL_i.linear() * item.normal_LM, item.color, item.mirrored, item.vao,
-                   item.count, item.offsetBytes);
+                   item.countOf(item.viewLod), item.offsetOf(item.viewLod));
     }
     if (materialInUse) {
       glBindTexture(GL_TEXTURE_2D, 0);
@@ -562,7 +577,7 @@ struct Renderer::Impl {
       passesProgram.setNormalMatrix(X_WL_i.linear() * item.normal_LM);
       passesProgram.setId(static_cast<unsigned>(item.link) + 1);
       glFrontFace(item.mirrored ? GL_CW : GL_CCW);
-      drawElements(boundVao, item.vao, item.count, item.offsetBytes);
+      drawElements(boundVao, item.vao, item.countOf(item.viewLod), item.offsetOf(item.viewLod));
     }
     glFrontFace(GL_CCW);
     glDisable(GL_CULL_FACE);
@@ -594,6 +609,24 @@ struct Renderer::Impl {
                                   " link poses were given");
   }
 
+  // Each item's coarsest level whose error stays within settings.lodPixels on the image and
+  // within as many texels on the shadow map, measured where the part comes nearest.
+  void chooseLods(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
+    drawnTriangles = 0;
+    for (DrawItem& item : items) {
+      item.viewLod = item.shadowLod = 0;
+      if (settings.lodPixels > 0 && item.lods.size() > 1) {
+        const Eigen::Vector3d c = X_WL[static_cast<std::size_t>(item.link)] * item.center;
+        const double maxPixels = settings.lodPixels / item.scale;  // the levels' errors are in model units
+        item.viewLod = chooseLod(item.lods, pixelsPerUnit(f.viewProjection, settings.width, settings.height, c, item.radius),
+                                 maxPixels);
+        item.shadowLod = chooseLod(item.lods, pixelsPerUnit(f.shadowClip, shadowMap.size(), shadowMap.size(), c, item.radius),
+                                   maxPixels);
+      }
+      drawnTriangles += item.lods[item.viewLod].indexCount / 3;
+    }
+  }
+
   void drawColorPasses(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
     if (settings.shadows && !shadowMapHolds(X_WL, f)) shadowPass(X_WL, f);
     mainPass(X_WL, f);
@@ -611,7 +644,9 @@ struct Renderer::Impl {
       throw std::invalid_argument("render: draw(image) draws colour, which these settings leave out");
     checkPoses(X_WL);
     context->makeCurrent();
-    drawColorPasses(X_WL, setUpFrame(X_WL, camera));
+    const FrameSetup f = setUpFrame(X_WL, camera);
+    chooseLods(X_WL, f);
+    drawColorPasses(X_WL, f);
     readBack(out);
     finishFrame();
   }
@@ -620,6 +655,7 @@ struct Renderer::Impl {
     checkPoses(X_WL);
     context->makeCurrent();
     const FrameSetup f = setUpFrame(X_WL, camera);
+    chooseLods(X_WL, f);
     const bool color = settings.passes.has(Pass::Color), others = settings.passes.anyBesidesColor();
     // Everything is drawn before anything is read back: a read-back waits for the rasteriser, and
     // llvmpipe rasterises the colour on its threads while this one sets up the other passes.
@@ -647,6 +683,9 @@ const std::string& Renderer::glVersion() const {
 }
 const GlContext& Renderer::context() const {
   return *impl_->context;
+}
+std::size_t Renderer::drawnTriangles() const {
+  return impl_->drawnTriangles;
 }
 const std::vector<std::string>& Renderer::skippedGlBackends() const {
   return impl_->skippedGlBackends;

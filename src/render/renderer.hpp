@@ -43,6 +43,11 @@ struct Settings {
   // What draw() makes of a frame (render/passes.hpp). Depth, ids and normals see the figure's
   // meshes only: the ground, the background and the frame triads are 0 in them.
   PassSet passes{Pass::Color};
+  // Levels of detail: each mesh part is drawn at the coarsest of its simplified levels
+  // (render/lod.hpp) whose geometric error is at most this many pixels where the part comes
+  // nearest the camera (and as many texels on the shadow map). 0 (the default): the meshes as
+  // loaded, every triangle, so that frames stay what goldens and earlier versions hold.
+  double lodPixels = 0;
 };
 
 // One frame's passes, each settings().width x height, rows top-down (as image::Image).
@@ -99,6 +104,9 @@ class Renderer {
   // The back ends that auto passed over before it found this one, one line each (e.g.
   // "egl-device: no hardware EGL device (1 software device)"); empty for a named back end.
   const std::vector<std::string>& skippedGlBackends() const;
+  // How many of the figure's triangles the last draw() sent through the camera, after the levels
+  // of detail were chosen (frame triads not counted).
+  std::size_t drawnTriangles() const;
 
   // Uploads a mesh once; returns its index for Instance::mesh. A mesh with no triangles is allowed
   // (it draws nothing); an index past its part's vertices throws std::invalid_argument.

@@ -1,0 +1,208 @@
+// Levels of detail (render/lod.hpp): what the simplifier makes of a mesh, checked against an
+// independent measure of the distance between the surfaces, and what the renderer draws with them.
+#include "render/lod.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+
+#include "geometry/frame_setup.hpp"
+#include "geometry/mesh.hpp"
+#include "render/renderer.hpp"
+#include "render/render_test_support.hpp"
+
+namespace articula::render {
+namespace {
+
+// The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5), and the
+// barycentric weights of b and c in it.
+Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denominator = 1 / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+// The largest distance from a vertex of `part` to the surface of the triangles `level` (brute
+// force): the one-sided Hausdorff distance measured at the part's vertices.
+double farthestVertex(const geometry::MeshPart& part, const std::vector<std::uint32_t>& level) {
+  double farthest = 0;
+  for (const Eigen::Vector3f& vertex : part.positions) {
+    const Eigen::Vector3d p = vertex.cast<double>();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t + 2 < level.size(); t += 3) {
+      const Eigen::Vector3d q = closestOnTriangle(p, part.positions[level[t]].cast<double>(),
+                                                  part.positions[level[t + 1]].cast<double>(),
+                                                  part.positions[level[t + 2]].cast<double>());
+      nearest = std::min(nearest, (q - p).norm());
+    }
+    farthest = std::max(farthest, nearest);
+  }
+  return farthest;
+}
+
+std::vector<LodLevel> levelsOf(const geometry::MeshPart& part, std::vector<std::uint32_t>& indices) {
+  indices = part.indices;
+  return buildLods(part.positions, part.normals, 0, indices, 0, static_cast<std::uint32_t>(part.indices.size()));
+}
+
+TEST(Lod, ADenseSphereHalvesLevelByLevelWithinTheErrorEachLevelReports) {
+  const geometry::Mesh sphere = geometry::makeSphere(0.5, 128, 64);  // 16,128 triangles
+  const geometry::MeshPart& part = sphere.parts[0];
+  std::vector<std::uint32_t> indices;
+  const std::vector<LodLevel> levels = levelsOf(part, indices);
+  ASSERT_GE(levels.size(), 2u);
+  EXPECT_EQ(levels[0].firstIndex, 0u);
+  EXPECT_EQ(levels[0].indexCount, part.indices.size());
+  EXPECT_EQ(levels[0].error, 0.0f);
+  for (std::size_t k = 1; k < levels.size(); ++k) {
+    SCOPED_TRACE("level " + std::to_string(k));
+    const LodLevel& level = levels[k];
+    // About half the triangles of the level before, and never fewer than the floor.
+    EXPECT_LE(level.indexCount, levels[k - 1].indexCount * 85 / 100);
+    EXPECT_GE(level.indexCount, levels[k - 1].indexCount * 40 / 100);
+    EXPECT_GE(level.indexCount / 3, kMinLodTriangles);
+    EXPECT_GT(level.error, levels[k - 1].error);
+    ASSERT_LE(level.firstIndex + level.indexCount, indices.size());
+    const std::vector<std::uint32_t> triangles(indices.begin() + level.firstIndex,
+                                               indices.begin() + level.firstIndex + level.indexCount);
+    // Every vertex is one of the sphere's: a level is an index list over the same vertex buffer.
+    for (const std::uint32_t i : triangles) ASSERT_LT(i, part.positions.size());
+    // Measured independently: no vertex of the sphere is farther from the level's surface than
+    // the error the level reports (the simplifier's estimate alone was 2.5 times too small here).
+    const double measured = farthestVertex(part, triangles);
+    EXPECT_LE(measured, static_cast<double>(level.error)) << "reported " << level.error;
+    // Nor is it wildly loose: within a factor of 4 of the measured distance.
+    EXPECT_GE(measured * 4, static_cast<double>(level.error));
+    EXPECT_LE(level.normalSpread, kMaxLodNormalSpread);
+  }
+}
+
+TEST(Lod, ACoarseCapsuleWithSmoothNormalsKeepsEveryTriangle) {
+  // 16 sides with smooth normals: any collapse joins normals farther apart than the sides' own
+  // (the darker band that an early version drew down the walker's arms).
+  const geometry::Mesh capsule = geometry::makeCapsule(0.05, 1.0, 16, 4);
+  const geometry::MeshPart& part = capsule.parts[0];
+  std::vector<std::uint32_t> indices;
+  const std::vector<LodLevel> levels = levelsOf(part, indices);
+  EXPECT_GT(levels[0].normalSpread, kMaxLodNormalSpread);  // neighbouring sides are 22.5 degrees apart
+  EXPECT_EQ(levels.size(), 1u);
+}
+
+TEST(Lod, ASmallPartHasOneLevel) {
+  const geometry::Mesh box = geometry::makeBox({1, 1, 1});  // 12 triangles
+  std::vector<std::uint32_t> indices;
+  const std::vector<LodLevel> levels = levelsOf(box.parts[0], indices);
+  ASSERT_EQ(levels.size(), 1u);
+  EXPECT_EQ(indices.size(), box.parts[0].indices.size());  // nothing appended
+}
+
+TEST(Lod, ChoosesTheCoarsestLevelWithinThePixels) {
+  const std::vector<LodLevel> levels{{0, 300, 0.0f, 0}, {300, 150, 0.001f, 0}, {450, 75, 0.004f, 0}};
+  EXPECT_EQ(chooseLod(levels, 100, 0.25), 1u);   // 0.1 and 0.4 pixels
+  EXPECT_EQ(chooseLod(levels, 1000, 0.25), 0u);  // 1 and 4 pixels
+  EXPECT_EQ(chooseLod(levels, 10, 0.25), 2u);    // 0.01 and 0.04 pixels
+  EXPECT_EQ(chooseLod(levels, std::numeric_limits<double>::infinity(), 0.25), 0u);
+  EXPECT_EQ(chooseLod(levels, 10, 0), 0u);
+}
+
+TEST(Lod, PixelsPerUnitIsTheProjectionAtTheSpheresNearestPoint) {
+  // A camera at the origin looking down -z with a 60 degree vertical field of view onto 640x480:
+  // at distance d a metre spans 240 / (d tan 30 deg) pixels.
+  const double f = 1 / std::tan(std::numbers::pi / 6);
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  P(0, 0) = f * 480.0 / 640.0;
+  P(1, 1) = f;
+  P(2, 2) = -1.02;
+  P(2, 3) = -0.2;
+  P(3, 2) = -1;
+  EXPECT_NEAR(pixelsPerUnit(P, 640, 480, Eigen::Vector3d(0, 0, -5), 1.0), 240 * f / 4, 1e-9);
+  EXPECT_NEAR(pixelsPerUnit(P, 640, 480, Eigen::Vector3d(3, 0, -5), 0.0), 240 * f / 5, 1e-9);
+  // The sphere reaches the camera's plane: no finite scale, so level 0.
+  EXPECT_TRUE(std::isinf(pixelsPerUnit(P, 640, 480, Eigen::Vector3d(0, 0, -1), 1.5)));
+  // Orthographic, 4 m tall on 480 pixels: 120 pixels a metre at any distance.
+  Eigen::Matrix4d O = Eigen::Matrix4d::Identity();
+  O(0, 0) = 2.0 / (4.0 * 640.0 / 480.0);
+  O(1, 1) = 2.0 / 4.0;
+  O(2, 2) = -0.1;
+  EXPECT_NEAR(pixelsPerUnit(O, 640, 480, Eigen::Vector3d(0, 0, -50), 2.0), 120, 1e-9);
+}
+
+// The renderer: a dense sphere (16,128 triangles) near and far, with and without levels of detail.
+struct SphereScene {
+  std::vector<Eigen::Isometry3d> X_WL{Eigen::Isometry3d::Identity()};
+  static geometry::Mesh mesh() { return geometry::makeSphere(0.3, 128, 64); }
+
+  static Renderer make(double lodPixels) {
+    Settings s;
+    s.width = 320;
+    s.height = 240;
+    s.gl = test::requestedGl();
+    s.lodPixels = lodPixels;
+    Renderer r(s);
+    const int sphere = r.addMesh(mesh());
+    Instance instance;
+    instance.mesh = sphere;
+    instance.attachment.X_LM = Eigen::Translation3d(0, 0, 0.3);
+    r.setInstances({instance});
+    geometry::Bounds stage;
+    stage.extend(Eigen::Vector3d(-1, -1, 0));
+    stage.extend(Eigen::Vector3d(1, 1, 0.6));
+    r.setStageBounds(stage);
+    return r;
+  }
+  static geometry::Camera cameraAt(double distance) {
+    geometry::Camera camera;
+    camera.position = Eigen::Vector3d(distance, 0, 0.3);
+    camera.target = Eigen::Vector3d(0, 0, 0.3);
+    return camera;
+  }
+};
+
+TEST(Lod, TheRendererDrawsFewerTrianglesFarAwayAndTheSamePicture) {
+  Renderer exact = SphereScene::make(0);
+  Renderer lod = SphereScene::make(1.0);
+  SphereScene scene;
+  const std::size_t triangles = SphereScene::mesh().triangleCount();
+  const geometry::Camera far = SphereScene::cameraAt(4.0);
+  const image::Image a = exact.draw(scene.X_WL, far);
+  EXPECT_EQ(exact.drawnTriangles(), triangles);
+  const image::Image b = lod.draw(scene.X_WL, far);
+  EXPECT_LE(lod.drawnTriangles(), triangles / 2);
+  // The same picture: at most 0.25% of the pixels more than 3/255 apart (the edge of the
+  // highlight moves by a fraction of a pixel), none more than a quarter of the range.
+  int over = 0, largest = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    const int d = std::abs(int{a.rgba[i]} - int{b.rgba[i]});
+    largest = std::max(largest, d);
+    if (d > 3) ++over;
+  }
+  EXPECT_LE(over, a.width * a.height / 400) << test::writeImage(a, "lod_exact") << " " << test::writeImage(b, "lod_levels");
+  EXPECT_LE(largest, 64);
+  // Close up (0.2 m from the sphere, 1,650 pixels a metre) the first level's error would show:
+  // every triangle is drawn.
+  lod.draw(scene.X_WL, SphereScene::cameraAt(0.5));
+  EXPECT_EQ(lod.drawnTriangles(), triangles);
+}
+
+}  // namespace
+}  // namespace articula::render
