@@ -12,7 +12,8 @@
 # frame 0 (from its sidecar) as MuJoCo's free camera. Then, for 4x multisampling and for none,
 # PAIRS (default 3) alternated pairs (A B, then B A) of the whole process at 1280x720, 120 frames:
 #   mujoco-record (under Xvfb; it writes raw RGB)  against  articula render -o frame_####.png,
-#   and against articula render -o - --stream-format rgb (raw RGB too: like with like);
+#   and against articula render -o - --stream-format rgb (raw RGB too: like with like),
+#   and against articula render --lod 0.5 -o frame_####.png (levels of detail, which are opt-in);
 # and the time to the first frame (one frame, whole process). Prints Markdown: frames/s, time to
 # the first frame, peak RSS (GNU time), each a median with its range, and the ratio
 # articula / MuJoCo taken pair by pair. Builds nothing: configure and build BUILD_DIR first.
@@ -75,7 +76,8 @@ for _ in $(seq 50); do [[ -s $data/display ]] && break; sleep 0.1; done
 export DISPLAY=:$(cat "$data/display")
 
 # Runs one whole process under GNU time; prints "WALL_SECONDS MAX_RSS_KIB FRAMES".
-# $1: mujoco-msaa, mujoco-none, png-msaa, png-none, raw-msaa or raw-none; $2: the frame count (120 or 1).
+# $1: mujoco-msaa, mujoco-none, png-msaa, png-none, raw-msaa, raw-none, lod-msaa or lod-none; $2: the
+# frame count (120 or 1).
 run() {
   local kind=$1 n=$2 what=${1%-*} aa=${1#*-}
   rm -rf "$out" && mkdir -p "$out"
@@ -87,6 +89,8 @@ run() {
       cmd=(mujoco-record "$data/heavy_arm_$aa.xml" "$duration" 30 "$out/frames.rgb") ;;
     png) cmd=("$articula" render "$data/heavy_arm.yaml" --allow-path "$data" --frames "0-$((n - 1))"
               --size "$size" --aa "$aa" -q -o "$out/frame_####.png") ;;
+    lod) cmd=("$articula" render "$data/heavy_arm.yaml" --allow-path "$data" --frames "0-$((n - 1))"
+              --size "$size" --aa "$aa" --lod 0.5 -q -o "$out/frame_####.png") ;;
     raw) cmd=(sh -c '"$@" > "$0"' "$out/frames.rgb" "$articula" render "$data/heavy_arm.yaml" --allow-path "$data"
               --frames "0-$((n - 1))" --size "$size" --aa "$aa" -q -o - --stream-format rgb) ;;
   esac
@@ -98,7 +102,7 @@ run() {
     exit 3
   fi
   local count
-  if [[ $what == png ]]; then
+  if [[ $what == png || $what == lod ]]; then
     count=$(find "$out" -name 'frame_*.png' | wc -l)
   else
     count=$(($(stat -c %s "$out/frames.rgb") / (width * height * 3)))
@@ -126,8 +130,8 @@ echo
 declare -A fps ttf rss ratio ttf_ratio
 for aa in msaa none; do
   for pair in $(seq "$pairs"); do
-    order=(mujoco png raw)
-    ((pair % 2)) || order=(raw png mujoco)
+    order=(mujoco png raw lod)
+    ((pair % 2)) || order=(lod raw png mujoco)
     declare -A wall=()
     for what in "${order[@]}"; do
       result=$(run "$what-$aa" "$frames")
@@ -140,7 +144,7 @@ for aa in msaa none; do
       ttf[$what-$aa]+="$first "
       wall[first-$what]=$first
     done
-    for what in png raw; do
+    for what in png raw lod; do
       ratio[$what-$aa]+="$(awk -v m="${wall[mujoco]}" -v a="${wall[$what]}" 'BEGIN {printf "%.3f", m / a}') "
       ttf_ratio[$what-$aa]+="$(awk -v m="${wall[first-mujoco]}" -v a="${wall[first-$what]}" 'BEGIN {printf "%.3f", m / a}') "
     done
@@ -157,11 +161,12 @@ echo "|---|---|---|---|---|---|---|"
 for aa in msaa none; do
   samples=4x
   [[ $aa == none ]] && samples=none
-  for what in mujoco png raw; do
+  for what in mujoco png raw lod; do
     case $what in
       mujoco) label="MuJoCo record, raw RGB" ;;
       png) label="articula, PNG frames" ;;
       raw) label="articula, raw RGB (\`-o -\`)" ;;
+      lod) label="articula, PNG frames, \`--lod 0.5\`" ;;
     esac
     r="-" tr="-"
     if [[ $what != mujoco ]]; then

@@ -29,6 +29,7 @@
 //     ffmpeg writing ALLOW_DIR/bench-video/clip.FORMAT (mp4 by default, at its default quality),
 //     timed until ffmpeg has finished and the file is in place. Prints one line "key=value ...":
 //     medians, the ratio to video / render only of each pair (median, min, max), the file's size.
+//   Every command reads ARTICULA_BENCH_LOD (pixels, as `render --lod`; unset: 0, every triangle).
 //   bench_render_stages profile SCENE WxH AA FRAMES REPEATS [ALLOW_DIR]
 //     where a frame's time goes (docs/PERFORMANCE.md, "Against MuJoCo (issue 20)"): renderers that
 //     each leave a part out (shadows, ground, figure, anti-aliasing), render only as in `stages`,
@@ -90,6 +91,8 @@ Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, 
   settings.passes = passes;
   settings.shadows = !without.shadows;
   settings.ground = !without.ground;
+  // Levels of detail, as `render --lod` (off unless ARTICULA_BENCH_LOD names the pixels).
+  if (const char* lod = std::getenv("ARTICULA_BENCH_LOD")) settings.lodPixels = std::atof(lod);
   render::Renderer renderer = pipeline::makeRenderer(sc, stage, settings);
   if (without.figure) renderer.setInstances({});
   pipeline::CameraRig rig(sc, stage, w, h);

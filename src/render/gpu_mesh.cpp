@@ -54,7 +54,7 @@ Texture uploadTexture(const image::Image& image) {
   return texture;
 }
 
-GpuMesh uploadMesh(const geometry::Mesh& mesh) {
+GpuMesh uploadMesh(const geometry::Mesh& mesh, bool levelsOfDetail) {
   GpuMesh gpu;
   gpu.bounds = geometry::bounds(mesh);
   const bool material = std::any_of(mesh.parts.begin(), mesh.parts.end(),
@@ -97,8 +97,8 @@ GpuMesh uploadMesh(const geometry::Mesh& mesh) {
     }
     const auto first = static_cast<std::uint32_t>(range.offsetBytes / sizeof(std::uint32_t));
     const auto count = static_cast<std::uint32_t>(range.count);
-    const bool smearable = part.texture >= 0 || !part.colors.empty();
-    range.lods = smearable ? std::vector<LodLevel>{{first, count, 0.0f, 0.0f}}
+    const bool smearable = part.texture >= 0 || !part.colors.empty();  // by the simplifier
+    range.lods = !levelsOfDetail || smearable ? std::vector<LodLevel>{{first, count, 0.0f, 0.0f}}
                            : buildLods(part.positions, part.normals, base, indices, first, count);
     if (!part.positions.empty()) {
       Eigen::Vector3f lo = part.positions.front(), hi = lo;

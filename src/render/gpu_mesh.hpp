@@ -43,12 +43,12 @@ struct GpuMesh {
 };
 
 // Uploads the mesh into the current context (a part without normals gets +z), with each part's
-// levels of detail. Triangles only: a
+// levels of detail if `levelsOfDetail` (else lods holds level 0 alone). Triangles only: a
 // part's trailing indices that make no whole triangle are dropped. A mesh whose parts are all
 // plain keeps the position-and-normal layout, so drawing it costs what it did before textures.
 // Throws std::invalid_argument ("render: mesh index ... out of range ...") for an index past its
 // part's vertices, or a texture index past the mesh's textures.
-GpuMesh uploadMesh(const geometry::Mesh& mesh);
+GpuMesh uploadMesh(const geometry::Mesh& mesh, bool levelsOfDetail = false);
 
 // An sRGB texture of the RGBA8 image (rows top-down: row 0 at t = 0), with mipmaps, trilinear
 // filtering, repeat wrapping and the largest anisotropy up to 16 where

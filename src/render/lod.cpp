@@ -11,16 +11,173 @@
 namespace articula::render {
 namespace {
 
-float normalSpread(std::span<const Eigen::Vector3f> normals, std::span<const std::uint32_t> indices) {
-  if (normals.empty()) return 0;
-  float smallestCos = 1;
-  for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
-    for (std::size_t e = 0; e < 3; ++e) {
-      const Eigen::Vector3f a = normals[indices[t + e]].normalized();
-      const Eigen::Vector3f b = normals[indices[t + (e + 1) % 3]].normalized();
-      smallestCos = std::min(smallestCos, a.dot(b));
+
+// The point of triangle abc closest to p, by the triangle's Voronoi regions (Ericson, Real-Time
+// Collision Detection, 5.1.5).
+Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double scale = 1 / (va + vb + vc);
+  return a + ab * (vb * scale) + ac * (vc * scale);
+}
+
+// Triangles in a uniform grid of cubic cells, for the distance from a point to their surface.
+class TriangleGrid {
+ public:
+  TriangleGrid(std::span<const Eigen::Vector3f> positions, std::span<const std::uint32_t> triangles)
+      : positions_(positions), triangles_(triangles) {
+    lo_ = hi_ = positions[triangles[0]].cast<double>();
+    for (const std::uint32_t i : triangles) {
+      lo_ = lo_.cwiseMin(positions[i].cast<double>());
+      hi_ = hi_.cwiseMax(positions[i].cast<double>());
     }
-  return std::acos(std::clamp(smallestCos, -1.0f, 1.0f));
+    // About as many cells on the longest side as the cube root of the triangles, times 4.
+    const double longest = std::max((hi_ - lo_).maxCoeff(), 1e-12);
+    const double perSide = std::clamp(4 * std::cbrt(static_cast<double>(triangles.size() / 3)), 1.0, 128.0);
+    cell_ = longest / perSide;
+    for (int k = 0; k < 3; ++k)
+      size_[k] = std::max(1, static_cast<int>(std::ceil((hi_[k] - lo_[k]) / cell_)));
+    cells_.resize(static_cast<std::size_t>(size_[0]) * static_cast<std::size_t>(size_[1]) *
+                  static_cast<std::size_t>(size_[2]));
+    for (std::uint32_t t = 0; t + 2 < triangles.size(); t += 3) {
+      Eigen::Vector3d a = positions[triangles[t]].cast<double>(), b = a;
+      for (std::uint32_t v = 1; v < 3; ++v) {
+        a = a.cwiseMin(positions[triangles[t + v]].cast<double>());
+        b = b.cwiseMax(positions[triangles[t + v]].cast<double>());
+      }
+      const Eigen::Vector3i from = cellOf(a), to = cellOf(b);
+      for (int z = from.z(); z <= to.z(); ++z)
+        for (int y = from.y(); y <= to.y(); ++y)
+          for (int x = from.x(); x <= to.x(); ++x) cells_[index(x, y, z)].push_back(t);
+    }
+  }
+
+  struct Nearest {
+    double distance = std::numeric_limits<double>::infinity();
+    std::uint32_t triangle = 0;  // the index of its first corner in the grid's triangle list
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  };
+
+  // The nearest point of the triangles to p: shells of cells around p's, until no cell farther out
+  // can hold a nearer one.
+  Nearest nearest(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3i c = cellOf(p);
+    Nearest best;
+    const int widest = std::max({size_[0], size_[1], size_[2]});
+    for (int r = 0; r <= widest; ++r) {
+      for (int z = c.z() - r; z <= c.z() + r; ++z)
+        for (int y = c.y() - r; y <= c.y() + r; ++y)
+          for (int x = c.x() - r; x <= c.x() + r; ++x) {
+            if (std::max({std::abs(x - c.x()), std::abs(y - c.y()), std::abs(z - c.z())}) != r) continue;
+            if (x < 0 || y < 0 || z < 0 || x >= size_[0] || y >= size_[1] || z >= size_[2]) continue;
+            for (const std::uint32_t t : cells_[index(x, y, z)]) {
+              const Eigen::Vector3d q = closestOnTriangle(p, corner(t, 0), corner(t, 1), corner(t, 2));
+              const double d = (q - p).norm();
+              if (d < best.distance) best = {d, t, q};
+            }
+          }
+      // Every cell beyond this shell is at least r cells' widths from p (p may lie outside the grid:
+      // its clamped cell is then nearer than p, which keeps the bound safe).
+      if (best.distance <= r * cell_) break;
+    }
+    return best;
+  }
+
+  Eigen::Vector3d corner(std::uint32_t t, std::uint32_t k) const { return positions_[triangles_[t + k]].cast<double>(); }
+  std::uint32_t vertex(std::uint32_t t, std::uint32_t k) const { return triangles_[t + k]; }
+
+ private:
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const {
+    Eigen::Vector3i c;
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp(static_cast<int>(std::floor((p[k] - lo_[k]) / cell_)), 0, size_[k] - 1);
+    return c;
+  }
+  std::size_t index(int x, int y, int z) const {
+    return (static_cast<std::size_t>(z) * static_cast<std::size_t>(size_[1]) + static_cast<std::size_t>(y)) *
+               static_cast<std::size_t>(size_[0]) +
+           static_cast<std::size_t>(x);
+  }
+
+  std::span<const Eigen::Vector3f> positions_;
+  std::span<const std::uint32_t> triangles_;
+  Eigen::Vector3d lo_, hi_;
+  double cell_ = 1;
+  int size_[3] = {1, 1, 1};
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+// The unit normal that interpolation across triangle t of `grid` gives at its point q.
+Eigen::Vector3d normalAt(const TriangleGrid& grid, std::span<const Eigen::Vector3f> normals, std::uint32_t t,
+                         const Eigen::Vector3d& q) {
+  const Eigen::Vector3d a = grid.corner(t, 0), b = grid.corner(t, 1), c = grid.corner(t, 2);
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double area = n.squaredNorm();
+  Eigen::Vector3d w(1.0 / 3, 1.0 / 3, 1.0 / 3);  // a degenerate triangle: its corners alike
+  if (area > 0) {
+    w.y() = (q - a).cross(c - a).dot(n) / area;
+    w.z() = (b - a).cross(q - a).dot(n) / area;
+    w.x() = 1 - w.y() - w.z();
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::uint32_t k = 0; k < 3; ++k) sum += w[k] * normals[grid.vertex(t, k)].cast<double>().normalized();
+  return sum.normalized();
+}
+
+struct Deviation {
+  double distance = 0;  // model units
+  double normal = 0;    // radians
+};
+
+// How far apart the surfaces of `part` and `level` (index lists over the same positions) are, and
+// how far apart the normals that each interpolates there, sampled both ways: each vertex of the
+// part that the level left out against the level's nearest point, and each level triangle's
+// centroid and edge midpoints against the part's nearest point.
+Deviation measuredDeviation(std::span<const Eigen::Vector3f> positions, std::span<const Eigen::Vector3f> normals,
+                            std::span<const std::uint32_t> part, const TriangleGrid& partGrid,
+                            std::span<const std::uint32_t> level) {
+  const TriangleGrid levelGrid(positions, level);
+  std::vector<bool> onLevel(positions.size(), false), seen(positions.size(), false);
+  for (const std::uint32_t i : level) onLevel[i] = true;
+  Deviation worst;
+  const auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+  };
+  for (const std::uint32_t i : part) {
+    if (onLevel[i] || seen[i]) continue;
+    seen[i] = true;
+    const TriangleGrid::Nearest q = levelGrid.nearest(positions[i].cast<double>());
+    worst.distance = std::max(worst.distance, q.distance);
+    if (!normals.empty())
+      worst.normal = std::max(worst.normal, angle(normals[i].cast<double>().normalized(),
+                                                  normalAt(levelGrid, normals, q.triangle, q.point)));
+  }
+  for (std::uint32_t t = 0; t + 2 < level.size(); t += 3) {
+    const Eigen::Vector3d a = levelGrid.corner(t, 0), b = levelGrid.corner(t, 1), c = levelGrid.corner(t, 2);
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d((a + b + c) / 3), Eigen::Vector3d((a + b) / 2),
+                                     Eigen::Vector3d((b + c) / 2), Eigen::Vector3d((c + a) / 2)}) {
+      const TriangleGrid::Nearest q = partGrid.nearest(p);
+      worst.distance = std::max(worst.distance, q.distance);
+      if (!normals.empty())
+        worst.normal = std::max(worst.normal, angle(normalAt(levelGrid, normals, t, p),
+                                                    normalAt(partGrid, normals, q.triangle, q.point)));
+    }
+  }
+  return worst;
 }
 
 }  // namespace
@@ -33,28 +190,25 @@ std::vector<LodLevel> buildLods(std::span<const Eigen::Vector3f> positions, std:
   if (normals.size() != positions.size()) normals = {};
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "positions are read as packed float triples");
   const float* xyz = positions.data()->data();
-  // The simplifier's errors are relative to the part's extent; this turns them into model units.
-  const float scale = meshopt_simplifyScale(xyz, positions.size(), sizeof(Eigen::Vector3f));
   std::vector<std::uint32_t> source(indices.begin() + first, indices.begin() + first + count);
   for (std::uint32_t& i : source) i -= base;
-  levels[0].normalSpread = normalSpread(normals, source);
+  const std::vector<std::uint32_t> part = source;
+  const TriangleGrid partGrid(positions, part);
   std::vector<std::uint32_t> simplified(source.size());
-  float error = 0;
   while (true) {
-    const std::size_t target = source.size() / 6 * 3;  // half the triangles
+    const std::size_t target = static_cast<std::size_t>(static_cast<double>(source.size()) * static_cast<double>(kLodStep)) / 3 * 3;
     if (target / 3 < kMinLodTriangles) break;
-    float levelError = 0;
-    // At most a tenth of the extent per level: the renderer draws a level only where its error is
-    // under a pixel, so coarser ones would rarely be drawn.
+    // At most a tenth of the extent per level, by the simplifier's own estimate: the renderer draws
+    // a level only where its error is under a few pixels, so coarser ones would rarely be drawn.
     const std::size_t kept =
         meshopt_simplify(simplified.data(), source.data(), source.size(), xyz, positions.size(),
-                         sizeof(Eigen::Vector3f), target, 0.1f, meshopt_SimplifyLockBorder, &levelError);
+                         sizeof(Eigen::Vector3f), target, 0.1f, meshopt_SimplifyLockBorder, nullptr);
     if (kept == 0 || kept > source.size() * 85 / 100) break;
     const std::span<const std::uint32_t> level(simplified.data(), kept);
-    const float spread = normalSpread(normals, level);
-    if (spread > kMaxLodNormalSpread) break;
-    error += kLodErrorMargin * levelError * scale;
-    levels.push_back({static_cast<std::uint32_t>(indices.size()), static_cast<std::uint32_t>(kept), error, spread});
+    const Deviation deviation = measuredDeviation(positions, normals, part, partGrid, level);
+    if (deviation.normal > static_cast<double>(kMaxLodNormalDeviation)) break;
+    levels.push_back({static_cast<std::uint32_t>(indices.size()), static_cast<std::uint32_t>(kept),
+                      static_cast<float>(deviation.distance), static_cast<float>(deviation.normal)});
     for (const std::uint32_t i : level) indices.push_back(base + i);
     source.assign(level.begin(), level.end());
   }

@@ -17,39 +17,41 @@ namespace articula::render {
 struct LodLevel {
   std::uint32_t firstIndex = 0;
   std::uint32_t indexCount = 0;
-  // How far the level's surface may lie from the part's, in model units (0 for the part itself):
-  // kLodErrorMargin times the simplifier's own estimate (the square root of the largest quadric
-  // error it accepted), summed over the cascade of levels.
+  // How far apart the level's surface and the part's are, in model units (0 for the part itself),
+  // measured both ways: the farthest vertex of the part from the level's triangles, and the
+  // farthest centroid or edge midpoint of the level's triangles from the part's.
   float error = 0;
-  // The widest angle (radians) between two corner normals of one of the level's triangles.
-  float normalSpread = 0;
+  // How far apart (radians) the normals interpolated across the level and across the part are at
+  // the same places, measured at the same samples as `error`.
+  float normalDeviation = 0;
 };
 
-// The simplifier's estimate measures distances to the planes of the part's triangles, not to the
-// triangles: on a dense sphere the farthest vertex of the part lay 2.5 times the estimate from the
-// first level's surface (measured, tests/render/lod_test.cpp). Levels report this multiple of it.
-inline constexpr float kLodErrorMargin = 3.0f;
+// Each level keeps about this fraction of the triangles of the one before: smaller steps than
+// halving let the cascade go further before kMaxLodNormalDeviation stops it.
+inline constexpr float kLodStep = 0.7f;
 
 // Parts with fewer than twice this many triangles keep level 0 alone; no level goes below it.
 inline constexpr std::uint32_t kMinLodTriangles = 64;
-// The widest a level may spread the corner normals of one triangle (radians; 10 degrees). Across
-// such a triangle the interpolated normal stays within a fraction of a degree of the smooth field
-// its corners sample, so the shading is that of the part; wider, and a long triangle that joins
-// far-apart corners shades as a band the part does not have.
-inline constexpr float kMaxLodNormalSpread = 0.1745f;
+// The most a level's interpolated normals may deviate from the part's (radians; 3 degrees): the
+// key light's highlight (Blinn-Phong exponent 48) moves by a fraction of its width, and a long
+// triangle that joins corners far apart on a curve (which shades as a band the part does not
+// have) is not made.
+inline constexpr float kMaxLodNormalDeviation = 0.05236f;
 
 // The levels of one part, level 0 the part itself (`indices[first, first + count)`), each next one
-// made from the one before with about half its triangles, its indices appended to `indices`.
+// made from the one before with about kLodStep of its triangles, its indices appended to `indices`,
+// and its error measured against the part. (The simplifier's own estimate measures distances to
+// the planes of the part's triangles, not to the triangles: on a dense sphere the farthest vertex
+// lay 2.5 times that estimate from the first level.)
 // `positions` and `normals` (empty, or one per position) are the vertices the indices refer to,
 // from `base` on (an index is `base + i`). Vertices on the part's open border do not move (parts
 // of one mesh meet without cracks), and seams (a normal or texture coordinate split) do not open.
 //
 // The simplifier (meshoptimizer 0.18) weighs positions only, while normals are interpolated
-// across each triangle: a coarse mesh with smooth normals (a 16-sided cylinder) can keep its
-// shape within a tenth of a pixel and still shade differently, once a long triangle joins corners
-// whose normals differ widely. So the cascade stops at the first level whose normal spread
-// exceeds kMaxLodNormalSpread, as it does when a level would keep more than 85% of the triangles
-// before it or go below kMinLodTriangles.
+// across each triangle: a coarse mesh with smooth normals (a 16-sided capsule) can keep its shape
+// within a tenth of a pixel and still shade differently. So the cascade stops at the first level
+// whose normals deviate more than kMaxLodNormalDeviation, as it does when a level would keep more
+// than 85% of the triangles before it or go below kMinLodTriangles.
 std::vector<LodLevel> buildLods(std::span<const Eigen::Vector3f> positions, std::span<const Eigen::Vector3f> normals,
                                 std::uint32_t base, std::vector<std::uint32_t>& indices, std::uint32_t first,
                                 std::uint32_t count);

@@ -693,7 +693,7 @@ const std::vector<std::string>& Renderer::skippedGlBackends() const {
 
 int Renderer::addMesh(const geometry::Mesh& mesh) {
   impl_->context->makeCurrent();
-  impl_->meshes.push_back(uploadMesh(mesh));
+  impl_->meshes.push_back(uploadMesh(mesh, impl_->settings.lodPixels > 0));
   return static_cast<int>(impl_->meshes.size()) - 1;
 }
 

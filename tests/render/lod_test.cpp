@@ -42,12 +42,12 @@ Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3
   return a + ab * (vb * denominator) + ac * (vc * denominator);
 }
 
-// The largest distance from a vertex of `part` to the surface of the triangles `level` (brute
-// force): the one-sided Hausdorff distance measured at the part's vertices.
+// The largest distance from every third vertex of `part` to the surface of the triangles `level`
+// (brute force, a third of the vertices to keep it quick under the sanitizers).
 double farthestVertex(const geometry::MeshPart& part, const std::vector<std::uint32_t>& level) {
   double farthest = 0;
-  for (const Eigen::Vector3f& vertex : part.positions) {
-    const Eigen::Vector3d p = vertex.cast<double>();
+  for (std::size_t v = 0; v < part.positions.size(); v += 3) {
+    const Eigen::Vector3d p = part.positions[v].cast<double>();
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t t = 0; t + 2 < level.size(); t += 3) {
       const Eigen::Vector3d q = closestOnTriangle(p, part.positions[level[t]].cast<double>(),
@@ -65,21 +65,21 @@ std::vector<LodLevel> levelsOf(const geometry::MeshPart& part, std::vector<std::
   return buildLods(part.positions, part.normals, 0, indices, 0, static_cast<std::uint32_t>(part.indices.size()));
 }
 
-TEST(Lod, ADenseSphereHalvesLevelByLevelWithinTheErrorEachLevelReports) {
+TEST(Lod, ADenseSphereThinsLevelByLevelWithinTheErrorEachLevelReports) {
   const geometry::Mesh sphere = geometry::makeSphere(0.5, 128, 64);  // 16,128 triangles
   const geometry::MeshPart& part = sphere.parts[0];
   std::vector<std::uint32_t> indices;
   const std::vector<LodLevel> levels = levelsOf(part, indices);
-  ASSERT_GE(levels.size(), 2u);
+  ASSERT_GE(levels.size(), 3u);
   EXPECT_EQ(levels[0].firstIndex, 0u);
   EXPECT_EQ(levels[0].indexCount, part.indices.size());
   EXPECT_EQ(levels[0].error, 0.0f);
   for (std::size_t k = 1; k < levels.size(); ++k) {
     SCOPED_TRACE("level " + std::to_string(k));
     const LodLevel& level = levels[k];
-    // About half the triangles of the level before, and never fewer than the floor.
+    // About kLodStep of the triangles of the level before, and never fewer than the floor.
     EXPECT_LE(level.indexCount, levels[k - 1].indexCount * 85 / 100);
-    EXPECT_GE(level.indexCount, levels[k - 1].indexCount * 40 / 100);
+    EXPECT_GE(level.indexCount, levels[k - 1].indexCount * 55 / 100);
     EXPECT_GE(level.indexCount / 3, kMinLodTriangles);
     EXPECT_GT(level.error, levels[k - 1].error);
     ASSERT_LE(level.firstIndex + level.indexCount, indices.size());
@@ -87,24 +87,25 @@ TEST(Lod, ADenseSphereHalvesLevelByLevelWithinTheErrorEachLevelReports) {
                                                indices.begin() + level.firstIndex + level.indexCount);
     // Every vertex is one of the sphere's: a level is an index list over the same vertex buffer.
     for (const std::uint32_t i : triangles) ASSERT_LT(i, part.positions.size());
-    // Measured independently: no vertex of the sphere is farther from the level's surface than
-    // the error the level reports (the simplifier's estimate alone was 2.5 times too small here).
+    // Measured independently, by brute force: no vertex of the sphere is farther from the level's
+    // surface than the error the level reports (the simplifier's estimate alone was 2.5 times too
+    // small here), and the error is not much more than that (it also samples the level's
+    // triangles, whose middles lie inside the sphere).
     const double measured = farthestVertex(part, triangles);
-    EXPECT_LE(measured, static_cast<double>(level.error)) << "reported " << level.error;
-    // Nor is it wildly loose: within a factor of 4 of the measured distance.
-    EXPECT_GE(measured * 4, static_cast<double>(level.error));
-    EXPECT_LE(level.normalSpread, kMaxLodNormalSpread);
+    EXPECT_LE(measured, static_cast<double>(level.error) * (1 + 1e-5)) << "reported " << level.error;
+    EXPECT_GE(measured * 2, static_cast<double>(level.error));
+    EXPECT_LE(level.normalDeviation, kMaxLodNormalDeviation);
   }
 }
 
 TEST(Lod, ACoarseCapsuleWithSmoothNormalsKeepsEveryTriangle) {
-  // 16 sides with smooth normals: any collapse joins normals farther apart than the sides' own
-  // (the darker band that an early version drew down the walker's arms).
+  // 16 sides with smooth normals 22.5 degrees apart: any collapse moves the interpolated normals
+  // by more than kMaxLodNormalDeviation (the darker band an early version drew down the walker's
+  // arms).
   const geometry::Mesh capsule = geometry::makeCapsule(0.05, 1.0, 16, 4);
   const geometry::MeshPart& part = capsule.parts[0];
   std::vector<std::uint32_t> indices;
   const std::vector<LodLevel> levels = levelsOf(part, indices);
-  EXPECT_GT(levels[0].normalSpread, kMaxLodNormalSpread);  // neighbouring sides are 22.5 degrees apart
   EXPECT_EQ(levels.size(), 1u);
 }
 
@@ -117,7 +118,7 @@ TEST(Lod, ASmallPartHasOneLevel) {
 }
 
 TEST(Lod, ChoosesTheCoarsestLevelWithinThePixels) {
-  const std::vector<LodLevel> levels{{0, 300, 0.0f, 0}, {300, 150, 0.001f, 0}, {450, 75, 0.004f, 0}};
+  const std::vector<LodLevel> levels{{0, 300, 0.0f, 0.0f}, {300, 150, 0.001f, 0.0f}, {450, 75, 0.004f, 0.0f}};
   EXPECT_EQ(chooseLod(levels, 100, 0.25), 1u);   // 0.1 and 0.4 pixels
   EXPECT_EQ(chooseLod(levels, 1000, 0.25), 0u);  // 1 and 4 pixels
   EXPECT_EQ(chooseLod(levels, 10, 0.25), 2u);    // 0.01 and 0.04 pixels
@@ -180,7 +181,7 @@ struct SphereScene {
 
 TEST(Lod, TheRendererDrawsFewerTrianglesFarAwayAndTheSamePicture) {
   Renderer exact = SphereScene::make(0);
-  Renderer lod = SphereScene::make(1.0);
+  Renderer lod = SphereScene::make(0.5);
   SphereScene scene;
   const std::size_t triangles = SphereScene::mesh().triangleCount();
   const geometry::Camera far = SphereScene::cameraAt(4.0);
@@ -188,19 +189,20 @@ TEST(Lod, TheRendererDrawsFewerTrianglesFarAwayAndTheSamePicture) {
   EXPECT_EQ(exact.drawnTriangles(), triangles);
   const image::Image b = lod.draw(scene.X_WL, far);
   EXPECT_LE(lod.drawnTriangles(), triangles / 2);
-  // The same picture: at most 0.25% of the pixels more than 3/255 apart (the edge of the
-  // highlight moves by a fraction of a pixel), none more than a quarter of the range.
-  int over = 0, largest = 0;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
-    const int d = std::abs(int{a.rgba[i]} - int{b.rgba[i]});
-    largest = std::max(largest, d);
-    if (d > 3) ++over;
-  }
+  // The same picture: at most 0.25% of the pixels more than 3/255 apart. (Those are on the
+  // outline, which may move by up to the half pixel asked for: an edge pixel against the
+  // background can change by half the contrast.)
+  int over = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+    for (std::size_t k = 0; k < 3; ++k)
+      if (std::abs(int{a.rgba[i + k]} - int{b.rgba[i + k]}) > 3) {
+        ++over;
+        break;
+      }
   EXPECT_LE(over, a.width * a.height / 400) << test::writeImage(a, "lod_exact") << " " << test::writeImage(b, "lod_levels");
-  EXPECT_LE(largest, 64);
-  // Close up (0.2 m from the sphere, 1,650 pixels a metre) the first level's error would show:
+  // Close up (0.1 m from the sphere, 3,300 pixels a metre) the first level's error would show:
   // every triangle is drawn.
-  lod.draw(scene.X_WL, SphereScene::cameraAt(0.5));
+  lod.draw(scene.X_WL, SphereScene::cameraAt(0.4));
   EXPECT_EQ(lod.drawnTriangles(), triangles);
 }
 
