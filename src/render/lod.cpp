@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace articula::render {
 namespace {
@@ -45,25 +46,21 @@ class TriangleGrid {
       lo_ = lo_.cwiseMin(positions[i].cast<double>());
       hi_ = hi_.cwiseMax(positions[i].cast<double>());
     }
-    // About as many cells on the longest side as the cube root of the triangles, times 4.
+    // Twice the cube root of the triangles on the longest side: a few triangles a cell on a surface.
     const double longest = std::max((hi_ - lo_).maxCoeff(), 1e-12);
-    const double perSide = std::clamp(4 * std::cbrt(static_cast<double>(triangles.size() / 3)), 1.0, 128.0);
+    const double perSide = std::clamp(2 * std::cbrt(static_cast<double>(triangles.size() / 3)), 1.0, 64.0);
     cell_ = longest / perSide;
     for (int k = 0; k < 3; ++k)
       size_[k] = std::max(1, static_cast<int>(std::ceil((hi_[k] - lo_[k]) / cell_)));
-    cells_.resize(static_cast<std::size_t>(size_[0]) * static_cast<std::size_t>(size_[1]) *
-                  static_cast<std::size_t>(size_[2]));
-    for (std::uint32_t t = 0; t + 2 < triangles.size(); t += 3) {
-      Eigen::Vector3d a = positions[triangles[t]].cast<double>(), b = a;
-      for (std::uint32_t v = 1; v < 3; ++v) {
-        a = a.cwiseMin(positions[triangles[t + v]].cast<double>());
-        b = b.cwiseMax(positions[triangles[t + v]].cast<double>());
-      }
-      const Eigen::Vector3i from = cellOf(a), to = cellOf(b);
-      for (int z = from.z(); z <= to.z(); ++z)
-        for (int y = from.y(); y <= to.y(); ++y)
-          for (int x = from.x(); x <= to.x(); ++x) cells_[index(x, y, z)].push_back(t);
-    }
+    // Each cell's triangles are entries_[start_[c], start_[c + 1]): counted, then placed.
+    start_.assign(static_cast<std::size_t>(size_[0]) * static_cast<std::size_t>(size_[1]) *
+                      static_cast<std::size_t>(size_[2]) + 1,
+                  0);
+    forEachCell([&](std::size_t c, std::uint32_t) { ++start_[c + 1]; });
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    entries_.resize(start_.back());
+    std::vector<std::uint32_t> filled(start_.begin(), start_.end() - 1);
+    forEachCell([&](std::size_t c, std::uint32_t t) { entries_[filled[c]++] = t; });
   }
 
   struct Nearest {
@@ -72,11 +69,29 @@ class TriangleGrid {
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
   };
 
-  // The nearest point of the triangles to p: shells of cells around p's, until no cell farther out
-  // can hold a nearer one.
+  // The nearest point of the triangles to p.
   Nearest nearest(const Eigen::Vector3d& p) const {
-    const Eigen::Vector3i c = cellOf(p);
     Nearest best;
+    search(p, [&] { return best.distance; }, [&](std::uint32_t t, const Eigen::Vector3d& q, double d) {
+      if (d < best.distance) best = {d, t, q};
+    });
+    return best;
+  }
+
+  // Calls f(t, q, d) for the triangles of the cells around p's, shell by shell (q the triangle's
+  // point nearest p, d the distance), until every cell left is farther from p than limit(), which
+  // f may lower as it goes.
+  template <typename Limit, typename F>
+  void search(const Eigen::Vector3d& p, Limit limit, F f) const {
+    const Eigen::Vector3i c = cellOf(p);
+    // How far p is from the faces of its own cell (0 outside the grid, where its cell is clamped):
+    // every cell beyond shell r is at least r cells' widths plus this from p.
+    double margin = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const double into = p[k] - (lo_[k] + c[k] * cell_);
+      margin = std::min(margin, std::min(into, cell_ - into));
+    }
+    margin = std::max(margin, 0.0);
     const int widest = std::max({size_[0], size_[1], size_[2]});
     for (int r = 0; r <= widest; ++r) {
       for (int z = c.z() - r; z <= c.z() + r; ++z)
@@ -84,23 +99,39 @@ class TriangleGrid {
           for (int x = c.x() - r; x <= c.x() + r; ++x) {
             if (std::max({std::abs(x - c.x()), std::abs(y - c.y()), std::abs(z - c.z())}) != r) continue;
             if (x < 0 || y < 0 || z < 0 || x >= size_[0] || y >= size_[1] || z >= size_[2]) continue;
-            for (const std::uint32_t t : cells_[index(x, y, z)]) {
+            const std::size_t cell = index(x, y, z);
+            for (std::uint32_t e = start_[cell]; e < start_[cell + 1]; ++e) {
+              const std::uint32_t t = entries_[e];
               const Eigen::Vector3d q = closestOnTriangle(p, corner(t, 0), corner(t, 1), corner(t, 2));
-              const double d = (q - p).norm();
-              if (d < best.distance) best = {d, t, q};
+              f(t, q, (q - p).norm());
             }
           }
-      // Every cell beyond this shell is at least r cells' widths from p (p may lie outside the grid:
-      // its clamped cell is then nearer than p, which keeps the bound safe).
-      if (best.distance <= r * cell_) break;
+      if (limit() <= r * cell_ + margin) break;
     }
-    return best;
   }
+
+  double cell() const { return cell_; }
 
   Eigen::Vector3d corner(std::uint32_t t, std::uint32_t k) const { return positions_[triangles_[t + k]].cast<double>(); }
   std::uint32_t vertex(std::uint32_t t, std::uint32_t k) const { return triangles_[t + k]; }
 
  private:
+  // f(cell, first corner's index) for every cell that each triangle's bounding box overlaps.
+  template <typename F>
+  void forEachCell(F f) const {
+    for (std::uint32_t t = 0; t + 2 < triangles_.size(); t += 3) {
+      Eigen::Vector3d a = corner(t, 0), b = a;
+      for (std::uint32_t v = 1; v < 3; ++v) {
+        a = a.cwiseMin(corner(t, v));
+        b = b.cwiseMax(corner(t, v));
+      }
+      const Eigen::Vector3i from = cellOf(a), to = cellOf(b);
+      for (int z = from.z(); z <= to.z(); ++z)
+        for (int y = from.y(); y <= to.y(); ++y)
+          for (int x = from.x(); x <= to.x(); ++x) f(index(x, y, z), t);
+    }
+  }
+
   Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const {
     Eigen::Vector3i c;
     for (int k = 0; k < 3; ++k)
@@ -118,7 +149,7 @@ class TriangleGrid {
   Eigen::Vector3d lo_, hi_;
   double cell_ = 1;
   int size_[3] = {1, 1, 1};
-  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::uint32_t> start_, entries_;
 };
 
 // The unit normal that interpolation across triangle t of `grid` gives at its point q.
@@ -138,6 +169,21 @@ Eigen::Vector3d normalAt(const TriangleGrid& grid, std::span<const Eigen::Vector
   return sum.normalized();
 }
 
+// Of the triangles of `grid` about as near p as the nearest (within twice its distance), the
+// smallest angle between `reference` and the normal interpolated at the triangle's point nearest p.
+// Near a crease or across a thin wall the nearest triangle can be the other face's by a hair; its
+// normal is not the one this surface should be compared with.
+double matchingNormalAngle(const TriangleGrid& grid, std::span<const Eigen::Vector3f> normals, const Eigen::Vector3d& p,
+                           double nearest, const Eigen::Vector3d& reference) {
+  const double reach = 2 * nearest + 1e-6 * grid.cell();
+  double smallest = std::numbers::pi;
+  grid.search(p, [&] { return reach; }, [&](std::uint32_t t, const Eigen::Vector3d& q, double d) {
+    if (d <= reach)
+      smallest = std::min(smallest, std::acos(std::clamp(reference.dot(normalAt(grid, normals, t, q)), -1.0, 1.0)));
+  });
+  return smallest;
+}
+
 struct Deviation {
   double distance = 0;  // model units
   double normal = 0;    // radians
@@ -154,17 +200,15 @@ Deviation measuredDeviation(std::span<const Eigen::Vector3f> positions, std::spa
   std::vector<bool> onLevel(positions.size(), false), seen(positions.size(), false);
   for (const std::uint32_t i : level) onLevel[i] = true;
   Deviation worst;
-  const auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
-  };
   for (const std::uint32_t i : part) {
     if (onLevel[i] || seen[i]) continue;
     seen[i] = true;
-    const TriangleGrid::Nearest q = levelGrid.nearest(positions[i].cast<double>());
+    const Eigen::Vector3d p = positions[i].cast<double>();
+    const TriangleGrid::Nearest q = levelGrid.nearest(p);
     worst.distance = std::max(worst.distance, q.distance);
     if (!normals.empty())
-      worst.normal = std::max(worst.normal, angle(normals[i].cast<double>().normalized(),
-                                                  normalAt(levelGrid, normals, q.triangle, q.point)));
+      worst.normal = std::max(worst.normal, matchingNormalAngle(levelGrid, normals, p, q.distance,
+                                                                normals[i].cast<double>().normalized()));
   }
   for (std::uint32_t t = 0; t + 2 < level.size(); t += 3) {
     const Eigen::Vector3d a = levelGrid.corner(t, 0), b = levelGrid.corner(t, 1), c = levelGrid.corner(t, 2);
@@ -173,8 +217,8 @@ Deviation measuredDeviation(std::span<const Eigen::Vector3f> positions, std::spa
       const TriangleGrid::Nearest q = partGrid.nearest(p);
       worst.distance = std::max(worst.distance, q.distance);
       if (!normals.empty())
-        worst.normal = std::max(worst.normal, angle(normalAt(levelGrid, normals, t, p),
-                                                    normalAt(partGrid, normals, q.triangle, q.point)));
+        worst.normal = std::max(worst.normal, matchingNormalAngle(partGrid, normals, p, q.distance,
+                                                                  normalAt(levelGrid, normals, t, p)));
     }
   }
   return worst;

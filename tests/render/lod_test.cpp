@@ -109,6 +109,53 @@ TEST(Lod, ACoarseCapsuleWithSmoothNormalsKeepsEveryTriangle) {
   EXPECT_EQ(levels.size(), 1u);
 }
 
+// A cube whose faces are each an n x n grid of squares, with its own vertices and normal (split
+// at the edges, as CAD files come).
+geometry::MeshPart gridCube(int n) {
+  geometry::MeshPart part;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const float side : {-1.0f, 1.0f}) {
+      Eigen::Vector3f normal = Eigen::Vector3f::Zero();
+      normal[axis] = side;
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const auto first = static_cast<std::uint32_t>(part.positions.size());
+      for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+          Eigen::Vector3f p = normal;
+          p[u] = -1 + 2.0f * static_cast<float>(i) / static_cast<float>(n);
+          p[v] = -1 + 2.0f * static_cast<float>(j) / static_cast<float>(n);
+          part.positions.push_back(p);
+          part.normals.push_back(normal);
+        }
+      const auto at = [&](int i, int j) { return first + static_cast<std::uint32_t>(j * (n + 1) + i); };
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          // Wound counter-clockwise seen from outside: u x v is +normal on the + side.
+          const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+          if (side > 0)
+            part.indices.insert(part.indices.end(), {a, b, c, a, c, d});
+          else
+            part.indices.insert(part.indices.end(), {a, c, b, a, d, c});
+        }
+    }
+  return part;
+}
+
+TEST(Lod, AFlatShadedCubeSimplifiesItsFacesAndKeepsItsEdges) {
+  // The faces are flat, so a level can drop most of their inner vertices with no error at all;
+  // at the edges each corner has three copies with normals 90 degrees apart, and the nearest
+  // triangle to a sample there may be the other face's by a hair, which is not a deviation.
+  const geometry::MeshPart part = gridCube(16);  // 3,072 triangles
+  std::vector<std::uint32_t> indices;
+  const std::vector<LodLevel> levels = levelsOf(part, indices);
+  ASSERT_GE(levels.size(), 3u);
+  EXPECT_LT(levels.back().indexCount, part.indices.size() / 4);
+  for (std::size_t k = 1; k < levels.size(); ++k) {
+    EXPECT_LT(levels[k].error, 1e-5f) << "level " << k;
+    EXPECT_LT(levels[k].normalDeviation, 1e-3f) << "level " << k;
+  }
+}
+
 TEST(Lod, ASmallPartHasOneLevel) {
   const geometry::Mesh box = geometry::makeBox({1, 1, 1});  // 12 triangles
   std::vector<std::uint32_t> indices;
