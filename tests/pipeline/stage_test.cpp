@@ -262,6 +262,13 @@ TEST(RenderStamp, IsEqualForEqualInputsAndChangesWithTheSettings) {
   render::Settings listOnly = settings;
   listOnly.frameLinks = {1};
   EXPECT_EQ(renderStamp(scene, stage, listOnly, png), stamp);
+  // Levels of detail change the pixels, and each number of pixels its own.
+  render::Settings lod = settings;
+  lod.lodPixels = 0.5;
+  render::Settings coarser = settings;
+  coarser.lodPixels = 1;
+  EXPECT_NE(renderStamp(scene, stage, lod, png), stamp);
+  EXPECT_NE(renderStamp(scene, stage, lod, png), renderStamp(scene, stage, coarser, png));
 }
 
 // The stamp hashes the scene file's bytes themselves (then the meshes and settings), so it stays

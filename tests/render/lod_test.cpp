@@ -66,7 +66,7 @@ std::vector<LodLevel> levelsOf(const geometry::MeshPart& part, std::vector<std::
 }
 
 TEST(Lod, ADenseSphereThinsLevelByLevelWithinTheErrorEachLevelReports) {
-  const geometry::Mesh sphere = geometry::makeSphere(0.5, 128, 64);  // 16,128 triangles
+  const geometry::Mesh sphere = geometry::makeSphere(0.5, 64, 32);  // 3,968 triangles
   const geometry::MeshPart& part = sphere.parts[0];
   std::vector<std::uint32_t> indices;
   const std::vector<LodLevel> levels = levelsOf(part, indices);
@@ -195,10 +195,10 @@ TEST(Lod, PixelsPerUnitIsTheProjectionAtTheSpheresNearestPoint) {
   EXPECT_NEAR(pixelsPerUnit(O, 640, 480, Eigen::Vector3d(0, 0, -50), 2.0), 120, 1e-9);
 }
 
-// The renderer: a dense sphere (16,128 triangles) near and far, with and without levels of detail.
+// The renderer: a dense sphere (9,024 triangles) near and far, with and without levels of detail.
 struct SphereScene {
   std::vector<Eigen::Isometry3d> X_WL{Eigen::Isometry3d::Identity()};
-  static geometry::Mesh mesh() { return geometry::makeSphere(0.3, 128, 64); }
+  static geometry::Mesh mesh() { return geometry::makeSphere(0.3, 96, 48); }
 
   static Renderer make(double lodPixels) {
     Settings s;
