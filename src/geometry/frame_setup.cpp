@@ -128,15 +128,17 @@ FrameSetup setUpFrame(const Bounds& stage, const Camera& camera, const FrameOpti
   const double texel = std::max(extent.x(), extent.y()) / options.shadowMapSize;
   f.shadowNormalOffset = 1.5 * texel;
 
-  // The shadow's footprint: the stage box pushed along the light onto the ground, bounded by a
-  // rectangle aligned with the light's horizontal direction (that box is long along it).
+  // The shadow's footprint: the casters' box (or the stage's) pushed along the light onto the
+  // ground, bounded by a rectangle aligned with the light's horizontal direction (that box is long
+  // along it), padded by far more than the shadow filter's reach.
+  const Bounds& casters = options.casters && !options.casters->empty() ? *options.casters : s;
   Eigen::Vector2d along(zl.x(), zl.y());
   along = along.norm() > 1e-6 ? along.normalized() : Eigen::Vector2d::UnitX();
   const Eigen::Vector2d across(-along.y(), along.x());
   Eigen::Vector2d flo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()),
                   fhi = -flo;
   const double lightZ = std::max(zl.z(), 0.05);  // a grazing light's shadow is long, not infinite
-  for (const Eigen::Vector3d& c : corners(s)) {
+  for (const Eigen::Vector3d& c : corners(casters)) {
     for (const double height : {c.z() - f.ground.z(), 0.0}) {
       const Eigen::Vector2d q = c.head<2>() - zl.head<2>() * (height / lightZ);
       const Eigen::Vector2d uv(q.dot(along), q.dot(across));

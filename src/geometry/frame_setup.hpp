@@ -4,6 +4,7 @@
 // colours. The renderer uploads the result; tests check it without a context.
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 
 #include "geometry/camera.hpp"
 #include "geometry/mesh.hpp"
@@ -32,6 +33,11 @@ struct FrameOptions {
   bool ground = true;     // a ground is drawn, so near and far must enclose it too
   int shadowMapSize = 1;  // texels along a side of the key light's square shadow map
   GroundLighting lighting;
+  // What casts the shadow this frame (the posed figure's box), if it is known: the shadow's
+  // footprint on the ground, where the ground looks up the shadow map, is then that box's rather
+  // than the whole stage's. The shadow map itself stays fitted to the stage, so that its texels
+  // do not move from frame to frame.
+  std::optional<Bounds> casters;
 };
 
 // Everything per frame that does not depend on the instances: camera, lights, shadow frustum,

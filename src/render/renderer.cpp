@@ -251,7 +251,9 @@ struct Renderer::Impl {
     options.ground = settings.ground;
     options.shadowMapSize = shadowMap.size();
     options.lighting = groundLightingOf(look);
-    return geometry::setUpFrame(stage ? *stage : posedBounds(X_WL), camera, options);
+    if (!stage) return geometry::setUpFrame(posedBounds(X_WL), camera, options);
+    if (settings.shadows && settings.ground) options.casters = posedBounds(X_WL);
+    return geometry::setUpFrame(*stage, camera, options);
   }
 
   void drawElements(GLuint& boundVao, GLuint vao, GLsizei count, std::size_t offsetBytes) {

@@ -172,6 +172,30 @@ TEST(FrameSetup, ShadowFootprintCoversTheStagePushedAlongTheLight) {
   }
 }
 
+TEST(FrameSetup, WithCastersTheFootprintIsTheirsAndTheShadowFrustumStaysTheStages) {
+  const Bounds stage = offsetStage();
+  Bounds casters;  // a tenth of the stage, in one corner of it
+  casters.extend(stage.min);
+  casters.extend(stage.min + 0.1 * stage.size());
+  FrameOptions withCasters = options();
+  withCasters.casters = casters;
+  const FrameSetup whole = setUpFrame(stage, framed(stage), options());
+  const FrameSetup f = setUpFrame(stage, framed(stage), withCasters);
+  EXPECT_TRUE(f.shadowTexture.isApprox(whole.shadowTexture)) << "the shadow map's texels do not move";
+  EXPECT_LT(f.footprintA.norm() * f.footprintB.norm(), 0.5 * whole.footprintA.norm() * whole.footprintB.norm());
+  const Eigen::Vector3d& l = f.keyDirection;
+  for (const Eigen::Vector3d& c : corners(casters)) {
+    const Eigen::Vector3d shadow = c - l * ((c.z() - f.ground.z()) / l.z());
+    const Eigen::Vector3d d = shadow - f.footprintCorner;
+    const double a = d.dot(f.footprintA) / f.footprintA.squaredNorm();
+    const double b = d.dot(f.footprintB) / f.footprintB.squaredNorm();
+    EXPECT_GT(a, 0) << shadow.transpose();
+    EXPECT_LT(a, 1) << shadow.transpose();
+    EXPECT_GT(b, 0) << shadow.transpose();
+    EXPECT_LT(b, 1) << shadow.transpose();
+  }
+}
+
 TEST(FrameSetup, GroundLiesOnTheFloorUnlessTheStageReachesBelowIt) {
   Bounds standing;
   standing.extend(Eigen::Vector3d(-1, -1, 0.2));
