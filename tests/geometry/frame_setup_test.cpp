@@ -153,14 +153,10 @@ TEST(FrameSetup, LightSpaceFrustumContainsEveryPosedCorner) {
   }
 }
 
-TEST(FrameSetup, ShadowFootprintCoversTheStagePushedAlongTheLight) {
-  const Bounds stage = offsetStage();
-  const FrameSetup f = setUpFrame(stage, framed(stage), options());
+// Every corner of `box` pushed along the key light onto the ground falls inside f's footprint.
+void expectShadowInsideFootprint(const FrameSetup& f, const Bounds& box) {
   const Eigen::Vector3d& l = f.keyDirection;
-  ASSERT_GT(l.z(), 0.05);
-  EXPECT_NEAR(f.footprintA.dot(f.footprintB), 0, 1e-12) << "a rectangle";
-  EXPECT_DOUBLE_EQ(f.footprintCorner.z(), f.ground.z());
-  for (const Eigen::Vector3d& c : corners(stage)) {
+  for (const Eigen::Vector3d& c : corners(box)) {
     const Eigen::Vector3d shadow = c - l * ((c.z() - f.ground.z()) / l.z());
     const Eigen::Vector3d d = shadow - f.footprintCorner;
     const double a = d.dot(f.footprintA) / f.footprintA.squaredNorm();
@@ -170,6 +166,16 @@ TEST(FrameSetup, ShadowFootprintCoversTheStagePushedAlongTheLight) {
     EXPECT_GT(b, 0) << shadow.transpose();
     EXPECT_LT(b, 1) << shadow.transpose();
   }
+}
+
+TEST(FrameSetup, ShadowFootprintCoversTheStagePushedAlongTheLight) {
+  const Bounds stage = offsetStage();
+  const FrameSetup f = setUpFrame(stage, framed(stage), options());
+  const Eigen::Vector3d& l = f.keyDirection;
+  ASSERT_GT(l.z(), 0.05);
+  EXPECT_NEAR(f.footprintA.dot(f.footprintB), 0, 1e-12) << "a rectangle";
+  EXPECT_DOUBLE_EQ(f.footprintCorner.z(), f.ground.z());
+  expectShadowInsideFootprint(f, stage);
 }
 
 TEST(FrameSetup, WithCastersTheFootprintIsTheirsAndTheShadowFrustumStaysTheStages) {
@@ -183,17 +189,7 @@ TEST(FrameSetup, WithCastersTheFootprintIsTheirsAndTheShadowFrustumStaysTheStage
   const FrameSetup f = setUpFrame(stage, framed(stage), withCasters);
   EXPECT_TRUE(f.shadowTexture.isApprox(whole.shadowTexture)) << "the shadow map's texels do not move";
   EXPECT_LT(f.footprintA.norm() * f.footprintB.norm(), 0.5 * whole.footprintA.norm() * whole.footprintB.norm());
-  const Eigen::Vector3d& l = f.keyDirection;
-  for (const Eigen::Vector3d& c : corners(casters)) {
-    const Eigen::Vector3d shadow = c - l * ((c.z() - f.ground.z()) / l.z());
-    const Eigen::Vector3d d = shadow - f.footprintCorner;
-    const double a = d.dot(f.footprintA) / f.footprintA.squaredNorm();
-    const double b = d.dot(f.footprintB) / f.footprintB.squaredNorm();
-    EXPECT_GT(a, 0) << shadow.transpose();
-    EXPECT_LT(a, 1) << shadow.transpose();
-    EXPECT_GT(b, 0) << shadow.transpose();
-    EXPECT_LT(b, 1) << shadow.transpose();
-  }
+  expectShadowInsideFootprint(f, casters);
 }
 
 TEST(FrameSetup, GroundLiesOnTheFloorUnlessTheStageReachesBelowIt) {
