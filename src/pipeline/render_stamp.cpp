@@ -26,11 +26,7 @@ std::string renderStamp(const scene::Scene& scene, const Stage& stage, const ren
     f.add(v);
   // Levels of detail change the pixels; without them (--lod 0) a render keeps the stamp that
   // versions before levels of detail wrote.
-  if (settings.lodPixels != 0) {
-    std::int64_t lodBits = 0;
-    std::memcpy(&lodBits, &settings.lodPixels, sizeof lodBits);
-    f.add(lodBits);
-  }
+  if (settings.lodPixels != 0) f.add(&settings.lodPixels, sizeof settings.lodPixels);
   // Only with frames shown, so that every other render keeps the stamp earlier versions wrote.
   if (settings.showFrames) {
     f.add(static_cast<std::int64_t>(settings.frameLinks.size()));

@@ -100,7 +100,7 @@ GpuMesh uploadMesh(const geometry::Mesh& mesh, bool levelsOfDetail) {
     const bool smearable = part.texture >= 0 || !part.colors.empty();  // by the simplifier
     range.lods = !levelsOfDetail || smearable ? std::vector<LodLevel>{{first, count, 0.0f, 0.0f}}
                            : buildLods(part.positions, part.normals, base, indices, first, count);
-    if (!part.positions.empty()) {
+    if (range.lods.size() > 1) {  // the sphere a level is chosen by
       Eigen::Vector3f lo = part.positions.front(), hi = lo;
       for (const Eigen::Vector3f& p : part.positions) {
         lo = lo.cwiseMin(p);

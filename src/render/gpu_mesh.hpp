@@ -27,7 +27,8 @@ struct GpuMesh {
     // Levels of detail (render/lod.hpp), lods[0] being count and offsetBytes above; one level only
     // for a part with a texture or vertex colours, whose simplification would smear them.
     std::vector<LodLevel> lods;
-    // A sphere around the part's vertices, model frame: where the levels' errors are measured from.
+    // With levels: a sphere around the part's vertices, model frame, where the renderer measures
+    // how large a level's error is on the image.
     Eigen::Vector3f center = Eigen::Vector3f::Zero();
     float radius = 0;
   };

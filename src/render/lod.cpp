@@ -9,32 +9,10 @@
 #include <limits>
 #include <numbers>
 
+#include "geometry/closest_point.hpp"
+
 namespace articula::render {
 namespace {
-
-
-// The point of triangle abc closest to p, by the triangle's Voronoi regions (Ericson, Real-Time
-// Collision Detection, 5.1.5).
-Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                  const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-  const double scale = 1 / (va + vb + vc);
-  return a + ab * (vb * scale) + ac * (vc * scale);
-}
 
 // Triangles in a uniform grid of cubic cells, for the distance from a point to their surface.
 class TriangleGrid {
@@ -102,7 +80,7 @@ class TriangleGrid {
             const std::size_t cell = index(x, y, z);
             for (std::uint32_t e = start_[cell]; e < start_[cell + 1]; ++e) {
               const std::uint32_t t = entries_[e];
-              const Eigen::Vector3d q = closestOnTriangle(p, corner(t, 0), corner(t, 1), corner(t, 2));
+              const Eigen::Vector3d q = geometry::closestOnTriangle(p, corner(t, 0), corner(t, 1), corner(t, 2));
               f(t, q, (q - p).norm());
             }
           }

@@ -1,5 +1,6 @@
-// Levels of detail (render/lod.hpp): what the simplifier makes of a mesh, checked against an
-// independent measure of the distance between the surfaces, and what the renderer draws with them.
+// Levels of detail (render/lod.hpp): what the simplifier makes of a mesh, checked against a
+// brute-force measure of the distance between the surfaces (no grid), and what the renderer draws
+// with them.
 #include "render/lod.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <numbers>
 #include <set>
 
+#include "geometry/closest_point.hpp"
 #include "geometry/frame_setup.hpp"
 #include "geometry/mesh.hpp"
 #include "render/renderer.hpp"
@@ -18,29 +20,6 @@
 
 namespace articula::render {
 namespace {
-
-// The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5), and the
-// barycentric weights of b and c in it.
-Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                  const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-  const double denominator = 1 / (va + vb + vc);
-  return a + ab * (vb * denominator) + ac * (vc * denominator);
-}
 
 // The largest distance from every third vertex of `part` to the surface of the triangles `level`
 // (brute force, a third of the vertices to keep it quick under the sanitizers).
@@ -50,7 +29,7 @@ double farthestVertex(const geometry::MeshPart& part, const std::vector<std::uin
     const Eigen::Vector3d p = part.positions[v].cast<double>();
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t t = 0; t + 2 < level.size(); t += 3) {
-      const Eigen::Vector3d q = closestOnTriangle(p, part.positions[level[t]].cast<double>(),
+      const Eigen::Vector3d q = geometry::closestOnTriangle(p, part.positions[level[t]].cast<double>(),
                                                   part.positions[level[t + 1]].cast<double>(),
                                                   part.positions[level[t + 2]].cast<double>());
       nearest = std::min(nearest, (q - p).norm());
