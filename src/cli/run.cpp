@@ -13,6 +13,7 @@
 #include <iostream>
 #include <new>
 #include <ostream>
+#include <sstream>
 #include <streambuf>
 #include <system_error>
 #include <vector>
@@ -26,6 +27,18 @@
 
 namespace articula::cli {
 namespace {
+
+// A number from lo to hi, else `message`. CLI::Range lets NaN through (every comparison with it is
+// false), and a NaN field of view reached GL as a broken projection.
+CLI::Validator finiteRange(double lo, double hi, std::string message) {
+  return CLI::Validator(
+      [lo, hi, message](const std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= lo && v <= hi ? std::string() : message;
+      },
+      (std::ostringstream() << lo << '-' << hi).str());
+}
 
 constexpr const char* kUsage = "usage: articula COMMAND [OPTIONS] ARGS (articula --help lists the commands)\n";
 
@@ -108,13 +121,7 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
                         "levels of detail: draw each mesh part simplified as far as its shape stays within PIXELS "
                         "of the image; 0 draws every triangle [0]")
       ->type_name("PIXELS")
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            return end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= 0 && v <= 16 ? std::string() : "must be a number of pixels from 0 to 16";
-          },
-          "0-16"));
+      ->check(finiteRange(0, 16, "must be a number of pixels from 0 to 16"));
   renderCmd->add_option("--png-level", render.pngLevel, "zlib level 0-9 [measured default]")->check(CLI::Range(0, 9));
   renderCmd->add_option("--background", render.background, "background [default]")
       ->check(CLI::IsMember({"default", "transparent"}));
@@ -136,7 +143,8 @@ int run(std::span<const std::string> args, std::ostream& out, std::ostream& err)
   renderCmd->add_option("--camera", render.camera, "which of the scene's cameras, or all (each its own sequence: {camera} in -o) [the first]");
   renderCmd->add_option("--camera-position", render.cameraPosition, "put the camera at X,Y,Z (metres, world, z up)");
   renderCmd->add_option("--camera-target", render.cameraTarget, "point the camera at X,Y,Z (metres)");
-  renderCmd->add_option("--fov", render.fov, "vertical field of view, degrees")->check(CLI::Range(1.0, 170.0));
+  renderCmd->add_option("--fov", render.fov, "vertical field of view, degrees")
+      ->check(finiteRange(1, 170, "must be a number of degrees from 1 to 170"));
   renderCmd->add_flag("--orbit", render.orbit, "circle the figure once over the clip (a still scene: a 4 s turn)");
   renderCmd->add_option("--time", render.time, "render one still at this time, seconds");
   renderCmd->add_option("--joints", render.joints, "render one still with these joint values: NAME=V,... or one per joint, scene units");
