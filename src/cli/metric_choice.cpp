@@ -5,6 +5,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "cli/option_checks.hpp"
 #include "common/error.hpp"
 #include "pipeline/reference.hpp"
 
@@ -27,7 +28,7 @@ void addMetricOptions(CLI::App& command, MetricChoice& choice) {
   command.add_option("--threshold", choice.threshold,
                      "pixel: per-channel difference that counts, 0-255 [3]; ssim: the least mean SSIM, 0-1 [0.995]");
   command.add_option("--max-fraction", choice.maxFraction, "pixel: largest fraction of differing pixels [0.001]")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finiteRange(0, 1, "must be a fraction from 0 to 1"));
   command.add_option("--report", choice.report, "write a report: FILE.xml (JUnit XML) or FILE.json");
 }
 

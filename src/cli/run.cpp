@@ -1,24 +1,22 @@
 #include "cli/run.hpp"
 
-#include <cmath>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <exception>
 #include <iostream>
 #include <new>
 #include <ostream>
-#include <sstream>
 #include <streambuf>
 #include <system_error>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "common/error.hpp"
 #include "io/mesh_loader.hpp"
 #include "io/subprocess.hpp"
@@ -27,18 +25,6 @@
 
 namespace articula::cli {
 namespace {
-
-// A number from lo to hi, else `message`. CLI::Range lets NaN through (every comparison with it is
-// false), and a NaN field of view reached GL as a broken projection.
-CLI::Validator finiteRange(double lo, double hi, std::string message) {
-  return CLI::Validator(
-      [lo, hi, message](const std::string& text) {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        return end != text.c_str() && *end == '\0' && std::isfinite(v) && v >= lo && v <= hi ? std::string() : message;
-      },
-      (std::ostringstream() << lo << '-' << hi).str());
-}
 
 constexpr const char* kUsage = "usage: articula COMMAND [OPTIONS] ARGS (articula --help lists the commands)\n";
 
