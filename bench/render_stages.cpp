@@ -29,7 +29,9 @@
 //     ffmpeg writing ALLOW_DIR/bench-video/clip.FORMAT (mp4 by default, at its default quality),
 //     timed until ffmpeg has finished and the file is in place. Prints one line "key=value ...":
 //     medians, the ratio to video / render only of each pair (median, min, max), the file's size.
-//   Every command reads ARTICULA_BENCH_LOD (pixels, as `render --lod`; unset: 0, every triangle).
+//   Every command reads ARTICULA_BENCH_LOD (pixels, as `render --lod`; unset: 0, every triangle)
+//   and ARTICULA_BENCH_LATE_DEPTH (1 or 0: the figure's late depth test on or off, as
+//   render::Settings::lateDepthTest; unset: the renderer's choice).
 //   bench_render_stages profile SCENE WxH AA FRAMES REPEATS [ALLOW_DIR]
 //     where a frame's time goes (docs/PERFORMANCE.md, "Against MuJoCo (issue 20)"): renderers that
 //     each leave a part out (shadows, ground, figure, anti-aliasing), render only as in `stages`,
@@ -76,6 +78,7 @@ struct Setup {
 // What a variant of the profile leaves out (`profile`).
 struct Without {
   bool shadows = false, ground = false, figure = false;
+  bool lateDepthTest = false;  // the figure's depth tested before its shader (Settings::lateDepthTest)
 };
 
 Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, const std::string& allow,
@@ -93,6 +96,9 @@ Setup makeSetup(const std::string& file, int w, int h, render::AntiAliasing aa, 
   settings.ground = !without.ground;
   // Levels of detail, as `render --lod` (off unless ARTICULA_BENCH_LOD names the pixels).
   if (const char* lod = std::getenv("ARTICULA_BENCH_LOD")) settings.lodPixels = std::atof(lod);
+  // The figure's late depth test forced on (1) or off (0) instead of the renderer's choice.
+  if (const char* late = std::getenv("ARTICULA_BENCH_LATE_DEPTH")) settings.lateDepthTest = std::atoi(late) != 0;
+  if (without.lateDepthTest) settings.lateDepthTest = false;
   render::Renderer renderer = pipeline::makeRenderer(sc, stage, settings);
   if (without.figure) renderer.setInstances({});
   pipeline::CameraRig rig(sc, stage, w, h);
@@ -411,6 +417,7 @@ int profile(int argc, char** argv) {
   };
   const std::vector<Variant> variants = {
       {"whole frame", aa, {}},
+      {"whole frame, the figure's depth tested before its shader", aa, {.lateDepthTest = true}},
       {"no shadows (no shadow pass, no shadow lookups)", aa, {.shadows = true}},
       {"no ground", aa, {.ground = true}},
       {"no figure (shadow pass and ground still drawn)", aa, {.figure = true}},
@@ -418,6 +425,9 @@ int profile(int argc, char** argv) {
       {"whole frame, no anti-aliasing", render::AntiAliasing::None, {}},
       {"whole frame, FXAA", render::AntiAliasing::Fxaa, {}},
       {"nothing but background and read-back, no anti-aliasing", render::AntiAliasing::None, {true, true, true}},
+      // The floor: the figure's triangles drawn once, lit, and nothing else.
+      {"the figure alone (no shadows, no ground)", aa, {.shadows = true, .ground = true}},
+      {"the figure alone, no anti-aliasing", render::AntiAliasing::None, {.shadows = true, .ground = true}},
   };
   std::vector<Setup> setups;
   pipeline::RenderedFrame frame;

@@ -120,6 +120,16 @@ void checkFramebuffer(GLenum target, std::string_view name) {
   }
 }
 
+bool hasGlExtension(std::string_view name) {
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const auto* offered = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (offered != nullptr && name == offered) return true;
+  }
+  return false;
+}
+
 void checkGlError(std::string_view during) {
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR)

@@ -99,4 +99,7 @@ void checkFramebuffer(GLenum target, std::string_view name);
 // Throws EnvironmentError("GL: error 0x... while DURING") if glGetError reports an error.
 void checkGlError(std::string_view during);
 
+// Whether the current context offers the extension `name` (e.g. "GL_ARB_texture_gather").
+bool hasGlExtension(std::string_view name);
+
 }  // namespace articula::render

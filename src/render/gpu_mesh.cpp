@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -15,18 +14,12 @@ constexpr GLenum kMaxTextureMaxAnisotropy = 0x84FF;
 constexpr GLenum kUploadUnit = 7;  // no program samples it (GL 3.3 guarantees 16 units)
 
 float maxAnisotropy() {
-  GLint count = 0;
-  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-  for (GLint i = 0; i < count; ++i) {
-    const auto* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-    if (name != nullptr && (std::strcmp(name, "GL_EXT_texture_filter_anisotropic") == 0 ||
-                            std::strcmp(name, "GL_ARB_texture_filter_anisotropic") == 0)) {
-      GLfloat largest = 1.0f;
-      glGetFloatv(kMaxTextureMaxAnisotropy, &largest);
-      return std::min(largest, 16.0f);
-    }
-  }
-  return 1.0f;
+  if (!hasGlExtension("GL_EXT_texture_filter_anisotropic") &&
+      !hasGlExtension("GL_ARB_texture_filter_anisotropic"))
+    return 1.0f;
+  GLfloat largest = 1.0f;
+  glGetFloatv(kMaxTextureMaxAnisotropy, &largest);
+  return std::min(largest, 16.0f);
 }
 
 }  // namespace

@@ -94,11 +94,13 @@ void LightingUniforms::setShadowMapUnit(int textureUnit) const {
   glUniform1i(shadowMap_, textureUnit);
 }
 
-MeshProgram::MeshProgram(std::string_view name, Shading shading, bool material)
+MeshProgram::MeshProgram(std::string_view name, Shading shading, Options options)
     : ShaderProgram(name, "mesh.vert", "mesh.frag", true,
-                    define("SHADOWS", shading == Shading::LitWithShadows) +
+                    (options.lateDepthTest ? "#extension GL_ARB_shader_storage_buffer_object : require\n" : "") +
+                        define("LATE_DEPTH_TEST", options.lateDepthTest) +
+                        define("SHADOWS", shading == Shading::LitWithShadows) +
                         define("UNLIT", shading == Shading::Unlit) +
-                        define("MATERIAL", material && shading != Shading::Unlit)),
+                        define("MATERIAL", options.material && shading != Shading::Unlit)),
       lighting_(id()),
       model_(location("uModel")),
       normalMatrix_(location("uNormalMatrix")),
@@ -107,6 +109,14 @@ MeshProgram::MeshProgram(std::string_view name, Shading shading, bool material)
       baseColorTexture_(location("uBaseColorTexture")),
       shininess_(location("uShininess")),
       metallic_(location("uMetallic")) {}
+
+bool MeshProgram::supportsLateDepthTest() {
+  constexpr GLenum kMaxFragmentShaderStorageBlocks = 0x90DA;  // GL 4.3, not in the 3.3 loader
+  if (!hasGlExtension("GL_ARB_shader_storage_buffer_object")) return false;
+  GLint blocks = 0;
+  glGetIntegerv(kMaxFragmentShaderStorageBlocks, &blocks);
+  return blocks >= 1;
+}
 
 void MeshProgram::setViewProjection(const Eigen::Matrix4d& worldToClip) const {
   setMat4(viewProjection_, worldToClip);

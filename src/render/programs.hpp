@@ -57,13 +57,25 @@ class LightingUniforms {
         shadowTexel_ = -1;
 };
 
+// What a MeshProgram variant adds.
+struct MeshProgramOptions {
+  bool material = false;  // the inputs of textures, vertex colours and glTF factors
+  // Depth tested after the shader, not before: faster on llvmpipe under multisampling, where only
+  // then are the pixel groups that no sample covers left unshaded (mesh.frag). Needs
+  // GL_ARB_shader_storage_buffer_object (MeshProgram::supportsLateDepthTest).
+  bool lateDepthTest = false;
+};
+
 // mesh.vert + mesh.frag: lit meshes (the figure), or unlit ones (the axis triads). With material
 // (lit only), the variant for parts with a texture, vertex colours or glTF factors.
 class MeshProgram : public ShaderProgram {
  public:
   enum class Shading { Lit, LitWithShadows, Unlit };
+  using Options = MeshProgramOptions;
   MeshProgram() = default;
-  MeshProgram(std::string_view name, Shading shading, bool material = false);
+  MeshProgram(std::string_view name, Shading shading, Options options = {});
+  // Whether the current context can build the lateDepthTest variant.
+  static bool supportsLateDepthTest();
 
   const LightingUniforms& lighting() const { return lighting_; }
   void setViewProjection(const Eigen::Matrix4d& worldToClip) const;

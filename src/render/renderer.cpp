@@ -101,6 +101,7 @@ struct Renderer::Impl {
   std::vector<JointAxis> jointAxes;
   std::vector<double> frameLengths;  // by link; 0 or missing: the default
   // What the shadow map was last drawn from (shadowMapHolds); cleared by setInstances.
+  bool lateDepthTest = false;  // Settings::lateDepthTest, decided (chooseLateDepthTest)
   bool shadowValid = false;
   std::vector<Eigen::Isometry3d> shadowPoses;
   Eigen::Matrix4d shadowClip = Eigen::Matrix4d::Zero();
@@ -109,6 +110,7 @@ struct Renderer::Impl {
     if (s.width <= 0 || s.height <= 0)
       throw std::invalid_argument("render: image size must be positive, got " +
                                   std::to_string(s.width) + "x" + std::to_string(s.height));
+    lateDepthTest = chooseLateDepthTest();
     buildPrograms();
     shaft = uploadMesh(geometry::makeCylinder(1, 1, 16));
     head = uploadMesh(geometry::makeCone(1, 1, 16));
@@ -130,11 +132,22 @@ struct Renderer::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
+  // Settings::lateDepthTest, decided once: by default on llvmpipe with MSAA only. Elsewhere the
+  // early test is the fast one: single-sample llvmpipe already skips uncovered pixels with it,
+  // and a GPU rejects hidden pixels with it before shading them.
+  bool chooseLateDepthTest() const {
+    const bool wanted = settings.lateDepthTest.value_or(
+        settings.aa == AntiAliasing::Msaa && context->glRenderer().find("llvmpipe") != std::string::npos);
+    return wanted && MeshProgram::supportsLateDepthTest();
+  }
+
   // Only the programs that these settings use are built; the others stay empty (false).
   void buildPrograms() {
-    meshProgram = MeshProgram("mesh", settings.shadows ? MeshProgram::Shading::LitWithShadows
-                                                       : MeshProgram::Shading::Lit);
-    if (settings.showFrames) axesProgram = MeshProgram("axes", MeshProgram::Shading::Unlit);
+    meshProgram = MeshProgram("mesh",
+                              settings.shadows ? MeshProgram::Shading::LitWithShadows : MeshProgram::Shading::Lit,
+                              {.lateDepthTest = lateDepthTest});
+    if (settings.showFrames)
+      axesProgram = MeshProgram("axes", MeshProgram::Shading::Unlit, {.lateDepthTest = lateDepthTest});
     if (settings.shadows) shadowProgram = ShadowProgram("shadow");
     if (settings.ground) {
       groundProgram = GroundProgram("ground", /*shadows=*/false, settings.transparentBackground);
@@ -183,7 +196,7 @@ struct Renderer::Impl {
     context->makeCurrent();
     materialProgram = MeshProgram("mesh material",
                                   settings.shadows ? MeshProgram::Shading::LitWithShadows : MeshProgram::Shading::Lit,
-                                  /*material=*/true);
+                                  {.material = true, .lateDepthTest = lateDepthTest});
     materialProgram.use();
     materialProgram.lighting().setShadowMapUnit(kShadowMapUnit);
     materialProgram.lighting().setRadiances(radiancesOf(look));
@@ -679,6 +692,9 @@ const Settings& Renderer::settings() const {
 }
 const std::string& Renderer::glRenderer() const {
   return impl_->context->glRenderer();
+}
+bool Renderer::lateDepthTest() const {
+  return impl_->lateDepthTest;
 }
 const std::string& Renderer::glVersion() const {
   return impl_->context->glVersion();

@@ -48,6 +48,10 @@ struct Settings {
   // nearest the camera (and as many texels on the shadow map). 0 (the default): the meshes as
   // loaded, every triangle, so that frames stay what goldens and earlier versions hold.
   double lodPixels = 0;
+  // The figure's depth tested after its shader instead of before (MeshProgram::Options): the same
+  // pixels, faster on llvmpipe with MSAA. Empty (the default): exactly there, where the context
+  // supports it. For tests and benchmarks that compare the two.
+  std::optional<bool> lateDepthTest{};
 };
 
 // One frame's passes, each settings().width x height, rows top-down (as image::Image).
@@ -98,6 +102,7 @@ class Renderer {
 
   const Settings& settings() const;
   const std::string& glRenderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  bool lateDepthTest() const;  // whether the figure's depth is tested after its shader (Settings)
   const std::string& glVersion() const;   // GL_VERSION
   // The context drawn with: its back end, device, GL_RENDERER and GL_VERSION.
   const GlContext& context() const;

@@ -219,6 +219,60 @@ TEST(Renderer, MsaaGivesIntermediateEdgeValuesAndNoneDoesNot) {
   EXPECT_GE(msaa.between, msaa.intermediate * 95 / 100);
 }
 
+// A dense sphere (small triangles: many 4x4 blocks only partly covered) sunk into a tilted box
+// (an intersection curve, where the depth test must be per sample), beside a vertex-coloured
+// box (the material program), with frame triads (the axes program).
+image::Image renderIntersecting(Settings s, const char* name) {
+  s.showFrames = true;
+  Renderer r(s);
+  BoxScene scene;
+  geometry::Mesh coloured = geometry::makeBox({0.3, 0.3, 0.3});
+  coloured.parts[0].colors.assign(coloured.parts[0].positions.size(), Eigen::Vector3f(0.2f, 0.7f, 0.3f));
+  const int sphere = r.addMesh(geometry::makeSphere(0.3, 96, 48));
+  const int box = r.addMesh(geometry::makeBox({0.5, 0.5, 0.5}));
+  const int colouredBox = r.addMesh(coloured);
+  std::vector<Instance> instances(3);
+  instances[0].mesh = sphere;
+  instances[0].attachment.X_LM = Eigen::Translation3d(0, 0, 0.55);
+  instances[1].mesh = box;
+  instances[1].attachment.X_LM = Eigen::Translation3d(0, 0, 0.3) * Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized());
+  instances[2].mesh = colouredBox;
+  instances[2].attachment.X_LM = Eigen::Translation3d(0.55, -0.3, 0.15) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
+  r.setInstances(instances);
+  r.setStageBounds(scene.stage);
+  const image::Image image = r.draw(scene.X_WL, scene.camera);
+  writeImage(image, name);
+  return image;
+}
+
+TEST(Renderer, LateDepthTestIsChosenOnLlvmpipeWithMsaaOnly) {
+  Settings s = smallSettings();
+  EXPECT_TRUE(Renderer(s).lateDepthTest()) << "llvmpipe with MSAA (and SSBOs, which it has)";
+  s.aa = AntiAliasing::None;
+  EXPECT_FALSE(Renderer(s).lateDepthTest());
+  s.aa = AntiAliasing::Fxaa;
+  EXPECT_FALSE(Renderer(s).lateDepthTest());
+  s.aa = AntiAliasing::Msaa;
+  s.lateDepthTest = false;
+  EXPECT_FALSE(Renderer(s).lateDepthTest());
+  s.aa = AntiAliasing::None;
+  s.lateDepthTest = true;
+  EXPECT_TRUE(Renderer(s).lateDepthTest()) << "asked for, it is used wherever it can be";
+}
+
+TEST(Renderer, LateDepthTestDrawsTheSameBytesAsTheEarlyOne) {
+  for (const AntiAliasing aa : {AntiAliasing::Msaa, AntiAliasing::None}) {
+    Settings s = smallSettings();
+    s.aa = aa;
+    s.lateDepthTest = false;
+    const image::Image early = renderIntersecting(s, aa == AntiAliasing::Msaa ? "depth_early_msaa" : "depth_early_none");
+    s.lateDepthTest = true;
+    const image::Image late = renderIntersecting(s, aa == AntiAliasing::Msaa ? "depth_late_msaa" : "depth_late_none");
+    EXPECT_TRUE(early == late) << "AA " << static_cast<int>(aa) << ": "
+                               << test::differenceBlob(early, late, 0).count << " pixels differ";
+  }
+}
+
 TEST(Renderer, FxaaSmoothsEdges) {
   const EdgeCounts fxaa = countEdges(AntiAliasing::Fxaa, "edges_fxaa");
   EXPECT_GT(fxaa.intermediate, 200);
