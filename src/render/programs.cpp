@@ -226,10 +226,13 @@ void BackgroundProgram::setColors(const Eigen::Vector3f& bottom, const Eigen::Ve
 }
 
 CompositeProgram::CompositeProgram(std::string_view name)
-    : ShaderProgram(name, "fullscreen.vert", "composite.frag", false, ""), figure_(location("uFigure")) {}
+    : ShaderProgram(name, "fullscreen.vert", "composite.frag", false, ""),
+      figure_(location("uFigure")),
+      samples_(location("uSamples")) {}
 
-void CompositeProgram::setFigureUnit(int textureUnit) const {
+void CompositeProgram::setFigure(int textureUnit, int samples) const {
   glUniform1i(figure_, textureUnit);
+  glUniform1i(samples_, samples);
 }
 
 FxaaProgram::FxaaProgram(std::string_view name)

@@ -155,17 +155,18 @@ class BackgroundProgram : public ShaderProgram {
   GLint bottom_ = -1, top_ = -1;
 };
 
-// fullscreen.vert + composite.frag: the resolved figure layer of 4x MSAA, premultiplied, over the
-// ground and background (the caller sets the blend and the scissor).
+// fullscreen.vert + composite.frag: the multisampled figure layer, premultiplied, its samples
+// averaged, over the ground and background (the caller sets the blend and the scissor).
 class CompositeProgram : public ShaderProgram {
  public:
   CompositeProgram() = default;
   explicit CompositeProgram(std::string_view name);
 
-  void setFigureUnit(int textureUnit) const;
+  // The unit the layer's GL_TEXTURE_2D_MULTISAMPLE is bound to, and its samples per pixel.
+  void setFigure(int textureUnit, int samples) const;
 
  private:
-  GLint figure_ = -1;
+  GLint figure_ = -1, samples_ = -1;
 };
 
 // fullscreen.vert + fxaa.frag: fast approximate anti-aliasing of a single-sample scene texture.

@@ -111,12 +111,12 @@ struct Renderer::Impl {
       throw std::invalid_argument("render: image size must be positive, got " +
                                   std::to_string(s.width) + "x" + std::to_string(s.height));
     lateDepthTest = chooseLateDepthTest();
+    targets = RenderTargets(settings.width, settings.height, settings.aa);  // before the composite program
     buildPrograms();
     shaft = uploadMesh(geometry::makeCylinder(1, 1, 16));
     head = uploadMesh(geometry::makeCone(1, 1, 16));
     emptyVao = VertexArray::create();
     shadowMap = ShadowMap(ShadowMap::sizeFor(settings));
-    targets = RenderTargets(settings.width, settings.height, settings.aa);
     if (settings.passes.anyBesidesColor())
       passTargets = PassTargets(settings.width, settings.height, settings.passes);
     checkGlError("creating the renderer's resources");
@@ -186,7 +186,7 @@ struct Renderer::Impl {
     }
     if (compositeProgram) {
       compositeProgram.use();
-      compositeProgram.setFigureUnit(kSceneTextureUnit);
+      compositeProgram.setFigure(kSceneTextureUnit, targets.figureSamples());
     }
     glUseProgram(0);
   }
@@ -519,10 +519,10 @@ struct Renderer::Impl {
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     compositeProgram.use();
     glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kSceneTextureUnit));
-    glBindTexture(GL_TEXTURE_2D, targets.figureTexture());
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, targets.figureSamplesTexture());
     glBindVertexArray(emptyVao.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
   }
@@ -553,7 +553,6 @@ struct Renderer::Impl {
     if (targets.layered()) {
       if (settings.showFrames) framesPass(X_WL, f);
       glDisable(GL_SCISSOR_TEST);
-      if (!rect.empty()) targets.resolveFigure(rect);
       glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
       glClear(clear);
       glEnable(GL_DEPTH_TEST);

@@ -90,20 +90,21 @@ RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
       outputDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, outputDepth_.id());
       checkFramebuffer(GL_FRAMEBUFFER, "output");
-      figureColor_ = makeColorTexture(w, h);
-      figureFbo_ = Framebuffer::create();
-      glBindFramebuffer(GL_FRAMEBUFFER, figureFbo_.id());
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, figureColor_.id(), 0);
-      checkFramebuffer(GL_FRAMEBUFFER, "figure layer");
-      GLint maxSamples = 0;
+      GLint maxSamples = 0, maxTextureSamples = 0;
       glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-      const int samples = std::min(kMsaaSamples, static_cast<int>(maxSamples));
-      msaaColor_ = makeRenderbuffer(GL_RGBA8, w, h, samples);
-      msaaDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, samples);
+      glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &maxTextureSamples);
+      samples_ = std::max(1, std::min({kMsaaSamples, static_cast<int>(maxSamples), static_cast<int>(maxTextureSamples)}));
+      // A texture, not a renderbuffer: the composite reads its samples directly, which spares a
+      // resolve blit into a texture of its own (the same bytes, ~2% of a frame on the heavy arm).
+      msaaColor_ = Texture::create();
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, msaaColor_.id());
+      glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_RGBA8, w, h, GL_TRUE);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+      msaaDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, samples_);
       msaaFbo_ = Framebuffer::create();
       glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_.id());
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                msaaColor_.id());
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                             msaaColor_.id(), 0);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                                 msaaDepth_.id());
       checkFramebuffer(GL_FRAMEBUFFER, "multisampled scene");
@@ -141,7 +142,7 @@ void RenderTargets::resolve(const FxaaProgram& fxaa, GLuint emptyVao) const {
   switch (antiAliasing_) {
     case AntiAliasing::None:
       break;
-    case AntiAliasing::Msaa:  // composited by the renderer (resolveFigure)
+    case AntiAliasing::Msaa:  // composited by the renderer
       break;
     case AntiAliasing::Fxaa:
       glBindFramebuffer(GL_FRAMEBUFFER, outputFbo_.id());
@@ -154,13 +155,6 @@ void RenderTargets::resolve(const FxaaProgram& fxaa, GLuint emptyVao) const {
       glBindVertexArray(0);
       break;
   }
-}
-
-void RenderTargets::resolveFigure(const PixelRect& r) const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_.id());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, figureFbo_.id());
-  const int x1 = r.x + r.width, y1 = r.y + r.height;
-  glBlitFramebuffer(r.x, r.y, x1, y1, r.x, r.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 PassTargets::PassTargets(int width, int height, PassSet passes) : width_(width), height_(height) {

@@ -56,14 +56,15 @@ class RenderTargets {
   GLuint scene() const;
   // With MSAA only the figure is multisampled: the ground and the background need no more than
   // one sample (their edges are the figure's, the grid is anti-aliased in its shader), so they
-  // are drawn into the single-sample output (with a depth buffer of its own), and the resolved
-  // figure layer is composited over them.
+  // are drawn into the single-sample output (with a depth buffer of its own), and the figure
+  // layer is composited over them, its samples averaged as they are read (composite.frag).
   bool layered() const { return antiAliasing_ == AntiAliasing::Msaa; }
   // The framebuffer the ground and background are drawn into (with depth).
   GLuint ground() const { return layered() ? outputFbo_.id() : scene(); }
-  // With MSAA: resolves `rect` of the figure layer into figureTexture() (premultiplied RGBA8).
-  void resolveFigure(const PixelRect& rect) const;
-  GLuint figureTexture() const { return figureColor_.id(); }
+  // With MSAA: the figure layer, a multisampled RGBA8 texture (premultiplied), and its samples
+  // per pixel.
+  GLuint figureSamplesTexture() const { return msaaColor_.id(); }
+  int figureSamples() const { return samples_; }
   // Makes the output hold the final image: the FXAA pass drawn with `fxaa` over `emptyVao` (the
   // full-screen triangle makes its vertices from gl_VertexID); nothing otherwise.
   void resolve(const FxaaProgram& fxaa, GLuint emptyVao) const;
@@ -73,9 +74,10 @@ class RenderTargets {
  private:
   int width_ = 0, height_ = 0;
   AntiAliasing antiAliasing_ = AntiAliasing::None;
-  Renderbuffer msaaColor_, msaaDepth_, outputColor_, outputDepth_, sceneDepth_;
-  Texture sceneColor_, figureColor_;
-  Framebuffer msaaFbo_, sceneFbo_, outputFbo_, figureFbo_;
+  int samples_ = 1;
+  Renderbuffer msaaDepth_, outputColor_, outputDepth_, sceneDepth_;
+  Texture sceneColor_, msaaColor_;
+  Framebuffer msaaFbo_, sceneFbo_, outputFbo_;
 };
 
 // The targets of the depth, ids and normals pass: single-sample renderbuffers, one colour
