@@ -17,6 +17,7 @@
 #include "render/gpu_mesh.hpp"
 #include "render/lod.hpp"
 #include "render/look.hpp"
+#include "render/pixel_cover.hpp"
 #include "render/programs.hpp"
 #include "render/readback.hpp"
 #include "render/targets.hpp"
@@ -39,6 +40,9 @@ geometry::GroundLighting groundLightingOf(const Look& look) {
 constexpr int kShadowMapUnit = 1;
 // The texture unit of the material program's base-colour texture.
 constexpr int kBaseColorUnit = 2;
+// The cells of the figure layer's cover (figureCover), pixels: small enough to follow a
+// diagonal link, large enough that a frame clears and composites a few dozen rectangles.
+constexpr int kFigureCoverCell = 16;
 
 // One glDrawElements: a mesh part on a link, everything but the link pose resolved in advance.
 struct DrawItem {
@@ -415,29 +419,32 @@ struct Renderer::Impl {
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
 
-  // Where the figure can be on the image, in GL's pixels (from the bottom left), padded by two
-  // pixels: the projected corners of its posed boxes. The whole image when a corner is behind the
-  // camera, or with frame triads (they reach past the figure); empty when it has no meshes.
-  PixelRect figureRect(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) const {
-    const PixelRect whole{0, 0, settings.width, settings.height};
+  // Where the figure can be on the image, in GL's pixels (from the bottom left): the cells that
+  // each mesh's posed box covers, padded by two pixels (pixel_cover.hpp). The whole image when a
+  // corner is behind the camera, or with frame triads (they reach past the figure); empty when it
+  // has no meshes. A diagonal arm covers a third of its bounding rectangle or less, and the layer's
+  // clear and composite cost as many pixels as they touch.
+  std::vector<PixelRect> figureCover(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) const {
+    const std::vector<PixelRect> whole{{0, 0, settings.width, settings.height}};
     if (settings.showFrames) return whole;
-    const geometry::Bounds b = posedBounds(X_WL);
-    if (b.empty()) return {};
-    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (int i = 0; i < 8; ++i) {
-      const Eigen::Vector3d c((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
-                              (i & 4) ? b.max.z() : b.min.z());
-      const Eigen::Vector4d p = f.viewProjection * c.homogeneous();
-      if (!(p.w() > 1e-9)) return whole;
-      const Eigen::Vector2d pixel((0.5 * p.x() / p.w() + 0.5) * settings.width,
-                                  (0.5 * p.y() / p.w() + 0.5) * settings.height);
-      lo = lo.cwiseMin(pixel);
-      hi = hi.cwiseMax(pixel);
+    std::vector<ProjectedBox> boxes;
+    for (const Instance& instance : instances) {
+      const geometry::MeshAttachment& attachment = instance.attachment;
+      const geometry::Bounds& b = meshes[static_cast<std::size_t>(instance.mesh)].bounds;
+      if (attachment.link >= static_cast<int>(X_WL.size()) || b.empty()) continue;
+      const Eigen::Matrix4d clip_M =
+          f.viewProjection * (X_WL[static_cast<std::size_t>(attachment.link)] * attachment.X_LM).matrix();
+      ProjectedBox& box = boxes.emplace_back();
+      for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d c((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
+                                (i & 4) ? b.max.z() : b.min.z());
+        const Eigen::Vector4d p = clip_M * c.homogeneous();
+        if (!(p.w() > 1e-9)) return whole;
+        box[static_cast<std::size_t>(i)] = {(0.5 * p.x() / p.w() + 0.5) * settings.width,
+                                            (0.5 * p.y() / p.w() + 0.5) * settings.height};
+      }
     }
-    const auto clampTo = [](double v, int n) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(n))); };
-    const int x0 = clampTo(std::floor(lo.x()) - 2, settings.width), x1 = clampTo(std::ceil(hi.x()) + 2, settings.width);
-    const int y0 = clampTo(std::floor(lo.y()) - 2, settings.height), y1 = clampTo(std::ceil(hi.y()) + 2, settings.height);
-    return {x0, y0, x1 - x0, y1 - y0};
+    return coverOfBoxes(boxes, settings.width, settings.height, kFigureCoverCell, 2.0);
   }
 
   void figurePass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
@@ -510,18 +517,21 @@ struct Renderer::Impl {
     }
   }
 
-  // The resolved figure layer over the ground and background, within `rect`.
-  void compositePass(const PixelRect& rect) {
+  // The figure layer over the ground and background, within `cover` (rectangles that do not
+  // overlap: each pixel is blended once).
+  void compositePass(std::span<const PixelRect> cover) {
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(rect.x, rect.y, rect.width, rect.height);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     compositeProgram.use();
     glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kSceneTextureUnit));
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, targets.figureSamplesTexture());
     glBindVertexArray(emptyVao.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    for (const PixelRect& rect : cover) {
+      glScissor(rect.x, rect.y, rect.width, rect.height);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
@@ -537,29 +547,31 @@ struct Renderer::Impl {
     // this frame: only depth needs clearing (a full-size memset fewer).
     const GLbitfield clear =
         settings.transparentBackground ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT;
-    PixelRect rect{0, 0, settings.width, settings.height};
-    if (targets.layered()) {  // MSAA: the figure alone, multisampled, within its rectangle
-      rect = figureRect(X_WL, f);
+    std::vector<PixelRect> cover;
+    if (targets.layered()) {  // MSAA: the figure alone, multisampled, within its cover
+      cover = figureCover(X_WL, f);
       glEnable(GL_SCISSOR_TEST);
-      glScissor(rect.x, rect.y, rect.width, rect.height);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  // the layer is transparent around it
+      for (const PixelRect& rect : cover) {  // the layer is transparent around the figure
+        glScissor(rect.x, rect.y, rect.width, rect.height);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      }
+      glDisable(GL_SCISSOR_TEST);  // the figure's samples are all within its cover
     } else {
       glClear(clear);
     }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     // The figure first, so that early depth tests spare the ground's and background's shading.
-    if (!rect.empty()) figurePass(X_WL, f);
+    if (!targets.layered() || !cover.empty()) figurePass(X_WL, f);
     if (targets.layered()) {
       if (settings.showFrames) framesPass(X_WL, f);
-      glDisable(GL_SCISSOR_TEST);
       glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
       glClear(clear);
       glEnable(GL_DEPTH_TEST);
     }
     groundAndBackgroundPass(f);
     if (targets.layered()) {
-      if (!rect.empty()) compositePass(rect);
+      if (!cover.empty()) compositePass(cover);
     } else if (settings.showFrames) {
       framesPass(X_WL, f);
     }

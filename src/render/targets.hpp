@@ -1,8 +1,8 @@
 #pragma once
 // Where the passes draw: the key light's shadow map, the scene target for the chosen
-// anti-aliasing (4x multisampled renderbuffers for the figure alone, a texture for FXAA, or the
-// output itself), the single-sample output that is read back, the resolve from the one into the
-// other, and the single-sample targets of depth, ids and normals.
+// anti-aliasing (a 4x multisampled texture and depth for the figure alone, a texture for FXAA, or
+// the output itself), the single-sample output that is read back, the FXAA pass from the one into
+// the other, and the single-sample targets of depth, ids and normals.
 #include "render/gl.hpp"
 #include "render/gl_objects.hpp"
 #include "render/passes.hpp"
@@ -14,12 +14,6 @@ namespace articula::render {
 // The texture unit from which the FXAA resolve samples the scene, and the MSAA composite the
 // figure layer.
 constexpr int kSceneTextureUnit = 0;
-
-// A rectangle of pixels, GL's way: x, y from the bottom-left corner.
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;
-  bool empty() const { return width <= 0 || height <= 0; }
-};
 
 // A square depth texture sampled with depth comparison (outside it: lit), and its framebuffer.
 class ShadowMap {
