@@ -21,7 +21,7 @@ void readPixelsTopDown(image::Image& out);
 void readPixelsTopDown(GLenum attachment, GLenum format, GLenum type, image::Raster<float>& out);
 void readPixelsTopDown(GLenum attachment, GLenum format, GLenum type, image::Image16& out);
 
-// Turns premultiplied alpha (what blending over a transparent clear and the resolve leave) into
+// Turns premultiplied alpha (what blending over a transparent clear and the composite leave) into
 // straight alpha, rounding to nearest; fully transparent and fully opaque pixels stay as they are.
 void unpremultiplyAlpha(image::Image& image);
 

@@ -21,8 +21,8 @@ namespace articula::render {
 
 enum class AntiAliasing {
   None,
-  Msaa,  // 4x multisampling (the only count llvmpipe offers) of the figure, within its rectangle on
-         // the image, its samples averaged as it is composited over the single-sample ground
+  Msaa,  // 4x multisampling (the only count llvmpipe offers) of the figure, within its cover on the
+         // image, its samples averaged as it is composited over the single-sample ground
   Fxaa,  // single-sample render, then a fast approximate anti-aliasing pass
 };
 
