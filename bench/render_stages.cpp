@@ -421,7 +421,7 @@ int profile(int argc, char** argv) {
       {"no shadows (no shadow pass, no shadow lookups)", aa, {.shadows = true}},
       {"no ground", aa, {.ground = true}},
       {"no figure (shadow pass and ground still drawn)", aa, {.figure = true}},
-      {"nothing but background, resolve, read-back", aa, {true, true, true}},
+      {"nothing but background and read-back (an empty figure layer)", aa, {true, true, true}},
       {"whole frame, no anti-aliasing", render::AntiAliasing::None, {}},
       {"whole frame, FXAA", render::AntiAliasing::Fxaa, {}},
       {"nothing but background and read-back, no anti-aliasing", render::AntiAliasing::None, {true, true, true}},

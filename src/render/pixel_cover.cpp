@@ -41,8 +41,11 @@ std::vector<PixelRect> coverOfBoxes(std::span<const ProjectedBox> boxes, int wid
                                     int cellSize, double pad) {
   if (width <= 0 || height <= 0 || cellSize <= 0) return {};
   const int columns = (width + cellSize - 1) / cellSize, rows = (height + cellSize - 1) / cellSize;
-  const auto cellOf = [cellSize](double pixel) {
-    return static_cast<int>(std::floor(pixel / cellSize));
+  // The cell of a pixel coordinate, kept within [-1, count] before it becomes an int: a corner
+  // just in front of the camera projects billions of pixels away.
+  const auto cellOf = [cellSize](double pixel, int count) {
+    return static_cast<int>(
+        std::clamp(std::floor(pixel / cellSize), -1.0, static_cast<double>(count)));
   };
   std::vector<unsigned char> covered(
       static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), 0);
@@ -53,13 +56,15 @@ std::vector<PixelRect> coverOfBoxes(std::span<const ProjectedBox> boxes, int wid
       yHi = std::max(yHi, p.y());
     }
     if (!(yHi + pad >= 0 && yLo - pad <= height)) continue;  // off the image (or not a number)
-    const int rowLo = std::max(0, cellOf(yLo - pad)), rowHi = std::min(rows - 1, cellOf(yHi + pad));
+    const int rowLo = std::max(0, cellOf(yLo - pad, rows)),
+              rowHi = std::min(rows - 1, cellOf(yHi + pad, rows));
     for (int r = rowLo; r <= rowHi; ++r) {
       double lo = 0, hi = 0;
       extentInBand(box, static_cast<double>(r) * cellSize - pad,
                    static_cast<double>(r + 1) * cellSize + pad, lo, hi);
       if (!(lo <= hi) || hi + pad < 0 || lo - pad > width) continue;
-      const int c0 = std::max(0, cellOf(lo - pad)), c1 = std::min(columns - 1, cellOf(hi + pad));
+      const int c0 = std::max(0, cellOf(lo - pad, columns)),
+                c1 = std::min(columns - 1, cellOf(hi + pad, columns));
       for (int c = c0; c <= c1; ++c)
         covered[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns) +
                 static_cast<std::size_t>(c)] = 1;

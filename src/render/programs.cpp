@@ -96,7 +96,9 @@ void LightingUniforms::setShadowMapUnit(int textureUnit) const {
 
 MeshProgram::MeshProgram(std::string_view name, Shading shading, Options options)
     : ShaderProgram(name, "mesh.vert", "mesh.frag", true,
-                    (options.lateDepthTest ? "#extension GL_ARB_shader_storage_buffer_object : require\n" : "") +
+                    (options.lateDepthTest
+                         ? "#extension GL_ARB_shader_storage_buffer_object : require\n"
+                         : "") +
                         define("LATE_DEPTH_TEST", options.lateDepthTest) +
                         define("SHADOWS", shading == Shading::LitWithShadows) +
                         define("UNLIT", shading == Shading::Unlit) +

@@ -104,8 +104,8 @@ struct Renderer::Impl {
   std::optional<geometry::Bounds> stage;
   std::vector<JointAxis> jointAxes;
   std::vector<double> frameLengths;  // by link; 0 or missing: the default
-  // What the shadow map was last drawn from (shadowMapHolds); cleared by setInstances.
   bool lateDepthTest = false;  // Settings::lateDepthTest, decided (chooseLateDepthTest)
+  // What the shadow map was last drawn from (shadowMapHolds); cleared by setInstances.
   bool shadowValid = false;
   std::vector<Eigen::Isometry3d> shadowPoses;
   Eigen::Matrix4d shadowClip = Eigen::Matrix4d::Zero();
@@ -115,7 +115,8 @@ struct Renderer::Impl {
       throw std::invalid_argument("render: image size must be positive, got " +
                                   std::to_string(s.width) + "x" + std::to_string(s.height));
     lateDepthTest = chooseLateDepthTest();
-    targets = RenderTargets(settings.width, settings.height, settings.aa);  // before the composite program
+    // The targets before the programs: the composite program takes their sample count.
+    targets = RenderTargets(settings.width, settings.height, settings.aa);
     buildPrograms();
     shaft = uploadMesh(geometry::makeCylinder(1, 1, 16));
     head = uploadMesh(geometry::makeCone(1, 1, 16));
@@ -141,17 +142,19 @@ struct Renderer::Impl {
   // and a GPU rejects hidden pixels with it before shading them.
   bool chooseLateDepthTest() const {
     const bool wanted = settings.lateDepthTest.value_or(
-        settings.aa == AntiAliasing::Msaa && context->glRenderer().find("llvmpipe") != std::string::npos);
+        settings.aa == AntiAliasing::Msaa &&
+        context->glRenderer().find("llvmpipe") != std::string::npos);
     return wanted && MeshProgram::supportsLateDepthTest();
   }
 
   // Only the programs that these settings use are built; the others stay empty (false).
   void buildPrograms() {
-    meshProgram = MeshProgram("mesh",
-                              settings.shadows ? MeshProgram::Shading::LitWithShadows : MeshProgram::Shading::Lit,
-                              {.lateDepthTest = lateDepthTest});
+    const MeshProgram::Shading lit =
+        settings.shadows ? MeshProgram::Shading::LitWithShadows : MeshProgram::Shading::Lit;
+    meshProgram = MeshProgram("mesh", lit, {.lateDepthTest = lateDepthTest});
     if (settings.showFrames)
-      axesProgram = MeshProgram("axes", MeshProgram::Shading::Unlit, {.lateDepthTest = lateDepthTest});
+      axesProgram =
+          MeshProgram("axes", MeshProgram::Shading::Unlit, {.lateDepthTest = lateDepthTest});
     if (settings.shadows) shadowProgram = ShadowProgram("shadow");
     if (settings.ground) {
       groundProgram = GroundProgram("ground", /*shadows=*/false, settings.transparentBackground);
@@ -424,7 +427,8 @@ struct Renderer::Impl {
   // corner is behind the camera, or with frame triads (they reach past the figure); empty when it
   // has no meshes. A diagonal arm covers a third of its bounding rectangle or less, and the layer's
   // clear and composite cost as many pixels as they touch.
-  std::vector<PixelRect> figureCover(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) const {
+  std::vector<PixelRect> figureCover(std::span<const Eigen::Isometry3d> X_WL,
+                                     const FrameSetup& f) const {
     const std::vector<PixelRect> whole{{0, 0, settings.width, settings.height}};
     if (settings.showFrames) return whole;
     std::vector<ProjectedBox> boxes;
@@ -432,8 +436,8 @@ struct Renderer::Impl {
       const geometry::MeshAttachment& attachment = instance.attachment;
       const geometry::Bounds& b = meshes[static_cast<std::size_t>(instance.mesh)].bounds;
       if (attachment.link >= static_cast<int>(X_WL.size()) || b.empty()) continue;
-      const Eigen::Matrix4d clip_M =
-          f.viewProjection * (X_WL[static_cast<std::size_t>(attachment.link)] * attachment.X_LM).matrix();
+      const Eigen::Isometry3d& X_WL_i = X_WL[static_cast<std::size_t>(attachment.link)];
+      const Eigen::Matrix4d clip_M = f.viewProjection * (X_WL_i * attachment.X_LM).matrix();
       ProjectedBox& box = boxes.emplace_back();
       for (int i = 0; i < 8; ++i) {
         const Eigen::Vector3d c((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),

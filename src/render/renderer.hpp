@@ -102,7 +102,6 @@ class Renderer {
 
   const Settings& settings() const;
   const std::string& glRenderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  bool lateDepthTest() const;  // whether the figure's depth is tested after its shader (Settings)
   const std::string& glVersion() const;   // GL_VERSION
   // The context drawn with: its back end, device, GL_RENDERER and GL_VERSION.
   const GlContext& context() const;
@@ -112,6 +111,8 @@ class Renderer {
   // How many of the figure's triangles the last draw() sent through the camera, after the levels
   // of detail were chosen (frame triads not counted).
   std::size_t drawnTriangles() const;
+  // Whether the figure's depth is tested after its shader (Settings::lateDepthTest, decided).
+  bool lateDepthTest() const;
 
   // Uploads a mesh once; returns its index for Instance::mesh. A mesh with no triangles is allowed
   // (it draws nothing); an index past its part's vertices throws std::invalid_argument.

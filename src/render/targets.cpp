@@ -11,10 +11,12 @@ namespace {
 
 constexpr int kMsaaSamples = 4;
 
+// samples 0: single-sample storage; 1 or more: multisample storage (even of 1 sample, which a
+// multisampled texture beside it needs to match).
 Renderbuffer makeRenderbuffer(GLenum format, int width, int height, int samples) {
   Renderbuffer rb = Renderbuffer::create();
   glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
-  if (samples > 1)
+  if (samples > 0)
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
   else
     glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
@@ -74,31 +76,34 @@ RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
     throw EnvironmentError("GL: " + std::to_string(w) + "x" + std::to_string(h) +
                            " is larger than the largest render target, " + std::to_string(maxSize));
   // The output: single-sample RGBA8, read back once per frame.
-  outputColor_ = makeRenderbuffer(GL_RGBA8, w, h, 1);
+  outputColor_ = makeRenderbuffer(GL_RGBA8, w, h, 0);
   outputFbo_ = Framebuffer::create();
   glBindFramebuffer(GL_FRAMEBUFFER, outputFbo_.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                             outputColor_.id());
   switch (antiAliasing) {
     case AntiAliasing::None:  // drawn into directly
-      outputDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
+      outputDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 0);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                                 outputDepth_.id());
       checkFramebuffer(GL_FRAMEBUFFER, "output");
       break;
     case AntiAliasing::Msaa: {
-      outputDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
+      outputDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 0);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, outputDepth_.id());
       checkFramebuffer(GL_FRAMEBUFFER, "output");
       GLint maxSamples = 0, maxTextureSamples = 0;
       glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
       glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &maxTextureSamples);
-      samples_ = std::max(1, std::min({kMsaaSamples, static_cast<int>(maxSamples), static_cast<int>(maxTextureSamples)}));
+      samples_ = std::max(1, std::min({kMsaaSamples, static_cast<int>(maxSamples),
+                                       static_cast<int>(maxTextureSamples)}));
       // A texture, not a renderbuffer: the composite reads its samples directly, which spares a
       // resolve blit into a texture of its own (the same bytes, ~2% of a frame on the heavy arm).
       msaaColor_ = Texture::create();
       glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, msaaColor_.id());
       glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples_, GL_RGBA8, w, h, GL_TRUE);
+      // GL may give more samples than asked for: the composite averages as many as there are.
+      glGetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &samples_);
       glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
       msaaDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, samples_);
       msaaFbo_ = Framebuffer::create();
@@ -113,7 +118,7 @@ RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
     case AntiAliasing::Fxaa:
       checkFramebuffer(GL_FRAMEBUFFER, "output");
       sceneColor_ = makeColorTexture(w, h);
-      sceneDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 1);
+      sceneDepth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, w, h, 0);
       sceneFbo_ = Framebuffer::create();
       glBindFramebuffer(GL_FRAMEBUFFER, sceneFbo_.id());
       glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, sceneColor_.id(),
@@ -162,7 +167,7 @@ PassTargets::PassTargets(int width, int height, PassSet passes) : width_(width),
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
   const auto attach = [&](Renderbuffer& rb, bool wanted, GLenum format, GLenum attachment) {
     if (!wanted) return GLenum{GL_NONE};
-    rb = makeRenderbuffer(format, width, height, 1);
+    rb = makeRenderbuffer(format, width, height, 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb.id());
     return attachment;
   };
@@ -170,7 +175,7 @@ PassTargets::PassTargets(int width, int height, PassSet passes) : width_(width),
       attach(depth_, passes.has(Pass::Depth), GL_R32F, kDepthAttachment),
       attach(ids_, passes.has(Pass::Ids), GL_R16UI, kIdsAttachment),
       attach(normals_, passes.has(Pass::Normals), GL_RGBA16, kNormalsAttachment)};
-  zBuffer_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height, 1);
+  zBuffer_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height, 0);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, zBuffer_.id());
   glDrawBuffers(static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
   checkFramebuffer(GL_FRAMEBUFFER, "passes");

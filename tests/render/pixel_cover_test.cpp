@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <random>
 
 namespace articula::render {
@@ -80,6 +81,44 @@ TEST(CoverOfBoxes, IsClippedToTheImageAndEmptyOffIt) {
   const std::vector<ProjectedBox> off{flatBox(-90.0, 10.0, -10.0, 40.0),
                                       flatBox(10.0, 320.0, 40.0, 400.0)};
   EXPECT_TRUE(coverOfBoxes(off, 100, 300, 16, 2.0).empty());
+  const std::vector<ProjectedBox> both{partly[0], flatBox(60.0, 10.0, 70.0, 20.0)};
+  expectNoOverlap(coverOfBoxes(both, 100, 300, 16, 2.0));
+}
+
+// All of the cover's rectangles, as x, y, width, height, in its order.
+std::vector<std::array<int, 4>> rectanglesOf(const std::vector<ProjectedBox>& boxes) {
+  const std::vector<PixelRect> cover = coverOfBoxes(boxes, 640, 480, 16, 2.0);
+  expectNoOverlap(cover);
+  std::vector<std::array<int, 4>> out;
+  for (const PixelRect& r : cover) out.push_back({r.x, r.y, r.width, r.height});
+  return out;
+}
+
+TEST(CoverOfBoxes, RowsMergeOnlyWhenTheyTouchAndSpanTheSameColumns) {
+  // Rows 1-2 and 4-5 over the same columns, row 3 empty: two rectangles, not one across the gap.
+  EXPECT_EQ(rectanglesOf({flatBox(35, 20, 75, 40), flatBox(35, 70, 75, 90)}),
+            (std::vector<std::array<int, 4>>{{32, 16, 48, 32}, {32, 64, 48, 32}}));
+  // An L: rows 1-2 over columns 2-4, row 3 over columns 2-7.
+  EXPECT_EQ(rectanglesOf({flatBox(35, 20, 75, 40), flatBox(35, 52, 120, 60)}),
+            (std::vector<std::array<int, 4>>{{32, 16, 48, 32}, {32, 48, 96, 16}}));
+  // Two boxes side by side in the same rows, a column apart: a rectangle each.
+  EXPECT_EQ(rectanglesOf({flatBox(35, 20, 42, 40), flatBox(70, 20, 75, 40)}),
+            (std::vector<std::array<int, 4>>{{32, 16, 16, 32}, {64, 16, 16, 32}}));
+}
+
+TEST(CoverOfBoxes, ACornerFarOffTheImageStillCoversWhatCrossesIt) {
+  // A corner just in front of the camera projects billions of pixels away: the box still
+  // covers the cells it crosses (here its corner at the centre of the image, and beyond).
+  ProjectedBox box = flatBox(300, 200, 330, 230);
+  box[3] = Eigen::Vector2d(4e12, 3e12);
+  box[7] = Eigen::Vector2d(-4e12, 3e12);
+  const std::vector<PixelRect> cover =
+      coverOfBoxes(std::vector<ProjectedBox>{box}, 640, 480, 16, 2.0);
+  expectNoOverlap(cover);
+  EXPECT_GT(area(cover), 640 * 120) << "the wedge above the box widens past the image's sides";
+  bool centre = false;
+  for (const PixelRect& r : cover) centre = centre || inside(r, Eigen::Vector2d(315, 215));
+  EXPECT_TRUE(centre);
 }
 
 TEST(CoverOfBoxes, ADiagonalBoxIsCoveredEverywhereByFarLessThanItsRectangle) {
@@ -87,11 +126,25 @@ TEST(CoverOfBoxes, ADiagonalBoxIsCoveredEverywhereByFarLessThanItsRectangle) {
   const std::vector<ProjectedBox> boxes{diagonalBox(a, b, 12.0), flatBox(500.0, 20.0, 540.0, 60.0)};
   const std::vector<PixelRect> cover = coverOfBoxes(boxes, 640, 480, 16, 2.0);
   expectNoOverlap(cover);
-  // Every point of either hull, and every point within the padding of one, is in the cover.
+  // Every point of either hull, and every point within the padding of one, is in the cover:
+  // points on the segments between two corners (the hull's edges among them, where a mistake
+  // would show first) and mixes of all corners, each moved up to 1.99 pixels any way.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (const ProjectedBox& box : boxes)
-    for (int k = 0; k < 20000; ++k) {
+  const auto expectCovered = [&](Eigen::Vector2d p) {
+    const double angle = 6.283185307179586 * unit(rng);
+    p += 1.99 * std::sqrt(unit(rng)) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    bool found = false;
+    for (const PixelRect& r : cover) found = found || inside(r, p);
+    EXPECT_TRUE(found) << "(" << p.x() << ", " << p.y() << ") is in no rectangle";
+    return found;
+  };
+  for (const ProjectedBox& box : boxes) {
+    for (const Eigen::Vector2d& p : box)
+      for (const Eigen::Vector2d& q : box)
+        for (int k = 0; k <= 200; ++k)
+          if (!expectCovered(p + (q - p) * (k / 200.0))) return;
+    for (int k = 0; k < 5000; ++k) {
       Eigen::Vector2d p = Eigen::Vector2d::Zero();
       double total = 0;
       for (const Eigen::Vector2d& corner : box) {
@@ -99,13 +152,9 @@ TEST(CoverOfBoxes, ADiagonalBoxIsCoveredEverywhereByFarLessThanItsRectangle) {
         p += w * corner;
         total += w;
       }
-      p /= total;
-      const double angle = 6.283185307179586 * unit(rng);
-      p += 1.99 * unit(rng) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      bool found = false;
-      for (const PixelRect& r : cover) found = found || inside(r, p);
-      ASSERT_TRUE(found) << "(" << p.x() << ", " << p.y() << ") is in no rectangle";
+      if (!expectCovered(p / total)) return;
     }
+  }
   // The diagonal box's bounding rectangle alone is 580 x 400 pixels.
   EXPECT_LT(area(cover), 580 * 400 / 4);
   EXPECT_GT(area(cover), 24 * 690);  // at least the band's own area

@@ -221,23 +221,29 @@ TEST(Renderer, MsaaGivesIntermediateEdgeValuesAndNoneDoesNot) {
 
 // A dense sphere (small triangles: many 4x4 blocks only partly covered) sunk into a tilted box
 // (an intersection curve, where the depth test must be per sample), beside a vertex-coloured
-// box (the material program), with frame triads (the axes program).
-image::Image renderIntersecting(Settings s, const char* name) {
-  s.showFrames = true;
+// box (the material program), with or without frame triads (the axes program; with them the
+// MSAA layer covers the whole image). `extra` are more instances (of meshes added here).
+image::Image renderIntersecting(Settings s, const char* name, bool triads,
+                                const std::vector<geometry::Mesh>& extra = {}) {
+  s.showFrames = triads;
   Renderer r(s);
+  if (s.lateDepthTest) {
+    EXPECT_EQ(r.lateDepthTest(), *s.lateDepthTest) << name;
+  }
   BoxScene scene;
   geometry::Mesh coloured = geometry::makeBox({0.3, 0.3, 0.3});
-  coloured.parts[0].colors.assign(coloured.parts[0].positions.size(), Eigen::Vector3f(0.2f, 0.7f, 0.3f));
-  const int sphere = r.addMesh(geometry::makeSphere(0.3, 96, 48));
-  const int box = r.addMesh(geometry::makeBox({0.5, 0.5, 0.5}));
-  const int colouredBox = r.addMesh(coloured);
+  coloured.parts[0].colors.assign(coloured.parts[0].positions.size(),
+                                  Eigen::Vector3f(0.2f, 0.7f, 0.3f));
   std::vector<Instance> instances(3);
-  instances[0].mesh = sphere;
+  instances[0].mesh = r.addMesh(geometry::makeSphere(0.3, 96, 48));
   instances[0].attachment.X_LM = Eigen::Translation3d(0, 0, 0.55);
-  instances[1].mesh = box;
-  instances[1].attachment.X_LM = Eigen::Translation3d(0, 0, 0.3) * Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized());
-  instances[2].mesh = colouredBox;
-  instances[2].attachment.X_LM = Eigen::Translation3d(0.55, -0.3, 0.15) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
+  instances[1].mesh = r.addMesh(geometry::makeBox({0.5, 0.5, 0.5}));
+  instances[1].attachment.X_LM =
+      Eigen::Translation3d(0, 0, 0.3) * Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized());
+  instances[2].mesh = r.addMesh(coloured);
+  instances[2].attachment.X_LM =
+      Eigen::Translation3d(0.55, -0.3, 0.15) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ());
+  for (const geometry::Mesh& mesh : extra) instances.push_back(Instance{r.addMesh(mesh), {}});
   r.setInstances(instances);
   r.setStageBounds(scene.stage);
   const image::Image image = r.draw(scene.X_WL, scene.camera);
@@ -261,16 +267,38 @@ TEST(Renderer, LateDepthTestIsChosenOnLlvmpipeWithMsaaOnly) {
 }
 
 TEST(Renderer, LateDepthTestDrawsTheSameBytesAsTheEarlyOne) {
-  for (const AntiAliasing aa : {AntiAliasing::Msaa, AntiAliasing::None}) {
-    Settings s = smallSettings();
-    s.aa = aa;
-    s.lateDepthTest = false;
-    const image::Image early = renderIntersecting(s, aa == AntiAliasing::Msaa ? "depth_early_msaa" : "depth_early_none");
-    s.lateDepthTest = true;
-    const image::Image late = renderIntersecting(s, aa == AntiAliasing::Msaa ? "depth_late_msaa" : "depth_late_none");
-    EXPECT_TRUE(early == late) << "AA " << static_cast<int>(aa) << ": "
-                               << test::differenceBlob(early, late, 0).count << " pixels differ";
-  }
+  for (const AntiAliasing aa : {AntiAliasing::Msaa, AntiAliasing::None})
+    for (const bool triads : {false, true}) {
+      const std::string name = std::string(aa == AntiAliasing::Msaa ? "msaa" : "none") +
+                               (triads ? "_triads" : "");
+      Settings s = smallSettings();
+      s.aa = aa;
+      s.lateDepthTest = false;
+      const image::Image early = renderIntersecting(s, ("depth_early_" + name).c_str(), triads);
+      s.lateDepthTest = true;
+      const image::Image late = renderIntersecting(s, ("depth_late_" + name).c_str(), triads);
+      EXPECT_TRUE(early == late) << name << ": " << test::differenceBlob(early, late, 0).count
+                                 << " pixels differ";
+    }
+}
+
+TEST(Renderer, TheFigureLayersCoverDrawsTheSameBytesAsTheWholeImage) {
+  // A mesh with one corner behind the camera makes the layer cover the whole image; its one
+  // triangle has no area, so it draws nothing. Without shadows, so that its bounds do not move
+  // the ground's shadow footprint either.
+  Settings s = smallSettings();
+  s.shadows = false;
+  const geometry::Camera camera = BoxScene().camera;
+  const Eigen::Vector3f behind =
+      (camera.position - 0.5 * (camera.target - camera.position).normalized()).cast<float>();
+  geometry::Mesh sliver;
+  sliver.parts.resize(1);
+  sliver.parts[0].positions = {behind, Eigen::Vector3f(0, 0, 0.1f), Eigen::Vector3f(0, 0, 0.1f)};
+  sliver.parts[0].normals.assign(3, Eigen::Vector3f::UnitZ());
+  sliver.parts[0].indices = {0, 1, 2};
+  const image::Image cover = renderIntersecting(s, "cover_cells", false);
+  const image::Image whole = renderIntersecting(s, "cover_whole", false, {sliver});
+  EXPECT_TRUE(cover == whole) << test::differenceBlob(cover, whole, 0).count << " pixels differ";
 }
 
 TEST(Renderer, FxaaSmoothsEdges) {
