@@ -11,7 +11,6 @@ namespace articula::render {
 // A rectangle of the image in GL's pixels: from the bottom left, x right, y up.
 struct PixelRect {
   int x = 0, y = 0, width = 0, height = 0;
-  bool empty() const { return width <= 0 || height <= 0; }
 };
 
 // The corners of a box projected onto the image, in GL's pixels (any order).

@@ -252,15 +252,22 @@ struct Renderer::Impl {
     if (firstMaterial != items.end()) buildMaterialProgram();
   }
 
-  geometry::Bounds posedBounds(std::span<const Eigen::Isometry3d> X_WL) const {
-    geometry::Bounds world;
+  // f(b_M, X_WM) for each instance on a posed link: its mesh's box (model frame) and placement.
+  template <typename F>
+  void forEachPosedMesh(std::span<const Eigen::Isometry3d> X_WL, F f) const {
     for (const Instance& instance : instances) {
       const geometry::MeshAttachment& attachment = instance.attachment;
       if (attachment.link >= static_cast<int>(X_WL.size())) continue;
-      const Eigen::Affine3d X_WM = X_WL[static_cast<std::size_t>(attachment.link)] * attachment.X_LM;
-      world.extend(geometry::transformedBounds(
-          meshes[static_cast<std::size_t>(instance.mesh)].bounds, X_WM));
+      f(meshes[static_cast<std::size_t>(instance.mesh)].bounds,
+        Eigen::Affine3d(X_WL[static_cast<std::size_t>(attachment.link)] * attachment.X_LM));
     }
+  }
+
+  geometry::Bounds posedBounds(std::span<const Eigen::Isometry3d> X_WL) const {
+    geometry::Bounds world;
+    forEachPosedMesh(X_WL, [&](const geometry::Bounds& b_M, const Eigen::Affine3d& X_WM) {
+      world.extend(geometry::transformedBounds(b_M, X_WM));
+    });
     return world;
   }
 
@@ -432,22 +439,20 @@ struct Renderer::Impl {
     const std::vector<PixelRect> whole{{0, 0, settings.width, settings.height}};
     if (settings.showFrames) return whole;
     std::vector<ProjectedBox> boxes;
-    for (const Instance& instance : instances) {
-      const geometry::MeshAttachment& attachment = instance.attachment;
-      const geometry::Bounds& b = meshes[static_cast<std::size_t>(instance.mesh)].bounds;
-      if (attachment.link >= static_cast<int>(X_WL.size()) || b.empty()) continue;
-      const Eigen::Isometry3d& X_WL_i = X_WL[static_cast<std::size_t>(attachment.link)];
-      const Eigen::Matrix4d clip_M = f.viewProjection * (X_WL_i * attachment.X_LM).matrix();
+    bool behindCamera = false;
+    forEachPosedMesh(X_WL, [&](const geometry::Bounds& b_M, const Eigen::Affine3d& X_WM) {
+      if (b_M.empty() || behindCamera) return;
+      const Eigen::Matrix4d clip_M = f.viewProjection * X_WM.matrix();
+      const std::array<Eigen::Vector3d, 8> c_M = geometry::corners(b_M);
       ProjectedBox& box = boxes.emplace_back();
-      for (int i = 0; i < 8; ++i) {
-        const Eigen::Vector3d c((i & 1) ? b.max.x() : b.min.x(), (i & 2) ? b.max.y() : b.min.y(),
-                                (i & 4) ? b.max.z() : b.min.z());
-        const Eigen::Vector4d p = clip_M * c.homogeneous();
-        if (!(p.w() > 1e-9)) return whole;
-        box[static_cast<std::size_t>(i)] = {(0.5 * p.x() / p.w() + 0.5) * settings.width,
-                                            (0.5 * p.y() / p.w() + 0.5) * settings.height};
+      for (std::size_t i = 0; i < c_M.size(); ++i) {
+        const Eigen::Vector4d p = clip_M * c_M[i].homogeneous();
+        behindCamera = behindCamera || !(p.w() > 1e-9);
+        box[i] = {(0.5 * p.x() / p.w() + 0.5) * settings.width,
+                  (0.5 * p.y() / p.w() + 0.5) * settings.height};
       }
-    }
+    });
+    if (behindCamera) return whole;
     return coverOfBoxes(boxes, settings.width, settings.height, kFigureCoverCell, 2.0);
   }
 
