@@ -35,12 +35,15 @@
 //   bench_render_stages profile SCENE WxH AA FRAMES REPEATS [ALLOW_DIR]
 //     where a frame's time goes (docs/PERFORMANCE.md, "Against MuJoCo (issue 20)"): renderers that
 //     each leave a part out (shadows, ground, figure, anti-aliasing), render only as in `stages`,
-//     REPEATS rounds in rotated order. Prints Markdown rows: variant, AA, median ms per frame, range.
+//     REPEATS rounds in rotated order. Prints Markdown rows: variant, AA, median ms per frame, range,
+//     and the median CPU ms per frame of the calling thread and of all the others (llvmpipe's
+//     rasteriser threads).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -66,6 +69,13 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// CPU time so far, seconds: of the whole process, or of the calling thread alone.
+double cpuSeconds(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 struct Setup {
   scene::Scene scene;
@@ -438,19 +448,27 @@ int profile(int argc, char** argv) {
   }
   std::vector<int> sequence;
   for (int i = 0; i < args.frames; ++i) sequence.push_back(i % setups[0].scene.frameCount());
-  std::vector<std::vector<double>> ms(variants.size());
+  // Wall time, and the CPU time of this thread (posing, vertex shading, triangle setup and
+  // binning: llvmpipe's draw module runs on the calling thread) and of the others (llvmpipe's
+  // rasteriser threads: fragment shading, depth, blending), in ms per frame.
+  std::vector<std::vector<double>> ms(variants.size()), mainCpu(variants.size()), otherCpu(variants.size());
   for (int r = 0; r < args.repeats; ++r)
     for (std::size_t k = 0; k < variants.size(); ++k) {
       const std::size_t i = (k + static_cast<std::size_t>(r)) % variants.size();
+      const double process0 = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID), thread0 = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
       ms[i].push_back(1000.0 * renderOnly(setups[i], sequence, frame, [](const auto&, int) {}) / args.frames);
+      const double thread = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - thread0;
+      const double process = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - process0;
+      mainCpu[i].push_back(1000.0 * thread / args.frames);
+      otherCpu[i].push_back(1000.0 * (process - thread) / args.frames);
     }
-  std::vector<double> m;
-  for (const auto& v : ms) m.push_back(median(v));
   for (std::size_t i = 0; i < variants.size(); ++i)
-    std::printf("| %s | %s | %.1f | %.1f-%.1f |\n", variants[i].name, variants[i].aa == render::AntiAliasing::None ? "none"
-                                                                : variants[i].aa == render::AntiAliasing::Msaa ? "msaa"
-                                                                                                               : "fxaa",
-                m[i], *std::min_element(ms[i].begin(), ms[i].end()), *std::max_element(ms[i].begin(), ms[i].end()));
+    std::printf("| %s | %s | %.1f | %.1f-%.1f | %.1f | %.1f |\n", variants[i].name,
+                variants[i].aa == render::AntiAliasing::None   ? "none"
+                : variants[i].aa == render::AntiAliasing::Msaa ? "msaa"
+                                                               : "fxaa",
+                median(ms[i]), *std::min_element(ms[i].begin(), ms[i].end()), *std::max_element(ms[i].begin(), ms[i].end()),
+                median(mainCpu[i]), median(otherCpu[i]));
   return 0;
 }
 
