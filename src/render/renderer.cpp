@@ -549,43 +549,57 @@ struct Renderer::Impl {
   void mainPass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
     glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kShadowMapUnit));
     glBindTexture(GL_TEXTURE_2D, shadowMap.texture());
-    glBindFramebuffer(GL_FRAMEBUFFER, targets.scene());
     glViewport(0, 0, settings.width, settings.height);
     glClearColor(0, 0, 0, 0);
     // An opaque background is drawn wherever nothing else is, so every sample's colour is written
     // this frame: only depth needs clearing (a full-size memset fewer).
     const GLbitfield clear =
         settings.transparentBackground ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT;
-    std::vector<PixelRect> cover;
-    if (targets.layered()) {  // MSAA: the figure alone, multisampled, within its cover
-      cover = figureCover(X_WL, f);
-      glEnable(GL_SCISSOR_TEST);
-      for (const PixelRect& rect : cover) {  // the layer is transparent around the figure
-        glScissor(rect.x, rect.y, rect.width, rect.height);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      }
-      glDisable(GL_SCISSOR_TEST);  // the figure's samples are all within its cover
-    } else {
-      glClear(clear);
-    }
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    // The figure first, so that early depth tests spare the ground's and background's shading.
-    if (!targets.layered() || !cover.empty()) figurePass(X_WL, f);
-    if (targets.layered()) {
-      if (settings.showFrames) framesPass(X_WL, f);
-      glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
-      glClear(clear);
-      glEnable(GL_DEPTH_TEST);
-    }
-    groundAndBackgroundPass(f);
-    if (targets.layered()) {
-      if (!cover.empty()) compositePass(cover);
-    } else if (settings.showFrames) {
-      framesPass(X_WL, f);
-    }
+    if (targets.layered())
+      layeredPasses(X_WL, f, clear);
+    else
+      singleSamplePasses(X_WL, f, clear);
     glBindVertexArray(0);
     glDisable(GL_DEPTH_TEST);
+  }
+
+  // No AA or FXAA: everything into one target, the figure first, so that early depth tests spare
+  // the ground's and background's shading.
+  void singleSamplePasses(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f, GLbitfield clear) {
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.scene());
+    glClear(clear);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    figurePass(X_WL, f);
+    groundAndBackgroundPass(f);
+    if (settings.showFrames) framesPass(X_WL, f);
+  }
+
+  // MSAA: the ground and background single-sample into the output, the figure alone multisampled
+  // into its layer within its cover, and the layer composited over the output. The ground comes
+  // first: llvmpipe finishes everything drawn so far before it samples a texture that was drawn
+  // into (lp_state_sampler.c), so the first draw that samples the shadow map waits for the shadow
+  // pass. When that draw is the ground's, llvmpipe's threads rasterise the ground while this
+  // thread sets up the figure's triangles; after the figure, they had nothing to do meanwhile.
+  void layeredPasses(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f, GLbitfield clear) {
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
+    glClear(clear);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    groundAndBackgroundPass(f);
+    const std::vector<PixelRect> cover = figureCover(X_WL, f);
+    if (cover.empty()) return;
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.scene());
+    glEnable(GL_SCISSOR_TEST);
+    for (const PixelRect& rect : cover) {  // the layer is transparent around the figure
+      glScissor(rect.x, rect.y, rect.width, rect.height);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);  // the figure's samples are all within its cover
+    figurePass(X_WL, f);
+    if (settings.showFrames) framesPass(X_WL, f);
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
+    compositePass(cover);
   }
 
   void readBack(image::Image& out) {
