@@ -13,15 +13,18 @@
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
+#include <future>
 #include <iomanip>
 #include <map>
 #include <memory>
 #include <set>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string_view>
+#include <system_error>
 
 #include "cli/commands.hpp"
 #include "cli/joint_values.hpp"
@@ -512,7 +515,41 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   }
   const auto started = std::chrono::steady_clock::now();
 
-  pipeline::Stage stage = pipeline::buildStage(scene);
+  render::Settings settings;
+  settings.width = options.width;
+  settings.height = options.height;
+  settings.aa = parseAa(options.aa);
+  if (options.lod) settings.lodPixels = *options.lod;
+  settings.transparentBackground = options.background == "transparent";
+  settings.showFrames = options.showFrames.has_value();
+  settings.frameLinks = shownFrames;
+  settings.passes = outputSettings.passes;
+  settings.gl = glRequest(options.gl, processEnvironment);
+  // The meshes load on a second thread while this one looks for ffmpeg, makes the GL context and
+  // compiles the programs (on the benchmark arm about a tenth of a second each). What the stage
+  // throws comes first, as when the two ran in turn: bad input is the user's to fix before the
+  // machine's.
+  std::future<pipeline::Stage> building;
+  const auto buildTheStage = [&scene] { return pipeline::buildStage(scene); };
+  try {
+    building = std::async(std::launch::async, buildTheStage);
+  } catch (const std::system_error&) {  // no thread to be had (ulimit -u): in turn
+    building = std::async(std::launch::deferred, buildTheStage);
+  }
+  std::filesystem::path ffmpeg;
+  std::optional<render::Renderer> made;
+  std::exception_ptr cannotStart;  // thrown once the stage is known to be sound
+  try {
+    // ffmpeg, and its encoder, before a GL context is made and a frame drawn.
+    if (output.kind == pipeline::OutputKind::Video) {
+      const char* path = std::getenv("PATH");
+      ffmpeg = io::findVideoEncoder(output.format, path ? path : "", "'" + output.file.filename().string() + "'");
+    }
+    made.emplace(settings);
+  } catch (...) {
+    cannotStart = std::current_exception();
+  }
+  pipeline::Stage stage = building.get();
   if (still) {
     std::vector<double> q;
     std::vector<Eigen::Isometry3d> X_WL;
@@ -528,23 +565,9 @@ int renderCommand(const RenderOptions& options, std::ostream& out, std::ostream&
   }
   if (!options.quiet)
     for (const pipeline::Ignored& i : stage.ignored) err << i.warning() << '\n';
-  render::Settings settings;
-  settings.width = options.width;
-  settings.height = options.height;
-  settings.aa = parseAa(options.aa);
-  if (options.lod) settings.lodPixels = *options.lod;
-  settings.transparentBackground = options.background == "transparent";
-  settings.showFrames = options.showFrames.has_value();
-  settings.frameLinks = shownFrames;
-  settings.passes = outputSettings.passes;
-  settings.gl = glRequest(options.gl, processEnvironment);
-  // ffmpeg, and its encoder, before a GL context is made and a frame drawn.
-  std::filesystem::path ffmpeg;
-  if (output.kind == pipeline::OutputKind::Video) {
-    const char* path = std::getenv("PATH");
-    ffmpeg = io::findVideoEncoder(output.format, path ? path : "", "'" + output.file.filename().string() + "'");
-  }
-  render::Renderer renderer = pipeline::makeRenderer(scene, stage, settings);
+  if (cannotStart) std::rethrow_exception(cannotStart);
+  render::Renderer& renderer = *made;
+  pipeline::setUpForStage(renderer, scene, stage);
   pipeline::CameraOverrides overrides;
   if (options.cameraPosition) overrides.position = parsePoint(*options.cameraPosition, "--camera-position");
   if (options.cameraTarget) overrides.target = parsePoint(*options.cameraTarget, "--camera-target");

@@ -8,14 +8,18 @@ namespace articula::pipeline {
 
 render::Renderer makeRenderer(const scene::Scene& scene, const Stage& stage, const render::Settings& settings) {
   render::Renderer renderer(settings);
+  setUpForStage(renderer, scene, stage);
+  return renderer;
+}
+
+void setUpForStage(render::Renderer& renderer, const scene::Scene& scene, const Stage& stage) {
   for (const geometry::Mesh& m : stage.meshes) renderer.addMesh(m);
   renderer.setInstances(stage.instances);
   renderer.setStageBounds(stage.bounds);
-  if (settings.showFrames) {
+  if (renderer.settings().showFrames) {
     renderer.setJointAxes(jointAxes(scene.figure));
     renderer.setFrameLengths(frameLengths(scene.figure, stage));
   }
-  return renderer;
 }
 
 std::vector<render::JointAxis> jointAxes(const kinematics::Figure& figure) {

@@ -14,6 +14,9 @@ namespace articula::pipeline {
 // render::Renderer.
 render::Renderer makeRenderer(const scene::Scene& scene, const Stage& stage, const render::Settings& settings);
 
+// What makeRenderer does after it has made the renderer: for one made before the stage was built.
+void setUpForStage(render::Renderer& renderer, const scene::Scene& scene, const Stage& stage);
+
 // One axis per moving joint, in the frame of the link it moves: the joint frame J seen from the
 // link L (X_LJ = X_JL^-1) gives the point on the axis and its direction.
 std::vector<render::JointAxis> jointAxes(const kinematics::Figure& figure);

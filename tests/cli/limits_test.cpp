@@ -63,6 +63,23 @@ TEST(Limits, AnAddressSpaceCapIsExitThreeWithAMessageNeverACrash) {
   EXPECT_EQ(listing(dir).size(), 3u);
 }
 
+// The meshes load on a thread of their own while the GL context is made: when both fail, the
+// mesh's error is the one reported (exit 2, as when the two ran in turn), not the machine's.
+TEST(Limits, ABadMeshIsReportedBeforeAnAddressSpaceCapThatStopsTheContext) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: it cannot start under a cap";
+#endif
+  const fs::path dir = fresh("bad_mesh_under_a_cap");
+  const fs::path scene = sourcePath("tests/data/scenes/bad/mesh_truncated_stl.yaml");
+  const Outcome o = runExecutable("render " + scene.string() + " --size 160x120 -q -o " +
+                                      (dir / "out" / "f_####.png").string(),
+                                  "prlimit --as=" + std::to_string(400 << 20));
+  EXPECT_EQ(o.exitCode, 2) << o.err;
+  EXPECT_NE(o.err.find("cannot load mesh"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("address space"), std::string::npos) << o.err;
+  EXPECT_EQ(listing(dir), std::vector<std::string>{});
+}
+
 // ulimit -f: SIGXFSZ used to kill the render and leave the temporary. Now the write fails with
 // EFBIG: exit 3 naming the frame, no temporary, the frames before it whole.
 TEST(Limits, AFileSizeLimitStopsTheRenderCleanlyAndKeepsWholeFrames) {
