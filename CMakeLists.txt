@@ -76,8 +76,10 @@ else()
     pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
   endif()
   set(ARTICULA_OSMESA_FOUND ${OSMESA_FOUND})
+  # The file opened at run time (its soname, as Debian's libosmesa6 installs it).
+  set(ARTICULA_OSMESA_LIBRARY "libOSMesa.so.8" CACHE STRING "The OSMesa library that the osmesa back end opens")
   if(OSMESA_FOUND)
-    message(STATUS "OSMesa back end: on (osmesa ${OSMESA_VERSION})")
+    message(STATUS "OSMesa back end: on (osmesa ${OSMESA_VERSION}, ${ARTICULA_OSMESA_LIBRARY} opened when asked for)")
   else()
     message(STATUS "OSMesa back end: left out, pkg-config finds no osmesa (Debian: libosmesa6-dev; "
                    "Mesa 25.1 and later have none); articula renders through EGL only")

@@ -15,8 +15,11 @@ set_target_properties(articula_gl_loader PROPERTIES POSITION_INDEPENDENT_CODE ON
 target_link_libraries(articula_render PUBLIC articula_gl_loader)
 
 if(ARTICULA_OSMESA_FOUND)
-  target_link_libraries(articula_render PRIVATE PkgConfig::OSMESA)
-  target_compile_definitions(articula_render PRIVATE ARTICULA_WITH_OSMESA=1)
+  # Its header only: osmesa_context.cpp opens the library when a context is first asked for.
+  target_include_directories(articula_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(articula_render PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(articula_render PRIVATE ARTICULA_WITH_OSMESA=1
+    ARTICULA_OSMESA_LIBRARY="${ARTICULA_OSMESA_LIBRARY}")
 else()
   get_target_property(render_sources articula_render SOURCES)
   list(FILTER render_sources EXCLUDE REGEX "/osmesa_context\\.cpp$")

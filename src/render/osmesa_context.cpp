@@ -7,6 +7,7 @@
 #define GLAPIENTRY
 #endif
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <cstdlib>
 #include <memory>
@@ -23,7 +24,43 @@ constexpr int kMajor = 3;
 constexpr int kMinor = 3;
 constexpr int kDepthBits = 24;
 
+// The library, opened the first time an OSMesa context is asked for: ARTICULA_OSMESA_LIBRARY
+// from the environment (a Mesa of one's own) or the build's.
+const OsmesaLibrary& osmesa() {
+  static const OsmesaLibrary library = [] {
+    const char* file = std::getenv("ARTICULA_OSMESA_LIBRARY");
+    return openOsmesaLibrary(file != nullptr && *file != '\0' ? file : ARTICULA_OSMESA_LIBRARY);
+  }();
+  return library;
+}
+
+template <typename Function>
+Function symbol(void* library, const char* name, const std::string& file) {
+  void* address = dlsym(library, name);
+  if (address == nullptr)
+    throw EnvironmentError("OSMesa: " + file + " has no " + name + "; libOSMesa from Mesa 22 or later is needed");
+  return reinterpret_cast<Function>(address);
+}
+
 }  // namespace
+
+OsmesaLibrary openOsmesaLibrary(const std::string& file) {
+  // Never closed: Mesa's drivers do not expect to be unloaded.
+  void* library = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (library == nullptr) {
+    const char* why = dlerror();
+    throw EnvironmentError("OSMesa: cannot load " + file + " (" + (why ? why : "unknown reason") +
+                           "); Debian: apt install libosmesa6, or use an EGL back end (Mesa 25.1 "
+                           "and later have no OSMesa)");
+  }
+  return {
+      .createContextAttribs = symbol<decltype(&OSMesaCreateContextAttribs)>(library, "OSMesaCreateContextAttribs", file),
+      .destroyContext = symbol<decltype(&OSMesaDestroyContext)>(library, "OSMesaDestroyContext", file),
+      .makeCurrent = symbol<decltype(&OSMesaMakeCurrent)>(library, "OSMesaMakeCurrent", file),
+      .getCurrentContext = symbol<decltype(&OSMesaGetCurrentContext)>(library, "OSMesaGetCurrentContext", file),
+      .getProcAddress = symbol<decltype(&OSMesaGetProcAddress)>(library, "OSMesaGetProcAddress", file),
+  };
+}
 
 OsmesaContext::OsmesaContext(int width, int height)
     : GlContext(GlBackend::Osmesa),
@@ -54,7 +91,7 @@ OsmesaContext::OsmesaContext(int width, int height)
                            " names a driver that libOSMesa does not have (it has llvmpipe and "
                            "softpipe); unset GALLIUM_DRIVER or set it to llvmpipe");
   }
-  context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+  context_ = osmesa().createContextAttribs(attribs, nullptr);
   if (context_ == nullptr) {
     const std::string environment = mesaEnvironment();
     throw EnvironmentError(
@@ -69,30 +106,30 @@ OsmesaContext::OsmesaContext(int width, int height)
     finishCreation();
   } catch (...) {
     forgetIfCurrent();
-    OSMesaDestroyContext(context_);
+    osmesa().destroyContext(context_);
     throw;
   }
 }
 
 OsmesaContext::~OsmesaContext() {
   forgetIfCurrent();
-  OSMesaDestroyContext(context_);
+  osmesa().destroyContext(context_);
 }
 
 bool OsmesaContext::isBoundToThread() const {
-  return OSMesaGetCurrentContext() == context_;
+  return osmesa().getCurrentContext() == context_;
 }
 
 void OsmesaContext::releaseFromThread() noexcept {
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  osmesa().makeCurrent(nullptr, nullptr, 0, 0, 0);
 }
 
 GlContext::ProcAddressLoader OsmesaContext::procAddressLoader() const {
-  return &OSMesaGetProcAddress;
+  return osmesa().getProcAddress;
 }
 
 void OsmesaContext::bindToThread() {
-  if (OSMesaMakeCurrent(context_, colorBuffer_.data(), GL_UNSIGNED_BYTE, width_, height_) ==
+  if (osmesa().makeCurrent(context_, colorBuffer_.data(), GL_UNSIGNED_BYTE, width_, height_) ==
       GL_FALSE) {
     throw EnvironmentError("OSMesa: OSMesaMakeCurrent failed for a " + std::to_string(width_) +
                            "x" + std::to_string(height_) + " RGBA8 buffer");

@@ -199,6 +199,19 @@ TEST_F(GlContextDeathTest, NoEglDriverFailsBothEglBackEnds) {
                          "driver)"));
 }
 
+// libOSMesa is opened when an OSMesa context is first asked for, not linked: where it is missing
+// (Mesa 25.1 and later have none) the back end fails with the file and why.
+TEST_F(GlContextDeathTest, AMissingOsmesaLibraryFailsTheOsmesaBackEndNamingIt) {
+  if (!built(GlBackend::Osmesa)) GTEST_SKIP() << "this build has no OSMesa";
+  EXPECT_EXIT(createInThisEnvironment("ARTICULA_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8",
+                                      {.backend = GlBackend::Osmesa, .device = std::nullopt}),
+              testing::ExitedWithCode(3),
+              lastLineIs("OSMesa: cannot load /nonexistent/libOSMesa.so.8 (/nonexistent/libOSMesa.so.8: "
+                         "cannot open shared object file: No such file or directory); Debian: apt "
+                         "install libosmesa6, or use an EGL back end (Mesa 25.1 and later have no "
+                         "OSMesa)"));
+}
+
 TEST_F(GlContextDeathTest, NoEglDriverLeavesAutoWithOsmesaOrNothing) {
   const std::string device =
       "egl-device: libEGL has no EGL driver, so no EGL_EXT_device_enumeration, "
