@@ -220,6 +220,7 @@ void GlContext::finishCreation() {
       ARTICULA_ENTRY(glBindTexture),
       ARTICULA_ENTRY(glBindVertexArray),
       ARTICULA_ENTRY(glBlendFunc),
+      ARTICULA_ENTRY(glBlitFramebuffer),
       ARTICULA_ENTRY(glBufferData),
       ARTICULA_ENTRY(glCheckFramebufferStatus),
       ARTICULA_ENTRY(glClear),

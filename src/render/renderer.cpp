@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include <Eigen/SVD>
 #include <stdexcept>
@@ -95,6 +96,11 @@ struct Renderer::Impl {
 
   ShadowMap shadowMap;
   RenderTargets targets;
+  // With MSAA, the ground and background as drawn without the shadow's footprint, kept while the
+  // frames draw the same ones (layeredGround).
+  GroundCache groundCache;
+  std::optional<FrameSetup> groundCachedFor, lastGroundFor;
+  bool groundFromCache = false;  // the last frame's
   PassTargets passTargets;
 
   std::vector<Instance> instances;
@@ -493,18 +499,25 @@ struct Renderer::Impl {
     glDisable(GL_CULL_FACE);
   }
 
+  // The ground and the background. Shadow lookups cost most of the ground's time and llvmpipe
+  // does not skip branches: the footprint rectangle, where the figure's shadow can fall, gets
+  // them, then the whole square without them, pushed back by a polygon offset so that it fills
+  // only around the footprint, then the background wherever nothing was drawn.
   void groundAndBackgroundPass(const FrameSetup& f) {
+    if (settings.ground && settings.shadows) {
+      glBindVertexArray(emptyVao.id());
+      if (settings.transparentBackground) blendPremultiplied();  // over the cleared (0, 0, 0, 0)
+      drawGround(groundShadowProgram, f, f.footprintCorner, f.footprintA, f.footprintB);
+      glDisable(GL_BLEND);
+    }
+    groundSquareAndBackground(f);
+  }
+
+  void groundSquareAndBackground(const FrameSetup& f) {
     if (settings.ground) {
       glBindVertexArray(emptyVao.id());
-      if (settings.transparentBackground) {  // premultiplied alpha over the cleared (0, 0, 0, 0)
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      }
-      // Shadow lookups cost most of the ground's time and llvmpipe does not skip branches: the
-      // footprint rectangle gets them, then the whole square without them, pushed back by a
-      // polygon offset so that it fills only around the footprint.
-      if (settings.shadows) {
-        drawGround(groundShadowProgram, f, f.footprintCorner, f.footprintA, f.footprintB);
+      if (settings.transparentBackground) blendPremultiplied();
+      if (settings.shadows) {  // behind the footprint, if there is one (the same depth either way)
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 4.0f);
       }
@@ -523,6 +536,69 @@ struct Renderer::Impl {
       glDrawArrays(GL_TRIANGLES, 0, 3);
       glDepthMask(GL_TRUE);
       glDepthFunc(GL_LESS);
+    }
+  }
+
+  static void blendPremultiplied() {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
+
+  // Whether two frames draw the same ground and background: the camera, and everything of the
+  // ground that its program takes (the background's colours and the image size are the
+  // renderer's own).
+  static bool sameGround(const FrameSetup& a, const FrameSetup& b) {
+    return a.viewProjection == b.viewProjection && a.ground == b.ground &&
+           a.groundHalfSize == b.groundHalfSize && a.gridStep == b.gridStep &&
+           a.gridFade == b.gridFade && a.groundFade == b.groundFade &&
+           a.groundLit == b.groundLit && a.groundShadowed == b.groundShadowed &&
+           a.lineLit == b.lineLit && a.lineShadowed == b.lineShadowed;
+  }
+
+  // With MSAA, the ground and background into the output (bound, viewport set). The automatic
+  // camera stays put over a clip, and so do they but for the shadow's footprint: when the frame
+  // before drew the same ones, they are drawn once into the cache, and from then on copied from
+  // it, with only the footprint shaded again over the copy. The same bytes as drawing them:
+  // outside the footprint the cache holds what the square and background leave there; inside, the
+  // footprint is written over it as it was over the cleared target (blended over (0, 0, 0, 0), a
+  // transparent one's premultiplied colour is itself). Two frames alike before the cache is made:
+  // a moving camera, or a still, pays nothing for it.
+  void layeredGround(const FrameSetup& f, GLbitfield clear) {
+    const bool likeTheLast = lastGroundFor && sameGround(*lastGroundFor, f);
+    lastGroundFor = f;
+    groundFromCache = likeTheLast;
+    if (!likeTheLast) {
+      glClear(clear);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);
+      groundAndBackgroundPass(f);
+      return;
+    }
+    if (!groundCachedFor || !sameGround(*groundCachedFor, f)) {
+      if (!groundCache) {
+        groundCache = GroundCache(settings.width, settings.height);
+        bindShadowMap();  // making a texture binds it, and unbinds what that unit held
+      }
+      glBindFramebuffer(GL_FRAMEBUFFER, groundCache.framebuffer());
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);
+      groundSquareAndBackground(f);
+      groundCachedFor = f;
+      glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
+    }
+    glClear(GL_DEPTH_BUFFER_BIT);  // for the footprint; the colour is all the copy's
+    // A blit of the same size and format is a copy, the same bytes; llvmpipe makes it a memcpy on
+    // this thread, which costs its rasteriser threads nothing.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, groundCache.framebuffer());
+    glBlitFramebuffer(0, 0, settings.width, settings.height, 0, 0, settings.width, settings.height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    if (settings.ground && settings.shadows) {
+      glBindVertexArray(emptyVao.id());
+      drawGround(groundShadowProgram, f, f.footprintCorner, f.footprintA, f.footprintB);
     }
   }
 
@@ -546,9 +622,13 @@ struct Renderer::Impl {
     glDisable(GL_SCISSOR_TEST);
   }
 
-  void mainPass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
+  void bindShadowMap() const {
     glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kShadowMapUnit));
     glBindTexture(GL_TEXTURE_2D, shadowMap.texture());
+  }
+
+  void mainPass(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f) {
+    bindShadowMap();
     glViewport(0, 0, settings.width, settings.height);
     glClearColor(0, 0, 0, 0);
     // An opaque background is drawn wherever nothing else is, so every sample's colour is written
@@ -583,10 +663,7 @@ struct Renderer::Impl {
   // thread sets up the figure's triangles; after the figure, they had nothing to do meanwhile.
   void layeredPasses(std::span<const Eigen::Isometry3d> X_WL, const FrameSetup& f, GLbitfield clear) {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
-    glClear(clear);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    groundAndBackgroundPass(f);
+    layeredGround(f, clear);
     const std::vector<PixelRect> cover = figureCover(X_WL, f);
     if (cover.empty()) return;
     glBindFramebuffer(GL_FRAMEBUFFER, targets.scene());
@@ -727,6 +804,7 @@ const Settings& Renderer::settings() const {
 const std::string& Renderer::glRenderer() const {
   return impl_->context->glRenderer();
 }
+bool Renderer::groundFromCache() const { return impl_->groundFromCache; }
 bool Renderer::lateDepthTest() const {
   return impl_->lateDepthTest;
 }

@@ -113,6 +113,10 @@ class Renderer {
   std::size_t drawnTriangles() const;
   // Whether the figure's depth is tested after its shader (Settings::lateDepthTest, decided).
   bool lateDepthTest() const;
+  // Whether the last draw() copied the ground and background from what an earlier frame drew
+  // (with MSAA, when the frame before drew the same ones: a camera that stays put), shading only
+  // the shadow's footprint again. The same bytes either way.
+  bool groundFromCache() const;
 
   // Uploads a mesh once; returns its index for Instance::mesh. A mesh with no triangles is allowed
   // (it draws nothing); an index past its part's vertices throws std::invalid_argument.

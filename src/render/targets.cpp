@@ -67,6 +67,17 @@ ShadowMap::ShadowMap(int size) : size_(size) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+GroundCache::GroundCache(int width, int height) {
+  color_ = makeColorTexture(width, height);
+  depth_ = makeRenderbuffer(GL_DEPTH_COMPONENT24, width, height, 0);
+  framebuffer_ = Framebuffer::create();
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.id(), 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+  checkFramebuffer(GL_FRAMEBUFFER, "ground cache");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 RenderTargets::RenderTargets(int width, int height, AntiAliasing antiAliasing)
     : width_(width), height_(height), antiAliasing_(antiAliasing) {
   const int w = width, h = height;

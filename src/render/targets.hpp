@@ -74,6 +74,25 @@ class RenderTargets {
   Framebuffer msaaFbo_, sceneFbo_, outputFbo_;
 };
 
+// A single-sample RGBA8 texture and a depth buffer to draw into it: what the ground and background
+// looked like, kept while the camera stays put (renderer.cpp, layeredGround), copied from by a
+// blit.
+class GroundCache {
+ public:
+  GroundCache() = default;
+  // Throws EnvironmentError ("GL: framebuffer 'ground cache' is incomplete ...").
+  GroundCache(int width, int height);
+
+  explicit operator bool() const { return static_cast<bool>(framebuffer_); }
+  GLuint framebuffer() const { return framebuffer_.id(); }
+  GLuint texture() const { return color_.id(); }
+
+ private:
+  Texture color_;
+  Renderbuffer depth_;
+  Framebuffer framebuffer_;
+};
+
 // The targets of the depth, ids and normals pass: single-sample renderbuffers, one colour
 // attachment per pass (depth R32F at attachment 0, ids R16UI at 1, normals RGBA16 at 2, the
 // passes not asked for absent and their draw buffers GL_NONE) and a depth buffer of their own.

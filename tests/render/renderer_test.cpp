@@ -301,6 +301,46 @@ TEST(Renderer, TheFigureLayersCoverDrawsTheSameBytesAsTheWholeImage) {
   EXPECT_TRUE(cover == whole) << test::differenceBlob(cover, whole, 0).count << " pixels differ";
 }
 
+// With MSAA, a frame whose ground and background are the last frame's copies them from a cache
+// and shades only the shadow's footprint again. Each frame of a sequence must be the bytes that a
+// renderer drawing it alone gives: the box moving (its shadow with it) under a camera that stays
+// put, then another camera, then the first again. The frame that makes the cache counts too: a
+// texture made mid-frame once unbound the shadow map, and that frame's footprint came out all in
+// shadow. A pose held (the shadow map kept, no shadow pass before the ground) counts too.
+TEST(Renderer, TheGroundFromItsCacheIsTheSameBytesAsDrawnAnew) {
+  for (const bool transparent : {false, true}) {
+    Settings s = smallSettings();
+    s.transparentBackground = transparent;
+    const BoxScene scene;
+    geometry::Camera other = scene.camera;
+    other.position += Eigen::Vector3d(0.3, -0.2, 0.1);
+    struct Step {
+      double x;
+      const geometry::Camera* camera;
+      bool fromCache;
+    };
+    const std::vector<Step> steps = {{0.0, &scene.camera, false}, {0.1, &scene.camera, true},
+                                     {0.2, &scene.camera, true},  {0.3, &other, false},
+                                     {0.4, &other, true},         {0.5, &scene.camera, false},
+                                     {0.6, &scene.camera, true},  {0.6, &scene.camera, true}};
+    Renderer sequence(s);
+    scene.addTo(sequence);
+    for (const Step& step : steps) {
+      const std::vector<Eigen::Isometry3d> X_WL{
+          Eigen::Isometry3d(Eigen::Translation3d(step.x, 0.5 * step.x, 0))};
+      const image::Image drawn = sequence.draw(X_WL, *step.camera);
+      EXPECT_EQ(sequence.groundFromCache(), step.fromCache) << step.x;
+      Renderer alone(s);
+      scene.addTo(alone);
+      const image::Image fresh = alone.draw(X_WL, *step.camera);
+      EXPECT_FALSE(alone.groundFromCache());
+      EXPECT_TRUE(drawn == fresh) << (transparent ? "transparent, " : "opaque, ") << "x = " << step.x
+                                  << ": " << test::differenceBlob(drawn, fresh, 0).count
+                                  << " pixels differ";
+    }
+  }
+}
+
 TEST(Renderer, FxaaSmoothsEdges) {
   const EdgeCounts fxaa = countEdges(AntiAliasing::Fxaa, "edges_fxaa");
   EXPECT_GT(fxaa.intermediate, 200);
