@@ -76,8 +76,13 @@ else()
     pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
   endif()
   set(ARTICULA_OSMESA_FOUND ${OSMESA_FOUND})
-  # The file opened at run time (its soname, as Debian's libosmesa6 installs it).
-  set(ARTICULA_OSMESA_LIBRARY "libOSMesa.so.8" CACHE STRING "The OSMesa library that the osmesa back end opens")
+  # The file opened at run time: the one pkg-config found (by its soname, which Debian's
+  # libosmesa6 installs), else the soname alone, for the loader to find.
+  set(osmesa_library "libOSMesa.so.8")
+  if(OSMESA_FOUND AND EXISTS "${OSMESA_LIBDIR}/libOSMesa.so.8")
+    set(osmesa_library "${OSMESA_LIBDIR}/libOSMesa.so.8")
+  endif()
+  set(ARTICULA_OSMESA_LIBRARY "${osmesa_library}" CACHE STRING "The OSMesa library that the osmesa back end opens")
   if(OSMESA_FOUND)
     message(STATUS "OSMesa back end: on (osmesa ${OSMESA_VERSION}, ${ARTICULA_OSMESA_LIBRARY} opened when asked for)")
   else()

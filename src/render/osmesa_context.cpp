@@ -38,7 +38,8 @@ template <typename Function>
 Function symbol(void* library, const char* name, const std::string& file) {
   void* address = dlsym(library, name);
   if (address == nullptr)
-    throw EnvironmentError("OSMesa: " + file + " has no " + name + "; libOSMesa from Mesa 22 or later is needed");
+    throw EnvironmentError("OSMesa: " + file + " has no " + name +
+                           ", which every libOSMesa has: is it libOSMesa?");
   return reinterpret_cast<Function>(address);
 }
 
@@ -53,13 +54,22 @@ OsmesaLibrary openOsmesaLibrary(const std::string& file) {
                            "); Debian: apt install libosmesa6, or use an EGL back end (Mesa 25.1 "
                            "and later have no OSMesa)");
   }
-  return {
-      .createContextAttribs = symbol<decltype(&OSMesaCreateContextAttribs)>(library, "OSMesaCreateContextAttribs", file),
-      .destroyContext = symbol<decltype(&OSMesaDestroyContext)>(library, "OSMesaDestroyContext", file),
-      .makeCurrent = symbol<decltype(&OSMesaMakeCurrent)>(library, "OSMesaMakeCurrent", file),
-      .getCurrentContext = symbol<decltype(&OSMesaGetCurrentContext)>(library, "OSMesaGetCurrentContext", file),
-      .getProcAddress = symbol<decltype(&OSMesaGetProcAddress)>(library, "OSMesaGetProcAddress", file),
-  };
+  try {
+    return {
+        .createContextAttribs = symbol<decltype(&OSMesaCreateContextAttribs)>(
+            library, "OSMesaCreateContextAttribs", file),
+        .destroyContext =
+            symbol<decltype(&OSMesaDestroyContext)>(library, "OSMesaDestroyContext", file),
+        .makeCurrent = symbol<decltype(&OSMesaMakeCurrent)>(library, "OSMesaMakeCurrent", file),
+        .getCurrentContext =
+            symbol<decltype(&OSMesaGetCurrentContext)>(library, "OSMesaGetCurrentContext", file),
+        .getProcAddress =
+            symbol<decltype(&OSMesaGetProcAddress)>(library, "OSMesaGetProcAddress", file),
+    };
+  } catch (...) {
+    dlclose(library);  // not libOSMesa: nothing of it is in use
+    throw;
+  }
 }
 
 OsmesaContext::OsmesaContext(int width, int height)

@@ -766,6 +766,7 @@ struct Renderer::Impl {
   }
 
   void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, image::Image& out) {
+    groundFromCache = false;  // until layeredGround says otherwise
     if (!settings.passes.has(Pass::Color))
       throw std::invalid_argument("render: draw(image) draws colour, which these settings leave out");
     checkPoses(X_WL);
@@ -778,6 +779,7 @@ struct Renderer::Impl {
   }
 
   void draw(std::span<const Eigen::Isometry3d> X_WL, const geometry::Camera& camera, FrameImages& out) {
+    groundFromCache = false;
     checkPoses(X_WL);
     context->makeCurrent();
     const FrameSetup f = setUpFrame(X_WL, camera);

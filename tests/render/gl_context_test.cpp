@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -210,6 +212,21 @@ TEST_F(GlContextDeathTest, AMissingOsmesaLibraryFailsTheOsmesaBackEndNamingIt) {
                          "cannot open shared object file: No such file or directory); Debian: apt "
                          "install libosmesa6, or use an EGL back end (Mesa 25.1 and later have no "
                          "OSMesa)"));
+}
+
+// Opened, not linked: a process that draws through EGL never maps libOSMesa (nor needs it to
+// start).
+TEST_F(GlContextDeathTest, AnEglContextLeavesLibOsmesaUnloaded) {
+  EXPECT_EXIT(
+      {
+        const std::unique_ptr<GlContext> context =
+            createGlContext({.backend = GlBackend::EglSurfaceless, .device = std::nullopt});
+        std::ifstream maps("/proc/self/maps");
+        const std::string text((std::istreambuf_iterator<char>(maps)), std::istreambuf_iterator<char>());
+        std::fprintf(stderr, "\n%s\n", text.find("libOSMesa") == std::string::npos ? "no libOSMesa" : "libOSMesa mapped");
+        std::_Exit(0);
+      },
+      testing::ExitedWithCode(0), lastLineIs("no libOSMesa"));
 }
 
 TEST_F(GlContextDeathTest, NoEglDriverLeavesAutoWithOsmesaOrNothing) {

@@ -308,9 +308,21 @@ TEST(Renderer, TheFigureLayersCoverDrawsTheSameBytesAsTheWholeImage) {
 // texture made mid-frame once unbound the shadow map, and that frame's footprint came out all in
 // shadow. A pose held (the shadow map kept, no shadow pass before the ground) counts too.
 TEST(Renderer, TheGroundFromItsCacheIsTheSameBytesAsDrawnAnew) {
-  for (const bool transparent : {false, true}) {
+  struct Variant {
+    const char* name;
+    bool transparent, shadows, ground, frames;
+  };
+  for (const Variant& v : {Variant{"opaque", false, true, true, false},
+                           Variant{"transparent", true, true, true, false},
+                           Variant{"no shadows", false, false, true, false},
+                           Variant{"no ground", false, true, false, false},
+                           Variant{"no ground, transparent", true, true, false, false},
+                           Variant{"frame triads", false, true, true, true}}) {
     Settings s = smallSettings();
-    s.transparentBackground = transparent;
+    s.transparentBackground = v.transparent;
+    s.shadows = v.shadows;
+    s.ground = v.ground;
+    s.showFrames = v.frames;
     const BoxScene scene;
     geometry::Camera other = scene.camera;
     other.position += Eigen::Vector3d(0.3, -0.2, 0.1);
@@ -329,12 +341,12 @@ TEST(Renderer, TheGroundFromItsCacheIsTheSameBytesAsDrawnAnew) {
       const std::vector<Eigen::Isometry3d> X_WL{
           Eigen::Isometry3d(Eigen::Translation3d(step.x, 0.5 * step.x, 0))};
       const image::Image drawn = sequence.draw(X_WL, *step.camera);
-      EXPECT_EQ(sequence.groundFromCache(), step.fromCache) << step.x;
+      EXPECT_EQ(sequence.groundFromCache(), step.fromCache) << v.name << ", x = " << step.x;
       Renderer alone(s);
       scene.addTo(alone);
       const image::Image fresh = alone.draw(X_WL, *step.camera);
       EXPECT_FALSE(alone.groundFromCache());
-      EXPECT_TRUE(drawn == fresh) << (transparent ? "transparent, " : "opaque, ") << "x = " << step.x
+      EXPECT_TRUE(drawn == fresh) << v.name << ", x = " << step.x
                                   << ": " << test::differenceBlob(drawn, fresh, 0).count
                                   << " pixels differ";
     }
