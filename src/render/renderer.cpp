@@ -504,13 +504,17 @@ struct Renderer::Impl {
   // them, then the whole square without them, pushed back by a polygon offset so that it fills
   // only around the footprint, then the background wherever nothing was drawn.
   void groundAndBackgroundPass(const FrameSetup& f) {
-    if (settings.ground && settings.shadows) {
-      glBindVertexArray(emptyVao.id());
-      if (settings.transparentBackground) blendPremultiplied();  // over the cleared (0, 0, 0, 0)
-      drawGround(groundShadowProgram, f, f.footprintCorner, f.footprintA, f.footprintB);
-      glDisable(GL_BLEND);
-    }
+    if (settings.transparentBackground) blendPremultiplied();  // over the cleared (0, 0, 0, 0)
+    footprintPass(f);
+    glDisable(GL_BLEND);
     groundSquareAndBackground(f);
+  }
+
+  // The footprint rectangle with the shadow's lookups, when there is a ground and a shadow.
+  void footprintPass(const FrameSetup& f) {
+    if (!settings.ground || !settings.shadows) return;
+    glBindVertexArray(emptyVao.id());
+    drawGround(groundShadowProgram, f, f.footprintCorner, f.footprintA, f.footprintB);
   }
 
   void groundSquareAndBackground(const FrameSetup& f) {
@@ -596,10 +600,7 @@ struct Renderer::Impl {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.ground());
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    if (settings.ground && settings.shadows) {
-      glBindVertexArray(emptyVao.id());
-      drawGround(groundShadowProgram, f, f.footprintCorner, f.footprintA, f.footprintB);
-    }
+    footprintPass(f);  // unblended: over the cleared target, blending it gave the same bytes
   }
 
   // The figure layer over the ground and background, within `cover` (rectangles that do not
